@@ -1,0 +1,3 @@
+# The component runtime (filled in by issue 2).
+add_library(hibre_runtime INTERFACE)
+target_link_libraries(hibre_runtime INTERFACE hibre_lcmtypes)
