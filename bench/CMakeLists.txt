@@ -1,0 +1,6 @@
+# Shared benchmark reporting. Each part contributes a bench function in its own
+# library; the hibre-bench-* executables that `./hibre bench NAME` runs are here.
+add_library(hibre_bench_report STATIC report.cpp)
+target_include_directories(hibre_bench_report PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(hibre_bench_report PRIVATE nlohmann_json::nlohmann_json)
+hibre_warnings(hibre_bench_report)
