@@ -1,6 +1,15 @@
-# The component runtime (filled in by issue 2).
-add_library(hibre_runtime INTERFACE)
-target_link_libraries(hibre_runtime INTERFACE hibre_lcmtypes)
+# The component runtime: module spec, module engine (requests, activities,
+# posters, status, wall and lockstep clocks), client library and bus.
+add_library(hibre_runtime STATIC
+  bus.cpp parameters.cpp spec.cpp module.cpp module_main.cpp client.cpp lockstep.cpp)
+target_include_directories(hibre_runtime PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(hibre_runtime PUBLIC hibre_lcmtypes nlohmann_json::nlohmann_json
+                      PRIVATE CLI11::CLI11)
+hibre_warnings(hibre_runtime)
+
 if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/schema/CMakeLists.txt)
   add_subdirectory(schema)
+endif()
+if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/test/CMakeLists.txt)
+  add_subdirectory(test)
 endif()

@@ -1,0 +1,139 @@
+#include "example.hpp"
+
+#include <cmath>
+#include <memory>
+
+#include <hibre/empty_t.hpp>
+#include <hibre/example_move_t.hpp>
+#include <hibre/example_wait_t.hpp>
+#include <hibre/text_t.hpp>
+
+#include "context.hpp"
+
+namespace hibre::example {
+
+bool step_toward(Point& p, double target, double speed, double dt) {
+  const double gap = target - p.position;
+  const double max_step = speed * dt;
+  if (std::abs(gap) <= max_step) {
+    p.position = target;
+    p.velocity = 0;
+    return true;
+  }
+  p.velocity = std::copysign(speed, gap);
+  p.position += p.velocity * dt;
+  return false;
+}
+
+namespace {
+
+// The module's state, shared by its codels.
+struct State {
+  Point point;
+  double target = 0;
+};
+State& line(rt::Context& ctx) { return ctx.state<State>(); }
+
+class MoveTo : public rt::Activity<hibre::example_move_t, hibre::example_state_t> {
+ public:
+  rt::Outcome start(rt::Context& ctx) override {
+    if (!std::isfinite(input.target) || !std::isfinite(input.speed))
+      return rt::Outcome::Error(rt::exc::kInvalidArgument, "target and speed must be finite");
+    if (!(input.speed > 0) || input.speed > ctx.params().number("speed_limit"))
+      return rt::Outcome::Error(rt::exc::kInvalidArgument,
+                                "speed must be in (0, speed_limit = " +
+                                    std::to_string(ctx.params().number("speed_limit")) + "]");
+    if (std::abs(input.target) > ctx.params().number("max_target"))
+      return rt::Outcome::Error("too_far", "target " + std::to_string(input.target) +
+                                               " is beyond max_target");
+    line(ctx).target = input.target;
+    return rt::Outcome::Ok();
+  }
+  rt::Step step(rt::Context& ctx) override {
+    if (!step_toward(line(ctx).point, input.target, input.speed, ctx.period_s()))
+      return rt::Step::Continue();
+    output.position = line(ctx).point.position;
+    output.target = input.target;
+    return rt::Step::Done();
+  }
+  void stop(rt::Context& ctx) override { line(ctx).point.velocity = 0; }
+  std::string state() const override { return "moving"; }
+};
+
+class Wait : public rt::Activity<hibre::example_wait_t, hibre::empty_t> {
+ public:
+  rt::Outcome start(rt::Context&) override {
+    if (!(input.duration_s >= 0) || !std::isfinite(input.duration_s))
+      return rt::Outcome::Error(rt::exc::kInvalidArgument, "duration_s must be finite and >= 0");
+    return rt::Outcome::Ok();
+  }
+  rt::Step step(rt::Context& ctx) override {
+    elapsed_ += ctx.period_s();
+    return elapsed_ + 1e-9 >= input.duration_s ? rt::Step::Done() : rt::Step::Continue();
+  }
+  std::string state() const override { return "waiting"; }
+
+ private:
+  double elapsed_ = 0;
+};
+
+void fill(rt::Context& ctx, hibre::example_state_t& s) {
+  s.position = line(ctx).point.position;
+  s.velocity = line(ctx).point.velocity;
+  s.target = line(ctx).target;
+  if (const auto* up = ctx.input<hibre::example_state_t>("upstream")) {
+    s.upstream_position = up->position;
+    s.upstream_sequence = up->header.sequence;
+  }
+}
+
+}  // namespace
+
+rt::ModuleSpec make_spec() {
+  rt::ModuleSpec spec("example", "a point moving on a line: the runtime's example module");
+  spec.state(std::make_shared<State>());
+  spec.period(0.01)
+      .parameter("speed_limit", rt::ParamType::Number, 2.0, "highest speed MoveTo accepts (m/s)",
+                 rt::validators::in_range(1e-6, 100))
+      .parameter("max_target", rt::ParamType::Number, 100.0, "farthest target MoveTo accepts (m)",
+                 rt::validators::positive())
+      .exception("too_far", "the target is beyond max_target")
+      .poster<hibre::example_state_t>("state", "position, velocity and target, every period")
+      .input<hibre::example_state_t>("upstream", "HIBRE/upstream/state",
+                                     "another module's state, copied into ours (for lockstep tests)");
+  spec.function<hibre::empty_t, hibre::example_state_t>(
+      "GetState", "the current state",
+      [](rt::Context& ctx, const hibre::empty_t&, hibre::example_state_t& out) {
+        fill(ctx, out);
+        out.header.source = ctx.module();
+        out.header.utime = ctx.now_utime();
+        return rt::Outcome::Ok();
+      });
+  spec.function<hibre::text_t, hibre::text_t>(
+      "Echo", "answers its input (for round-trip benchmarks)",
+      [](rt::Context&, const hibre::text_t& in, hibre::text_t& out) {
+        out = in;
+        return rt::Outcome::Ok();
+      });
+  spec.function<hibre::empty_t, hibre::empty_t>("Reset", "back to position 0 (refused while moving)",
+                                                [](rt::Context& ctx, const hibre::empty_t&, hibre::empty_t&) {
+                                                  if (line(ctx).point.velocity != 0)
+                                                    return rt::Outcome::Error(
+                                                        rt::exc::kInvalidArgument,
+                                                        "cannot reset while moving");
+                                                  line(ctx) = State{};
+                                                  return rt::Outcome::Ok();
+                                                });
+  spec.activity<MoveTo>("MoveTo", "move to a target at a speed; DONE when reached")
+      .interrupts({"Wait"})
+      .raises({"too_far"});
+  spec.activity<Wait>("Wait", "wait for a duration (periods of the module's clock)");
+  spec.every_period([](rt::Context& ctx) {
+    hibre::example_state_t s;
+    fill(ctx, s);
+    ctx.publish("state", s);
+  });
+  return spec;
+}
+
+}  // namespace hibre::example

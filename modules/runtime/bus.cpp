@@ -1,0 +1,69 @@
+#include "bus.hpp"
+
+#include <poll.h>
+#include <sys/time.h>
+
+#include <chrono>
+#include <cstdlib>
+#include <stdexcept>
+
+namespace hibre::rt {
+
+std::string default_lcm_url() { return "udpm://239.255.76.67:7667?ttl=0&recv_buf_size=8388608"; }
+
+static std::string resolve_url(const std::string& url) {
+  if (!url.empty()) return url;
+  if (const char* env = std::getenv("HIBRE_LCM_URL"); env && *env) return env;
+  return default_lcm_url();
+}
+
+struct Bus::Subscription {
+  Handler handler;
+  void on_message(const lcm::ReceiveBuffer* rbuf, const std::string& channel) {
+    handler(Message{channel, static_cast<const uint8_t*>(rbuf->data), rbuf->data_size,
+                    rbuf->recv_utime});
+  }
+};
+
+Bus::Bus(const std::string& url) : url_(resolve_url(url)), lcm_(url_) {
+  if (!lcm_.good()) {
+    throw std::runtime_error("cannot open LCM at '" + url_ +
+                             "' (for udpm, is there a multicast route? see tools/netns-run)");
+  }
+}
+
+Bus::~Bus() = default;
+
+void Bus::publish(const std::string& channel, const void* data, size_t size) {
+  lcm_.publish(channel, data, static_cast<unsigned int>(size));
+}
+
+void Bus::subscribe(const std::string& channel, Handler handler) {
+  auto sub = std::make_unique<Subscription>();
+  sub->handler = std::move(handler);
+  lcm_.subscribe(channel, &Subscription::on_message, sub.get());
+  subscriptions_.push_back(std::move(sub));
+}
+
+int Bus::handle(int timeout_ms) {
+  // lcm::handleTimeout blocks for the whole timeout on some providers when no
+  // message comes; poll the file descriptor ourselves, then drain.
+  int handled = 0;
+  pollfd pfd{lcm_.getFileno(), POLLIN, 0};
+  int r = ::poll(&pfd, 1, timeout_ms < 0 ? -1 : timeout_ms);
+  while (r > 0 && (pfd.revents & POLLIN)) {
+    if (lcm_.handle() != 0) break;
+    ++handled;
+    pfd.revents = 0;
+    r = ::poll(&pfd, 1, 0);
+  }
+  return handled;
+}
+
+int64_t wall_utime() {
+  timeval tv;
+  gettimeofday(&tv, nullptr);
+  return static_cast<int64_t>(tv.tv_sec) * 1000000 + tv.tv_usec;
+}
+
+}  // namespace hibre::rt

@@ -1,0 +1,88 @@
+#include "module_main.hpp"
+
+#include <cstdio>
+#include <exception>
+#include <iostream>
+
+#include <CLI/CLI.hpp>
+
+#include "module.hpp"
+
+namespace hibre::rt {
+
+namespace {
+// "name=value" -> (name, value), value parsed as JSON, or taken as a string
+// when it is not JSON (so that --param mode=fast works without quotes).
+std::pair<std::string, nlohmann::json> parse_assignment(const std::string& a) {
+  const auto eq = a.find('=');
+  if (eq == std::string::npos || eq == 0)
+    throw std::runtime_error("'" + a + "' is not NAME=VALUE");
+  const std::string value = a.substr(eq + 1);
+  nlohmann::json v = nlohmann::json::parse(value, nullptr, false);
+  if (v.is_discarded()) v = value;
+  return {a.substr(0, eq), v};
+}
+}  // namespace
+
+int module_main(ModuleSpec& spec, int argc, char** argv) {
+  CLI::App app{spec.doc(), "hibre-" + spec.name()};
+  std::string name = spec.name();
+  std::string clock = "wall";
+  std::string url;
+  std::string params_json;
+  std::vector<std::string> params;
+  std::vector<std::string> remaps;
+  bool print_interface = false;
+  app.add_option("--name", name, "instance name (channels HIBRE/<name>/...)");
+  app.add_option("--clock", clock, "wall: real time; sim: lockstep on HIBRE/clock/tick")
+      ->check(CLI::IsMember({"wall", "sim"}));
+  app.add_option("--lcm-url", url, "LCM URL (default: $HIBRE_LCM_URL or " + default_lcm_url() + ")");
+  app.add_option("--param", params, "set a parameter: NAME=JSON (repeatable)");
+  app.add_option("--params", params_json, "set parameters from a JSON object");
+  app.add_option("--remap", remaps, "read an input from another channel: NAME=CHANNEL");
+  app.add_flag("--interface", print_interface, "print the module's interface as JSON and exit");
+  app.footer("\n" + spec.interface_text(spec.name()));
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::ParseError& e) {
+    return app.exit(e);
+  }
+  if (print_interface) {
+    std::cout << spec.interface_json(name).dump(2) << "\n";
+    return 0;
+  }
+  try {
+    if (!params_json.empty()) {
+      auto j = nlohmann::json::parse(params_json, nullptr, false);
+      if (j.is_discarded() || !j.is_object())
+        throw std::runtime_error("--params is not a JSON object: " + params_json);
+      for (auto& [k, v] : j.items())
+        if (auto err = spec.params().set(k, v)) throw std::runtime_error("parameter " + *err);
+    }
+    for (const auto& p : params) {
+      auto [k, v] = parse_assignment(p);
+      if (auto err = spec.params().set(k, v)) throw std::runtime_error("parameter " + *err);
+    }
+    ModuleOptions options;
+    options.name = name;
+    options.clock = clock == "sim" ? ClockMode::Sim : ClockMode::Wall;
+    for (const auto& r : remaps) {
+      const auto eq = r.find('=');
+      if (eq == std::string::npos) throw std::runtime_error("--remap '" + r + "' is not NAME=CHANNEL");
+      options.remap[r.substr(0, eq)] = r.substr(eq + 1);
+    }
+    Bus bus(url);
+    Module module(spec, bus, options);
+    Module::install_signal_handlers();
+    std::fprintf(stderr, "hibre-%s: running as '%s' (%s clock, period %.3g s) on %s\n",
+                 spec.name().c_str(), name.c_str(), clock.c_str(), spec.period_s(),
+                 bus.url().c_str());
+    module.run();
+    return 0;
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "hibre-%s: %s\n", spec.name().c_str(), e.what());
+    return 2;
+  }
+}
+
+}  // namespace hibre::rt
