@@ -1,0 +1,80 @@
+#include "robot/geometry_yaml.hpp"
+
+#include <fstream>
+#include <stdexcept>
+
+#include "robot/strict_yaml.hpp"
+
+#ifndef HIBRE_ROBOT_PRESETS_DIR
+#error "HIBRE_ROBOT_PRESETS_DIR must be defined by the build"
+#endif
+
+namespace hibre::robot {
+
+namespace {
+
+Footprint footprint_from(StrictMap m) {
+  Footprint f;
+  const bool circle = m.has("radius"), polygon = m.has("polygon");
+  if (circle == polygon) m.fail_here("needs exactly one of 'radius' or 'polygon'");
+  if (circle) {
+    f.radius = m.positive("radius");
+  } else {
+    f.polygon = m.points("polygon");
+  }
+  m.finish();
+  return f;
+}
+
+}  // namespace
+
+Geometry geometry_from_yaml(const YAML::Node& node, const std::string& file,
+                            const std::string& where) {
+  StrictMap m(node, file, where);
+  Geometry g;
+  g.name = m.text("name", g.name);
+  g.wheel_radius = m.positive("wheel_radius");
+  g.half_axle = m.positive("half_axle");
+  g.pan_axis_forward = m.number("pan_axis_forward");
+  g.camera_forward = m.number("camera_forward");
+  g.camera_left = m.number("camera_left");
+  g.camera_height = m.positive("camera_height");
+  g.footprint = footprint_from(m.map("footprint"));
+  g.wheel_speed_max = m.positive("wheel_speed_max");
+  g.wheel_accel_max = m.positive("wheel_accel_max");
+  g.pan_min = m.number("pan_min");
+  g.pan_max = m.number("pan_max");
+  g.pan_rate_max = m.positive("pan_rate_max");
+  m.finish();
+  try {
+    validate(g);
+  } catch (const GeometryError& e) {
+    // Point at the key the check names ("footprint.polygon" -> "footprint").
+    const std::string key = e.field().substr(0, e.field().find('.'));
+    throw FileError(file, m.key_line(key), "'" + m.path_of(e.field()) + "' " + e.detail());
+  }
+  return g;
+}
+
+Geometry load_geometry(const std::string& path) {
+  return geometry_from_yaml(load_yaml_file(path), path);
+}
+
+std::string presets_dir() { return HIBRE_ROBOT_PRESETS_DIR; }
+
+std::string preset_path(const std::string& name) {
+  const bool ok_name = !name.empty() && name.find_first_not_of("abcdefghijklmnopqrstuvwxyz0123456789_") ==
+                                            std::string::npos;
+  if (!ok_name) {
+    throw std::invalid_argument("robot preset name '" + name + "' must be made of [a-z0-9_]");
+  }
+  const std::string path = presets_dir() + "/" + name + ".yaml";
+  if (!std::ifstream(path)) {
+    throw std::invalid_argument("no robot preset '" + name + "' (looked for " + path + ")");
+  }
+  return path;
+}
+
+Geometry load_preset(const std::string& name) { return load_geometry(preset_path(name)); }
+
+}  // namespace hibre::robot
