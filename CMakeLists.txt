@@ -52,11 +52,14 @@ add_subdirectory(lcmtypes)
 add_subdirectory(modules/runtime)
 
 # Every other part is picked up when its folder has a CMakeLists.txt, so that
-# parts can grow side by side without editing this file.
-foreach(dir
-    modules/robot modules/example modules/base modules/sick modules/tracker
-    modules/servo modules/avoid modules/pancomp sim supervisor tools bench test)
-  if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${dir}/CMakeLists.txt)
+# parts can grow side by side without editing this file. HIBRE_PARTS (a list of
+# those folders) builds only some of them, e.g. -DHIBRE_PARTS="bench;sim".
+set(HIBRE_ALL_PARTS
+    bench modules/robot modules/example modules/base modules/sick modules/tracker
+    modules/servo modules/avoid modules/pancomp sim supervisor tools test)
+set(HIBRE_PARTS "${HIBRE_ALL_PARTS}" CACHE STRING "parts to build (folders)")
+foreach(dir ${HIBRE_ALL_PARTS})
+  if(dir IN_LIST HIBRE_PARTS AND EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${dir}/CMakeLists.txt)
     add_subdirectory(${dir})
   endif()
 endforeach()

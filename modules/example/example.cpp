@@ -15,7 +15,7 @@ namespace hibre::example {
 bool step_toward(Point& p, double target, double speed, double dt) {
   const double gap = target - p.position;
   const double max_step = speed * dt;
-  if (std::abs(gap) <= max_step) {
+  if (std::abs(gap) <= max_step * (1 + 1e-9)) {  // sums of steps are not exact
     p.position = target;
     p.velocity = 0;
     return true;

@@ -348,6 +348,13 @@ void Module::reply(const std::string& client, int64_t id, const std::string& ser
 }
 
 void Module::publish_status() {
+  refresh_activities();
+  last_status_utime_ = ctx_.now_utime();
+  last_status_wall_ = wall_utime();
+  ctx_.publish("status", status_);
+}
+
+void Module::refresh_activities() {
   status_.activities.clear();
   for (const auto& r : running_) {
     hibre::activity_status_t a;
@@ -359,9 +366,6 @@ void Module::publish_status() {
     status_.activities.push_back(std::move(a));
   }
   status_.n_activities = static_cast<int16_t>(status_.activities.size());
-  last_status_utime_ = ctx_.now_utime();
-  last_status_wall_ = wall_utime();
-  ctx_.publish("status", status_);
 }
 
 }  // namespace hibre::rt

@@ -59,7 +59,11 @@ class Module {
   // Stops every running activity (replying INTERRUPTED) and publishes status.
   void shutdown(const std::string& why);
 
-  const hibre::module_status_t& status() const { return status_; }
+  // The status as it would be published now.
+  const hibre::module_status_t& status() {
+    refresh_activities();
+    return status_;
+  }
 
  private:
   struct Running {
@@ -81,6 +85,7 @@ class Module {
   Outcome run_builtin(const std::string& service, const hibre::request_t& req,
                       std::vector<uint8_t>& out, bool& handled);
   void publish_status();
+  void refresh_activities();
 
   ModuleSpec& spec_;
   Bus& bus_;

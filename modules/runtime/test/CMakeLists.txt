@@ -1,0 +1,2 @@
+hibre_gtest(runtime_test runtime_test.cpp lockstep_test.cpp parameters_test.cpp)
+target_link_libraries(runtime_test PRIVATE hibre_runtime hibre_example)
