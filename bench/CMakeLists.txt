@@ -4,3 +4,8 @@ add_library(hibre_bench_report STATIC report.cpp)
 target_include_directories(hibre_bench_report PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(hibre_bench_report PRIVATE nlohmann_json::nlohmann_json)
 hibre_warnings(hibre_bench_report)
+
+add_executable(hibre-bench-runtime bench_runtime.cpp)
+target_link_libraries(hibre-bench-runtime PRIVATE hibre_bench_report hibre_runtime hibre_example
+                      CLI11::CLI11 Threads::Threads)
+hibre_warnings(hibre-bench-runtime)

@@ -34,6 +34,18 @@ struct State {
 };
 State& line(rt::Context& ctx) { return ctx.state<State>(); }
 
+void fill(rt::Context& ctx, hibre::example_state_t& s) {
+  s.header.source = ctx.module();
+  s.header.utime = ctx.now_utime();
+  s.position = line(ctx).point.position;
+  s.velocity = line(ctx).point.velocity;
+  s.target = line(ctx).target;
+  if (const auto* up = ctx.input<hibre::example_state_t>("upstream")) {
+    s.upstream_position = up->position;
+    s.upstream_sequence = up->header.sequence;
+  }
+}
+
 class MoveTo : public rt::Activity<hibre::example_move_t, hibre::example_state_t> {
  public:
   rt::Outcome start(rt::Context& ctx) override {
@@ -52,8 +64,7 @@ class MoveTo : public rt::Activity<hibre::example_move_t, hibre::example_state_t
   rt::Step step(rt::Context& ctx) override {
     if (!step_toward(line(ctx).point, input.target, input.speed, ctx.period_s()))
       return rt::Step::Continue();
-    output.position = line(ctx).point.position;
-    output.target = input.target;
+    fill(ctx, output);
     return rt::Step::Done();
   }
   void stop(rt::Context& ctx) override { line(ctx).point.velocity = 0; }
@@ -77,15 +88,6 @@ class Wait : public rt::Activity<hibre::example_wait_t, hibre::empty_t> {
   double elapsed_ = 0;
 };
 
-void fill(rt::Context& ctx, hibre::example_state_t& s) {
-  s.position = line(ctx).point.position;
-  s.velocity = line(ctx).point.velocity;
-  s.target = line(ctx).target;
-  if (const auto* up = ctx.input<hibre::example_state_t>("upstream")) {
-    s.upstream_position = up->position;
-    s.upstream_sequence = up->header.sequence;
-  }
-}
 
 }  // namespace
 
@@ -105,8 +107,6 @@ rt::ModuleSpec make_spec() {
       "GetState", "the current state",
       [](rt::Context& ctx, const hibre::empty_t&, hibre::example_state_t& out) {
         fill(ctx, out);
-        out.header.source = ctx.module();
-        out.header.utime = ctx.now_utime();
         return rt::Outcome::Ok();
       });
   spec.function<hibre::text_t, hibre::text_t>(
@@ -129,7 +129,7 @@ rt::ModuleSpec make_spec() {
       .raises({"too_far"});
   spec.activity<Wait>("Wait", "wait for a duration (periods of the module's clock)");
   spec.every_period([](rt::Context& ctx) {
-    hibre::example_state_t s;
+    hibre::example_state_t s{};
     fill(ctx, s);
     ctx.publish("state", s);
   });

@@ -39,7 +39,7 @@ int64_t Client::send(const std::string& module, const std::string& service,
                      std::vector<uint8_t> payload) {
   if (subscribed_.insert(module).second)
     bus_.subscribe(reply_channel(module), [this](const Message& m) { on_reply(m); });
-  hibre::request_t req;
+  hibre::request_t req{};
   req.header.client = name_;
   req.header.request_id = next_id_++;
   req.service = service;
@@ -56,7 +56,7 @@ int64_t Client::send(const std::string& module, const std::string& service,
 }
 
 void Client::on_reply(const Message& m) {
-  hibre::reply_t r;
+  hibre::reply_t r{};
   if (!decode(m.data, m.size, r) || r.header.client != name_) return;
   auto it = pending_.find(r.header.request_id);
   if (it == pending_.end()) return;

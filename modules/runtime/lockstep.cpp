@@ -10,7 +10,7 @@ namespace hibre::rt {
 LockstepClock::LockstepClock(Bus& bus, std::vector<std::string> modules, LockstepOptions options)
     : bus_(bus), options_(options), live_(modules.begin(), modules.end()) {
   bus_.subscribe(kAckChannel, [this](const Message& m) {
-    hibre::tick_ack_t ack;
+    hibre::tick_ack_t ack{};
     if (!decode(m.data, m.size, ack) || ack.tick != tick_) return;
     acked_.insert(ack.module);
     acked_ever_.insert(ack.module);
@@ -21,7 +21,7 @@ std::vector<std::string> LockstepClock::step() {
   ++tick_;
   now_utime_ += options_.dt_us;
   acked_.clear();
-  hibre::clock_tick_t t;
+  hibre::clock_tick_t t{};
   t.tick = tick_;
   t.utime = now_utime_;
   const int64_t start = wall_utime();

@@ -58,17 +58,7 @@ Module::Module(ModuleSpec& spec, Bus& bus, ModuleOptions options)
     auto it = options_.remap.find(in.name);
     const std::string channel = it != options_.remap.end() ? it->second : in.default_channel;
     const InputSpec* ins = &in;
-    bus_.subscribe(channel, [this, ins](const Message& m) {
-      auto value = ins->decode(m.data, m.size);
-      if (!value) {
-        ++status_.undecodable;  // a poster of the wrong type on an input channel
-        return;
-      }
-      auto& slot = ctx_.slot(ins->name);
-      slot.value = std::move(value);
-      slot.stamp_utime = ctx_.now_utime();
-      ++slot.count;
-    });
+    bus_.subscribe(channel, [this, ins](const Message& m) { on_input(*ins, m); });
   }
   if (options_.clock == ClockMode::Sim) {
     bus_.subscribe(kTickChannel, [this](const Message& m) { on_tick(m); });
@@ -103,14 +93,51 @@ void Module::spin_once(int timeout_ms) {
   bus_.handle(std::min(timeout_ms, wait_ms));
 }
 
+void Module::on_input(const InputSpec& in, const Message& m) {
+  int64_t stamp = -1;
+  auto value = in.decode(m.data, m.size, stamp);
+  if (!value) {
+    ++status_.undecodable;  // a message of the wrong type on an input channel
+    return;
+  }
+  if (options_.clock == ClockMode::Sim) {
+    auto& q = pending_inputs_[in.name];
+    q.push_back({std::move(value), stamp});
+    if (q.size() > 256) q.pop_front();
+    return;
+  }
+  auto& slot = ctx_.slot(in.name);
+  slot.value = std::move(value);
+  slot.stamp_utime = ctx_.now_utime();
+  ++slot.count;
+}
+
+// In lockstep, the task of tick T sees exactly the inputs stamped before T:
+// those were all published before the acks of earlier ticks, hence received
+// before tick T, whatever the order the modules got tick T in. An input
+// stamped T (a peer's output of this very tick) waits for the next tick. So
+// runs are repeatable, at the price of one tick of latency per hop.
+void Module::promote_inputs(int64_t tick_utime) {
+  for (auto& [name, q] : pending_inputs_) {
+    auto& slot = ctx_.slot(name);
+    while (!q.empty() && q.front().stamp < tick_utime) {
+      slot.value = std::move(q.front().value);
+      slot.stamp_utime = q.front().stamp;
+      ++slot.count;
+      q.pop_front();
+    }
+  }
+}
+
 void Module::on_tick(const Message& m) {
-  hibre::clock_tick_t tick;
+  hibre::clock_tick_t tick{};
   if (!decode(m.data, m.size, tick)) {
     ++status_.undecodable;
     return;
   }
   if (tick.tick > last_tick_) {
     last_tick_ = tick.tick;
+    promote_inputs(tick.utime);
     if (next_period_utime_ < 0 || tick.utime >= next_period_utime_) {
       run_period(tick.utime);
       const auto period_us = static_cast<int64_t>(spec_.period_s() * 1e6 + 0.5);
@@ -122,7 +149,7 @@ void Module::on_tick(const Message& m) {
   }
   // A tick seen again (the source resends until all acknowledge): ack again,
   // without running the task twice.
-  hibre::tick_ack_t ack;
+  hibre::tick_ack_t ack{};
   ack.tick = tick.tick;
   ack.module = name_;
   bus_.publish(kAckChannel, ack);
@@ -169,7 +196,7 @@ void Module::run_period(int64_t utime) {
 }
 
 void Module::on_request(const Message& m) {
-  hibre::request_t req;
+  hibre::request_t req{};
   if (!decode(m.data, m.size, req)) {
     // Nobody to reply to: count it, so that `hibre status` shows it.
     ++status_.undecodable;
@@ -275,23 +302,23 @@ Outcome Module::run_builtin(const std::string& service, const hibre::request_t& 
                           std::string("payload is not a valid hibre.") + type + " message");
   };
   if (service == "Interface") {
-    hibre::empty_t in;
+    hibre::empty_t in{};
     if (!decode(data, size, in)) return bad("empty_t");
-    hibre::text_t t;
+    hibre::text_t t{};
     t.text = spec_.interface_json(name_).dump();
     out = encode(t);
     return Outcome::Ok();
   }
   if (service == "GetParameters") {
-    hibre::empty_t in;
+    hibre::empty_t in{};
     if (!decode(data, size, in)) return bad("empty_t");
-    hibre::text_t t;
+    hibre::text_t t{};
     t.text = spec_.params().values().dump();
     out = encode(t);
     return Outcome::Ok();
   }
   if (service == "SetParameter") {
-    hibre::set_parameter_t in;
+    hibre::set_parameter_t in{};
     if (!decode(data, size, in)) return bad("set_parameter_t");
     nlohmann::json v = nlohmann::json::parse(in.value_json, nullptr, false);
     if (v.is_discarded())
@@ -302,7 +329,7 @@ Outcome Module::run_builtin(const std::string& service, const hibre::request_t& 
     return Outcome::Ok();
   }
   if (service == "Abort") {
-    hibre::abort_t in;
+    hibre::abort_t in{};
     if (!decode(data, size, in)) return bad("abort_t");
     if (!in.service.empty() && !spec_.find_service(in.service))
       return Outcome::Error(exc::kInvalidArgument, "no service '" + in.service + "' to abort");
@@ -324,7 +351,7 @@ Outcome Module::run_builtin(const std::string& service, const hibre::request_t& 
 void Module::reply(const std::string& client, int64_t id, const std::string& service,
                    int8_t status, const std::string& exception, const std::string& message,
                    std::vector<uint8_t> payload) {
-  hibre::reply_t r;
+  hibre::reply_t r{};
   r.header.client = client;
   r.header.request_id = id;
   r.header.status = status;
@@ -357,7 +384,7 @@ void Module::publish_status() {
 void Module::refresh_activities() {
   status_.activities.clear();
   for (const auto& r : running_) {
-    hibre::activity_status_t a;
+    hibre::activity_status_t a{};
     a.service = r.service->name;
     a.client = r.client;
     a.request_id = r.request_id;

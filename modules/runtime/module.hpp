@@ -86,6 +86,8 @@ class Module {
                       std::vector<uint8_t>& out, bool& handled);
   void publish_status();
   void refresh_activities();
+  void on_input(const InputSpec& in, const Message& m);
+  void promote_inputs(int64_t tick_utime);
 
   ModuleSpec& spec_;
   Bus& bus_;
@@ -93,6 +95,12 @@ class Module {
   std::string name_;
   Context ctx_;
   std::vector<Running> running_;
+  // Lockstep: inputs received but not yet visible (see promote_inputs).
+  struct PendingInput {
+    std::shared_ptr<const void> value;
+    int64_t stamp;
+  };
+  std::map<std::string, std::deque<PendingInput>> pending_inputs_;
   // De-duplication: (client, id) -> the last reply sent for it, bounded.
   std::map<std::pair<std::string, int64_t>, std::vector<uint8_t>> replies_;
   std::deque<std::pair<std::string, int64_t>> reply_order_;

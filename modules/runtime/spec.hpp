@@ -12,6 +12,7 @@
 #include <nlohmann/json.hpp>
 
 #include "activity.hpp"
+#include "context.hpp"
 #include "bus.hpp"
 #include "outcome.hpp"
 #include "parameters.hpp"
@@ -56,8 +57,9 @@ struct InputSpec {
   std::string type;
   std::string default_channel;
   std::string doc;
-  // Decodes into a fresh shared value; null on failure.
-  std::function<std::shared_ptr<const void>(const uint8_t*, size_t)> decode;
+  // Decodes into a fresh shared value (null on failure) and gives its stamp:
+  // header.utime for a poster with a header, else -1.
+  std::function<std::shared_ptr<const void>(const uint8_t*, size_t, int64_t&)> decode;
 };
 
 // Qualified LCM type name, "hibre.request_t", of an lcm-gen type.
@@ -92,9 +94,11 @@ class ModuleSpec {
   template <class T>
   ModuleSpec& input(std::string name, std::string default_channel, std::string doc) {
     InputSpec in{std::move(name), lcm_type_name<T>(), std::move(default_channel), std::move(doc),
-                 [](const uint8_t* data, size_t size) -> std::shared_ptr<const void> {
+                 [](const uint8_t* data, size_t size, int64_t& stamp) -> std::shared_ptr<const void> {
                    auto msg = std::make_shared<T>();
                    if (!hibre::rt::decode(data, size, *msg)) return nullptr;
+                   stamp = -1;
+                   if constexpr (has_poster_header<T>::value) stamp = msg->header.utime;
                    return msg;
                  }};
     inputs_.push_back(std::move(in));

@@ -2,6 +2,7 @@
 #include <gtest/gtest.h>
 
 #include <hibre/example_move_t.hpp>
+#include <hibre/example_state_t.hpp>
 
 #include "client.hpp"
 #include "example.hpp"
@@ -63,6 +64,32 @@ TEST(Lockstep, AnActivityTakesTheSameSimulatedTimeWhateverTheWallClock) {
   ASSERT_EQ(client.latest(id)->status, Reply::Status::Done);
   // 0.5 m at 1 m/s = 50 periods of 10 ms, +-1 for the tick of acceptance.
   EXPECT_NEAR(steps, 50, 1);
+}
+
+}  // namespace
+}  // namespace hibre::rt
+
+namespace hibre::rt {
+namespace {
+
+TEST(Lockstep, AnInputStampedAtTheCurrentTickIsSeenOnlyAtTheNext) {
+  Bus bus("memq://");
+  auto spec = example::make_spec();
+  Module m(spec, bus, ModuleOptions{"b", ClockMode::Sim, {{"upstream", "HIBRE/a/state"}}});
+  LockstepOptions lo;
+  lo.dt_us = 10000;
+  LockstepClock clock(bus, {"b"}, lo);
+  clock.step();  // t = 10 ms
+  hibre::example_state_t up{};
+  up.header.utime = 10000;  // a peer's output of this very tick
+  up.position = 7;
+  bus.publish("HIBRE/a/state", up);
+  bus.handle(0);
+  EXPECT_EQ(m.context().input<hibre::example_state_t>("upstream"), nullptr);
+  clock.step();  // t = 20 ms: now it is in the past
+  const auto* seen = m.context().input<hibre::example_state_t>("upstream");
+  ASSERT_NE(seen, nullptr);
+  EXPECT_EQ(seen->position, 7);
 }
 
 }  // namespace

@@ -27,11 +27,11 @@ hibre::example_move_t move(double target, double speed) {
 
 TEST(Runtime, FunctionAnswersAtOnceWithItsTypedOutput) {
   Rig rig;
-  hibre::text_t in;
+  hibre::text_t in{};
   in.text = "ping";
   Reply r = rig.call("Echo", in);
   ASSERT_EQ(r.status, S::Done);
-  hibre::text_t out;
+  hibre::text_t out{};
   ASSERT_TRUE(decode(r.payload.data(), r.payload.size(), out));
   EXPECT_EQ(out.text, "ping");
 }
@@ -48,7 +48,7 @@ TEST(Runtime, ActivityIsAcceptedThenRunsOverSeveralPeriodsToDone) {
   rig.periods(5);
   Reply r = rig.wait(id);
   ASSERT_EQ(r.status, S::Done);
-  hibre::example_state_t out;
+  hibre::example_state_t out{};
   ASSERT_TRUE(decode(r.payload.data(), r.payload.size(), out));
   EXPECT_NEAR(out.position, 0.1, 1e-12);
   EXPECT_EQ(rig.module.status().n_activities, 0);
@@ -170,7 +170,7 @@ TEST(Runtime, DuplicateRequestsAreAnsweredNotExecutedTwice) {
 
 TEST(Runtime, ParametersAreValidatedBySetParameter) {
   Rig rig;
-  hibre::set_parameter_t p;
+  hibre::set_parameter_t p{};
   p.name = "speed_limit";
   p.value_json = "-1";
   EXPECT_EQ(rig.call("SetParameter", p).exception, exc::kInvalidArgument);
