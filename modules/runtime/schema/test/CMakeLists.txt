@@ -1,0 +1,59 @@
+# The oracle is lcm-gen itself: its C++ for hibre's lcmtypes and for the
+# test-only types in lcm/ (nested types, arrays of structs, multi-dimensional
+# and fixed arrays, every primitive, constants, recursion).
+file(GLOB test_lcm CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/lcm/*.lcm)
+get_filename_component(hibre_root ${CMAKE_CURRENT_SOURCE_DIR}/../../../.. ABSOLUTE)
+file(GLOB hibre_lcm CONFIGURE_DEPENDS ${hibre_root}/lcmtypes/*.lcm)
+set(test_gen ${CMAKE_CURRENT_BINARY_DIR}/gen)
+get_target_property(hibre_gen hibre_lcmtypes INTERFACE_INCLUDE_DIRECTORIES)  # lcm-gen output
+set(test_gen_stamp ${test_gen}/stamp)
+# One lcm-gen run per file: within one run lcm-gen carries the last `package`
+# over to the next file, so a file without one would land in another's package.
+# c++11 mode: lcm-gen's default (c++98) output does not compile for double constants.
+set(gen_commands)
+foreach(f ${test_lcm})
+  list(APPEND gen_commands COMMAND ${LCM_GEN} --cpp --cpp-std=c++11 --cpp-hpath ${test_gen} ${f})
+endforeach()
+add_custom_command(
+  OUTPUT ${test_gen_stamp}
+  COMMAND ${CMAKE_COMMAND} -E rm -rf ${test_gen}
+  COMMAND ${CMAKE_COMMAND} -E make_directory ${test_gen}
+  ${gen_commands}
+  COMMAND ${CMAKE_COMMAND} -E touch ${test_gen_stamp}
+  DEPENDS ${test_lcm}
+  COMMENT "lcm-gen: C++ of the lcm schema test types"
+  VERBATIM)
+add_custom_target(hibre_lcm_schema_test_gen DEPENDS ${test_gen_stamp})
+
+# The list of generated C++ types, taken from lcm-gen's output headers (not
+# from our parser), so that a type our parser missed still shows up.
+set(type_table ${CMAKE_CURRENT_BINARY_DIR}/type_table.hpp)
+add_custom_command(
+  OUTPUT ${type_table}
+  COMMAND ${CMAKE_COMMAND} -DOUT=${type_table} -DDIRS=${hibre_gen}:${test_gen}
+          -P ${CMAKE_CURRENT_SOURCE_DIR}/make_type_table.cmake
+  DEPENDS ${test_gen_stamp} ${hibre_lcm} ${CMAKE_CURRENT_SOURCE_DIR}/make_type_table.cmake
+  COMMENT "lcm schema test: table of generated types"
+  VERBATIM)
+
+hibre_gtest(hibre_lcm_schema_test
+  parser_test.cpp
+  fingerprint_test.cpp
+  registry_test.cpp
+  encode_test.cpp
+  decode_test.cpp
+  roundtrip_test.cpp
+  fuzz_test.cpp
+  json_text_test.cpp
+  fixtures.cpp
+  random_value.cpp
+  test_registry.cpp
+  ${type_table})
+add_dependencies(hibre_lcm_schema_test hibre_lcm_schema_test_gen hibre_lcmtypes_gen)
+target_include_directories(hibre_lcm_schema_test SYSTEM PRIVATE ${test_gen})
+target_include_directories(hibre_lcm_schema_test PRIVATE ${CMAKE_CURRENT_BINARY_DIR}
+                                                         ${CMAKE_CURRENT_SOURCE_DIR})
+target_compile_definitions(hibre_lcm_schema_test PRIVATE
+  HIBRE_SCHEMA_TEST_LCM_DIR="${CMAKE_CURRENT_SOURCE_DIR}/lcm"
+  HIBRE_SCHEMA_TEST_GEN_DIRS="${hibre_gen}:${test_gen}")
+target_link_libraries(hibre_lcm_schema_test PRIVATE hibre_lcm_schema hibre_lcmtypes)
