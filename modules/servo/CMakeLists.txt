@@ -10,27 +10,33 @@ target_include_directories(hibre_servo_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/.
 target_link_libraries(hibre_servo_core PUBLIC Eigen3::Eigen)
 hibre_warnings(hibre_servo_core)
 
-# ViSP is the oracle of the tests and the anchor of the benchmark only.
-find_package(VISP REQUIRED)
+# ViSP is the oracle of the tests and the anchor of the benchmark only. Its
+# package config adds -fopenmp (and more) to CMAKE_CXX_FLAGS of the directory
+# that finds it, which would make the core's Eigen products multi-threaded and
+# its users need libgomp: finding it inside a function keeps that change local.
+function(hibre_servo_visp_targets)
+  find_package(VISP REQUIRED)
 
-add_library(hibre_servo_bench STATIC bench_servo.cpp)
-target_link_libraries(hibre_servo_bench PUBLIC hibre_bench_report PRIVATE hibre_servo_core
-                      ${VISP_LIBRARIES})
-target_include_directories(hibre_servo_bench PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/..)
-target_include_directories(hibre_servo_bench SYSTEM PRIVATE ${VISP_INCLUDE_DIRS})
-hibre_warnings(hibre_servo_bench)
+  add_library(hibre_servo_bench STATIC bench_servo.cpp)
+  target_link_libraries(hibre_servo_bench PUBLIC hibre_bench_report PRIVATE hibre_servo_core
+                        ${VISP_LIBRARIES})
+  target_include_directories(hibre_servo_bench PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/..)
+  target_include_directories(hibre_servo_bench SYSTEM PRIVATE ${VISP_INCLUDE_DIRS})
+  hibre_warnings(hibre_servo_bench)
 
-# Temporary runner until bench/ grows hibre-bench-servo (which will call bench_servo).
-add_executable(hibre_servo_bench_run bench_main.cpp)
-target_link_libraries(hibre_servo_bench_run PRIVATE hibre_servo_bench)
-hibre_warnings(hibre_servo_bench_run)
+  # Temporary runner until bench/ grows hibre-bench-servo (which will call bench_servo).
+  add_executable(hibre_servo_bench_run bench_main.cpp)
+  target_link_libraries(hibre_servo_bench_run PRIVATE hibre_servo_bench)
+  hibre_warnings(hibre_servo_bench_run)
 
-hibre_gtest(hibre_servo_test
-  test/visp_oracle.cpp
-  test/test_checks.cpp
-  test/test_gain_schedule.cpp
-  test/test_interaction.cpp
-  test/test_servo_law.cpp
-  test/test_closed_loop.cpp)
-target_link_libraries(hibre_servo_test PRIVATE hibre_servo_core ${VISP_LIBRARIES})
-target_include_directories(hibre_servo_test SYSTEM PRIVATE ${VISP_INCLUDE_DIRS})
+  hibre_gtest(hibre_servo_test
+    test/visp_oracle.cpp
+    test/test_checks.cpp
+    test/test_gain_schedule.cpp
+    test/test_interaction.cpp
+    test/test_servo_law.cpp
+    test/test_closed_loop.cpp)
+  target_link_libraries(hibre_servo_test PRIVATE hibre_servo_core ${VISP_LIBRARIES})
+  target_include_directories(hibre_servo_test SYSTEM PRIVATE ${VISP_INCLUDE_DIRS})
+endfunction()
+hibre_servo_visp_targets()

@@ -143,7 +143,8 @@ void bench_servo(bench::Report& report) {
   for (Solver solver : {Solver::svd, Solver::pseudo_inverse}) {
     diagonal.solver = solver;
     report.add({std::string("servo law 4pt diagonal eq.5, ") + to_string(solver),
-                time_ours(diagonal), "us", visp, "vpServo CURRENT", "ratio < 1 (faster than ViSP)"});
+                time_ours(diagonal), "us", visp, "vpServo CURRENT",
+                "ratio < 1 (faster than ViSP)"});
   }
 }
 

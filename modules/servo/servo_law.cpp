@@ -138,12 +138,12 @@ ServoOutput compute_servo_law(const ServoInput& input, const ServoOptions& optio
   out.inverse_condition = sigma_max > 0 ? sigma_min / sigma_max : 0.0;
   // A wide A (fewer error components than joints) has a null space the
   // minimum-norm solve handles; its min(2n, m) singular values are what count.
-  const bool singular =
-      sigma_min < options.min_singular_value || out.inverse_condition < options.min_inverse_condition;
+  const bool singular = sigma_min < options.min_singular_value ||
+                        out.inverse_condition < options.min_inverse_condition;
 
   const GainConfig& gain = options.gain;
-  const bool on_joint_velocity =
-      gain.shape == GainShape::scalar && gain.scalar_argument == ScalarGainArgument::joint_velocity_max;
+  const bool on_joint_velocity = gain.shape == GainShape::scalar &&
+                                 gain.scalar_argument == ScalarGainArgument::joint_velocity_max;
   const Eigen::Index m = input.jacobian.cols();
 
   if (singular) {

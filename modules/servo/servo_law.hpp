@@ -3,7 +3,7 @@
 // function of plain data: no LCM, no threads, no clock.
 //
 //   e = s - s*                                        (eq. 3)
-//   scalar gain:   q_dot = -lambda (L J)^+ e            (eq. 4), lambda from eq. 5 or another schedule
+//   scalar gain:   q_dot = -lambda (L J)^+ e      (eq. 4), lambda from eq. 5 or another schedule
 //   diagonal gain: L J q_dot = -Lambda e, solved in the least-squares sense,
 //                  q_dot = -(L J)^+ Lambda e,  Lambda = diag(lambda_i(|e_i|))  (eq. 6-7)
 //

@@ -20,7 +20,7 @@ std::string message_of(void (*f)()) {
   return "";
 }
 
-TEST(Checks, FiniteNamesTheEntry) {
+TEST(ServoChecks, FiniteNamesTheEntry) {
   Eigen::MatrixXd m = Eigen::MatrixXd::Zero(3, 2);
   EXPECT_NO_THROW(require_finite(m, "m"));
   m(2, 1) = std::numeric_limits<double>::quiet_NaN();
@@ -32,7 +32,7 @@ TEST(Checks, FiniteNamesTheEntry) {
   }
 }
 
-TEST(Checks, PositiveAndZero) {
+TEST(ServoChecks, PositiveAndZero) {
   EXPECT_NO_THROW(require_positive(1e-300, "x"));
   EXPECT_THROW(require_positive(0, "x"), std::invalid_argument);
   EXPECT_NO_THROW(require_positive(0, "x", true));
@@ -41,7 +41,7 @@ TEST(Checks, PositiveAndZero) {
                std::invalid_argument);
 }
 
-TEST(Checks, PointFeatures) {
+TEST(ServoChecks, PointFeatures) {
   EXPECT_EQ(require_point_features(Eigen::VectorXd::Zero(8), "s"), 4);
   EXPECT_THROW(require_point_features(Eigen::VectorXd::Zero(0), "s"), std::invalid_argument);
   EXPECT_NE(message_of([] { require_point_features(Eigen::VectorXd::Zero(7), "servo: s"); })
@@ -49,7 +49,7 @@ TEST(Checks, PointFeatures) {
             std::string::npos);
 }
 
-TEST(Checks, Depths) {
+TEST(ServoChecks, Depths) {
   EXPECT_NO_THROW(require_depths(Eigen::Vector2d(1, 2), 2, "Z"));
   EXPECT_THROW(require_depths(Eigen::Vector2d(1, 2), 3, "Z"), std::invalid_argument);
   EXPECT_NE(message_of([] { require_depths(Eigen::Vector2d(1, 0), 2, "servo: Z"); })

@@ -81,7 +81,7 @@ LoopRun servo_to_goal(const ServoOptions& options, int steps, double dt) {
   return run;
 }
 
-TEST(ClosedLoop, ScalarGainWithTrueDepthConvergesMonotonically) {
+TEST(ServoClosedLoop, ScalarGainWithTrueDepthConvergesMonotonically) {
   ServoOptions o;
   o.depth = DepthChoice::current;
   o.gain.shape = GainShape::scalar;
@@ -93,7 +93,7 @@ TEST(ClosedLoop, ScalarGainWithTrueDepthConvergesMonotonically) {
   EXPECT_TRUE(run.monotone);
 }
 
-TEST(ClosedLoop, EveryDepthChoiceAndScheduleReachesTheGoal) {
+TEST(ServoClosedLoop, EveryDepthChoiceAndScheduleReachesTheGoal) {
   for (DepthChoice choice : {DepthChoice::current, DepthChoice::desired, DepthChoice::mean}) {
     for (GainShape shape : {GainShape::scalar, GainShape::diagonal}) {
       for (Solver solver : {Solver::pseudo_inverse, Solver::svd}) {

@@ -16,13 +16,13 @@ namespace {
 constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
 constexpr double kInf = std::numeric_limits<double>::infinity();
 
-TEST(GainSchedule, ConstantIsConstant) {
+TEST(ServoGainSchedule, ConstantIsConstant) {
   const GainSchedule g = GainSchedule::constant(0.7);
   EXPECT_EQ(g.kind(), GainSchedule::Kind::constant);
   for (double x : {0.0, 0.01, 1.0, 100.0}) EXPECT_DOUBLE_EQ(g(x), 0.7);
 }
 
-TEST(GainSchedule, LinearIsALineThenFlat) {
+TEST(ServoGainSchedule, LinearIsALineThenFlat) {
   const GainSchedule g = GainSchedule::linear(2.0, 0.5, 0.2);
   EXPECT_DOUBLE_EQ(g(0.0), 2.0);
   EXPECT_DOUBLE_EQ(g(0.1), 1.25);  // halfway along the line
@@ -41,7 +41,7 @@ TEST(GainSchedule, LinearIsALineThenFlat) {
   EXPECT_DOUBLE_EQ(up(5.0), 2.0);
 }
 
-TEST(GainSchedule, ExponentialIsEquation5) {
+TEST(ServoGainSchedule, ExponentialIsEquation5) {
   const double beta = 3.0, gamma = 12.0, delta = 0.3;
   const GainSchedule g = GainSchedule::exponential(beta, gamma, delta);
   for (double x : {0.0, 0.01, 0.05, 0.2, 1.0}) {
@@ -51,7 +51,7 @@ TEST(GainSchedule, ExponentialIsEquation5) {
   EXPECT_NEAR(g(1e3), delta, 1e-15);
 }
 
-TEST(GainSchedule, ExponentialMatchesVpAdaptiveGainAfterMapping) {
+TEST(ServoGainSchedule, ExponentialMatchesVpAdaptiveGainAfterMapping) {
   std::mt19937 rng(7);
   std::uniform_real_distribution<double> u(0.05, 5.0);
   for (int k = 0; k < 200; ++k) {
@@ -73,7 +73,7 @@ TEST(GainSchedule, ExponentialMatchesVpAdaptiveGainAfterMapping) {
   }
 }
 
-TEST(GainSchedule, RejectsBadParameters) {
+TEST(ServoGainSchedule, RejectsBadParameters) {
   for (double bad : {0.0, -1.0, kNaN, kInf}) {
     EXPECT_THROW(GainSchedule::constant(bad), std::invalid_argument);
     EXPECT_THROW(GainSchedule::linear(bad, 1, 1), std::invalid_argument);
@@ -96,14 +96,14 @@ TEST(GainSchedule, RejectsBadParameters) {
   }
 }
 
-TEST(GainSchedule, RejectsBadArguments) {
+TEST(ServoGainSchedule, RejectsBadArguments) {
   const GainSchedule g = GainSchedule::exponential(1, 1, 1);
   EXPECT_THROW(g(-0.1), std::invalid_argument);
   EXPECT_THROW(g(kNaN), std::invalid_argument);
   EXPECT_THROW(g(kInf), std::invalid_argument);
 }
 
-TEST(GainSchedule, DescribeNamesKindAndParameters) {
+TEST(ServoGainSchedule, DescribeNamesKindAndParameters) {
   EXPECT_EQ(GainSchedule::constant(0.5).describe(), "constant(lambda=0.5)");
   EXPECT_EQ(GainSchedule::linear(2, 0.5, 0.2).describe(),
             "linear(lambda_zero=2, lambda_far=0.5, x_far=0.2)");

@@ -19,7 +19,7 @@ namespace {
 using test::PioneerTask;
 using test::random_task;
 
-TEST(Interaction, PointMatchesVpFeaturePoint) {
+TEST(ServoInteraction, PointMatchesVpFeaturePoint) {
   std::mt19937 rng(1);
   for (int k = 0; k < 100; ++k) {
     const PioneerTask task = random_task(rng, 4);
@@ -29,7 +29,7 @@ TEST(Interaction, PointMatchesVpFeaturePoint) {
   }
 }
 
-TEST(Interaction, EveryDepthChoiceMatchesVpServo) {
+TEST(ServoInteraction, EveryDepthChoiceMatchesVpServo) {
   std::mt19937 rng(2);
   for (DepthChoice choice : {DepthChoice::current, DepthChoice::desired, DepthChoice::mean}) {
     for (int k = 0; k < 50; ++k) {
@@ -44,7 +44,7 @@ TEST(Interaction, EveryDepthChoiceMatchesVpServo) {
   }
 }
 
-TEST(Interaction, PredictsTheFeatureVelocityOfAMovingCamera) {
+TEST(ServoInteraction, PredictsTheFeatureVelocityOfAMovingCamera) {
   std::mt19937 rng(3);
   std::uniform_real_distribution<double> u(-1, 1);
   const double dt = 1e-6;
@@ -66,7 +66,7 @@ TEST(Interaction, PredictsTheFeatureVelocityOfAMovingCamera) {
   }
 }
 
-TEST(Interaction, ReadsOnlyTheDepthsItNeeds) {
+TEST(ServoInteraction, ReadsOnlyTheDepthsItNeeds) {
   const Eigen::VectorXd s = Eigen::Vector4d(0.1, 0.2, -0.1, 0.0);
   const Eigen::VectorXd s_star = Eigen::Vector4d(0.0, 0.1, -0.2, 0.1);
   const Eigen::VectorXd Z = Eigen::Vector2d(1.0, 2.0);
@@ -78,7 +78,7 @@ TEST(Interaction, ReadsOnlyTheDepthsItNeeds) {
                std::invalid_argument);
 }
 
-TEST(Interaction, RejectsBadInput) {
+TEST(ServoInteraction, RejectsBadInput) {
   const Eigen::VectorXd s = Eigen::Vector4d(0.1, 0.2, -0.1, 0.0);
   const Eigen::VectorXd Z = Eigen::Vector2d(1.0, 2.0);
   EXPECT_THROW(points_interaction(Eigen::Vector3d(0, 0, 0), Z), std::invalid_argument);
@@ -93,7 +93,7 @@ TEST(Interaction, RejectsBadInput) {
                std::invalid_argument);
 }
 
-TEST(Interaction, DepthChoiceNames) {
+TEST(ServoInteraction, DepthChoiceNames) {
   for (DepthChoice c : {DepthChoice::current, DepthChoice::desired, DepthChoice::mean}) {
     EXPECT_EQ(depth_choice_from_string(to_string(c)), c);
   }

@@ -75,8 +75,8 @@ TEST(ServoLaw, ScalarAdaptiveGainMatchesVpServo) {
                            ScalarGainArgument::joint_velocity_max);
         const ServoOutput out = compute_servo_law(task.input, o);
         ASSERT_EQ(out.status, ServoStatus::ok);
-        expect_same_velocities(out.q_dot,
-                               test::visp_control_law(task, choice, vpAdaptiveGain(l0, linf, slope)));
+        const vpAdaptiveGain visp_gain(l0, linf, slope);
+        expect_same_velocities(out.q_dot, test::visp_control_law(task, choice, visp_gain));
       }
     }
   }
@@ -90,14 +90,16 @@ TEST(ServoLaw, PaperScalarGainOnErrorMaxMatchesVpServoAtThatGain) {
     for (int k = 0; k < 40; ++k) {
       const PioneerTask task = random_task(rng, 4);
       const double beta = 2.0, gamma = 5.0, delta = 0.3;
-      const ServoOutput out = compute_servo_law(
-          task.input, scalar_options(choice, Solver::svd, GainSchedule::exponential(beta, gamma, delta),
-                                     ScalarGainArgument::error_max));
+      const ServoOptions o =
+          scalar_options(choice, Solver::svd, GainSchedule::exponential(beta, gamma, delta),
+                         ScalarGainArgument::error_max);
+      const ServoOutput out = compute_servo_law(task.input, o);
       const double e_max = (task.input.s - task.input.s_star).cwiseAbs().maxCoeff();
       const double lambda = vpAdaptiveGain(beta + delta, delta, beta * gamma).value_const(e_max);
       EXPECT_NEAR(out.gain_argument, e_max, 1e-15);
       EXPECT_NEAR(out.lambda(0), lambda, 1e-12);
-      expect_same_velocities(out.q_dot, test::visp_control_law(task, choice, vpAdaptiveGain(lambda)));
+      expect_same_velocities(out.q_dot,
+                             test::visp_control_law(task, choice, vpAdaptiveGain(lambda)));
     }
   }
 }
