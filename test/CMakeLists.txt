@@ -1,0 +1,16 @@
+# Integration tests: real module processes driven by the real CLI, each test
+# file in its own private network namespace (tools/netns-run), so that tests
+# are isolated from each other and never touch a real network.
+find_package(Python3 REQUIRED COMPONENTS Interpreter)
+
+function(hibre_process_test name script)
+  add_test(NAME ${name}
+           COMMAND ${PROJECT_SOURCE_DIR}/tools/netns-run ${Python3_EXECUTABLE} -u
+                   ${CMAKE_CURRENT_SOURCE_DIR}/${script})
+  set_tests_properties(${name} PROPERTIES
+    ENVIRONMENT "HIBRE_BIN=${CMAKE_BINARY_DIR}/bin;HIBRE_SOURCE_DIR=${PROJECT_SOURCE_DIR};PYTHONPATH=${CMAKE_CURRENT_SOURCE_DIR}"
+    TIMEOUT 300 LABELS process)
+endfunction()
+
+hibre_process_test(process.runtime_cli runtime/test_example_processes.py)
+hibre_process_test(process.lockstep runtime/test_lockstep_processes.py)
