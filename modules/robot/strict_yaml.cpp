@@ -65,7 +65,10 @@ std::string StrictMap::path_of(const std::string& key) const {
   return where_.empty() ? key : where_ + "." + key;
 }
 
-bool StrictMap::has(const std::string& key) const { return static_cast<bool>(node_[key]); }
+bool StrictMap::has(const std::string& key) const {
+  read_.insert(key);
+  return static_cast<bool>(node_[key]);
+}
 
 int StrictMap::key_line(const std::string& key) const {
   const YAML::Node n = node_[key];
@@ -110,7 +113,7 @@ double StrictMap::number(const std::string& key) {
 }
 
 double StrictMap::number(const std::string& key, double fallback) {
-  return has(key) ? number(key) : (read_.insert(key), fallback);
+  return has(key) ? number(key) : fallback;
 }
 
 double StrictMap::positive(const std::string& key) {
@@ -120,7 +123,7 @@ double StrictMap::positive(const std::string& key) {
 }
 
 double StrictMap::positive(const std::string& key, double fallback) {
-  return has(key) ? positive(key) : (read_.insert(key), fallback);
+  return has(key) ? positive(key) : fallback;
 }
 
 double StrictMap::non_negative(const std::string& key) {
@@ -130,7 +133,7 @@ double StrictMap::non_negative(const std::string& key) {
 }
 
 double StrictMap::non_negative(const std::string& key, double fallback) {
-  return has(key) ? non_negative(key) : (read_.insert(key), fallback);
+  return has(key) ? non_negative(key) : fallback;
 }
 
 int StrictMap::integer(const std::string& key) {
@@ -144,7 +147,7 @@ int StrictMap::integer(const std::string& key) {
 }
 
 int StrictMap::integer(const std::string& key, int fallback) {
-  return has(key) ? integer(key) : (read_.insert(key), fallback);
+  return has(key) ? integer(key) : fallback;
 }
 
 int StrictMap::integer_in(const std::string& key, int lo, int hi, int fallback) {
@@ -157,7 +160,7 @@ int StrictMap::integer_in(const std::string& key, int lo, int hi, int fallback) 
 }
 
 bool StrictMap::boolean(const std::string& key, bool fallback) {
-  if (!has(key)) return read_.insert(key), fallback;
+  if (!has(key)) return fallback;
   const YAML::Node n = required(key);
   try {
     if (n.IsScalar()) return n.as<bool>();
@@ -173,7 +176,7 @@ std::string StrictMap::text(const std::string& key) {
 }
 
 std::string StrictMap::text(const std::string& key, const std::string& fallback) {
-  return has(key) ? text(key) : (read_.insert(key), fallback);
+  return has(key) ? text(key) : fallback;
 }
 
 namespace {

@@ -42,6 +42,8 @@ class StrictMap {
  public:
   StrictMap(const YAML::Node& node, std::string file, std::string where);
 
+  // Whether the key is present; asking also makes it a known key, listed
+  // in the unknown-key message.
   bool has(const std::string& key) const;
 
   // Numbers: finite (no NaN, no inf). The range-checked forms say which range was violated.
@@ -90,7 +92,7 @@ class StrictMap {
   std::string file_;
   std::string where_;
   int line_;
-  std::set<std::string> read_;
+  mutable std::set<std::string> read_;  // keys read or asked for
 };
 
 }  // namespace hibre::robot

@@ -1,0 +1,227 @@
+#include "world/world_file.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <filesystem>
+
+#include "robot/geometry_yaml.hpp"
+#include "robot/strict_yaml.hpp"
+#include "world/barn.hpp"
+#include "world/collision.hpp"
+
+namespace hibre::world {
+
+namespace {
+
+using robot::FileError;
+using robot::StrictMap;
+namespace fs = std::filesystem;
+
+std::string item(const std::string& list, std::size_t i) { return list + "[" + std::to_string(i) + "]"; }
+
+uint8_t gray(StrictMap& m, const std::string& key, uint8_t fallback) {
+  return static_cast<uint8_t>(m.integer_in(key, 0, 255, fallback));
+}
+
+// Relative paths in a world file are relative to the file itself, so that a
+// world and its data (e.g. barn/) move together.
+std::string resolve(const std::string& path, const std::string& world_file) {
+  const fs::path p(path);
+  return p.is_absolute() ? path : (fs::path(world_file).parent_path() / p).lexically_normal().string();
+}
+
+void check_boundary_visible(StrictMap& m, uint8_t g, const Appearance& a) {
+  if (std::abs(int(g) - int(a.floor_gray)) < kMinBoundaryContrast) {
+    m.fail("gray", "is " + std::to_string(g) + ", too close to floor_gray " + std::to_string(a.floor_gray) +
+                       ": the wall/floor boundary must be visible (|difference| >= " +
+                       std::to_string(kMinBoundaryContrast) + ")");
+  }
+}
+
+RobotSetup read_robot(StrictMap m, const std::string& file) {
+  RobotSetup r;
+  const bool preset = m.has("preset"), geometry_file = m.has("file");
+  if (preset && geometry_file) m.fail("file", "cannot be given together with 'preset'");
+  if (geometry_file) {
+    r.preset.clear();
+    r.file = resolve(m.text("file"), file);
+    r.geometry = robot::load_geometry(r.file);
+  } else {
+    r.preset = m.text("preset", r.preset);
+    try {
+      r.geometry = robot::load_preset(r.preset);
+    } catch (const std::invalid_argument& e) {
+      m.fail("preset", std::string("names no usable robot preset: ") + e.what());
+    }
+  }
+  StrictMap start = m.map("start");
+  r.start.x = start.number("x");
+  r.start.y = start.number("y");
+  r.start.theta = start.number("theta", 0);
+  r.start_pan = start.number("pan", 0);
+  if (r.start_pan < r.geometry.pan_min || r.start_pan > r.geometry.pan_max) {
+    start.fail("pan", "is outside the robot's pan limits");
+  }
+  start.finish();
+  m.finish();
+  return r;
+}
+
+Wall read_wall(StrictMap m, const Appearance& a) {
+  Wall w;
+  w.from = m.vec2("from");
+  w.to = m.vec2("to");
+  if ((w.to - w.from).norm() < 1e-9) m.fail("to", "must differ from 'from'");
+  w.thickness = m.positive("thickness", w.thickness);
+  w.height = m.positive("height", w.height);
+  w.gray = gray(m, "gray", w.gray);
+  check_boundary_visible(m, w.gray, a);
+  m.finish();
+  return w;
+}
+
+PolygonObstacle read_polygon(StrictMap m, const Appearance& a) {
+  PolygonObstacle p;
+  p.vertices = m.points("vertices");
+  if (p.vertices.size() < 3) m.fail("vertices", "needs at least 3 vertices");
+  if (!is_simple(p.vertices)) m.fail("vertices", "must form a simple polygon (no crossing or repeated edges)");
+  if (std::abs(signed_area(p.vertices)) < 1e-12) m.fail("vertices", "enclose no area");
+  if (signed_area(p.vertices) < 0) std::reverse(p.vertices.begin(), p.vertices.end());
+  p.height = m.positive("height", p.height);
+  p.gray = gray(m, "gray", p.gray);
+  check_boundary_visible(m, p.gray, a);
+  m.finish();
+  return p;
+}
+
+CircleObstacle read_circle(StrictMap m) {
+  CircleObstacle c;
+  c.circle.centre = m.vec2("centre");
+  c.circle.radius = m.positive("radius");
+  c.height = m.positive("height", c.height);
+  c.gray = gray(m, "gray", c.gray);
+  m.finish();
+  return c;
+}
+
+void read_barn(StrictMap m, const std::string& file, World& w) {
+  BarnSource b;
+  b.grids_file = resolve(m.text("grids"), file);
+  b.index = m.integer("world");
+  if (b.index < 0) m.fail("world", "must be >= 0");
+  b.containment = m.boolean("containment", true);
+  const double height = m.positive("height", 1.0);
+  const uint8_t g = gray(m, "gray", 90);
+  m.finish();
+  BarnGrid grid;
+  try {
+    grid = load_barn_grid(b.grids_file, b.index);
+  } catch (const FileError& e) {
+    // Say which world file asked for it, and where.
+    throw FileError(file, m.line(), "barn: " + std::string(e.what()));
+  }
+  auto add = [&](const Vec2& centre) { w.circles.push_back({Circle{centre, kBarnRadius}, height, g}); };
+  for (const auto& c : barn_cylinder_centres(grid)) add(c);
+  if (b.containment) {
+    for (const auto& c : barn_containment_centres()) add(c);
+  }
+  w.barn = b;
+}
+
+Target read_target(StrictMap m) {
+  Target t;
+  t.centre = m.vec3("centre");
+  t.yaw = m.number("yaw");
+  t.width = m.positive("width", t.width);
+  t.height = m.positive("height", t.height);
+  t.gray = gray(m, "gray", t.gray);
+  if (t.centre.z() - t.height / 2 < 0) m.fail("centre", "puts the plate below the floor (z - height/2 < 0)");
+  if (!m.has("dots") || m.node("dots").IsMap()) {
+    // The paper's target: 4 dots on a square.
+    double spacing = 0.2, radius = 0.02;
+    uint8_t dot_gray = 20;
+    if (m.has("dots")) {
+      StrictMap d = m.map("dots");
+      spacing = d.positive("spacing", spacing);
+      radius = d.positive("radius", radius);
+      dot_gray = gray(d, "gray", dot_gray);
+      d.finish();
+    }
+    const double s = spacing / 2;
+    for (const Vec2& c : {Vec2(-s, -s), Vec2(s, -s), Vec2(s, s), Vec2(-s, s)}) {
+      t.dots.push_back({c, radius, dot_gray});
+    }
+  } else {
+    const YAML::Node list = m.sequence("dots");
+    if (list.size() == 0) m.fail("dots", "needs at least one dot");
+    for (std::size_t i = 0; i < list.size(); ++i) {
+      StrictMap d(list[i], m.file(), m.path_of(item("dots", i)));
+      t.dots.push_back({d.vec2("at"), d.positive("radius", 0.02), gray(d, "gray", 20)});
+      d.finish();
+    }
+  }
+  for (std::size_t i = 0; i < t.dots.size(); ++i) {
+    const auto& d = t.dots[i];
+    if (std::abs(d.centre.x()) + d.radius > t.width / 2 || std::abs(d.centre.y()) + d.radius > t.height / 2) {
+      m.fail("dots", "dot " + std::to_string(i) + " does not fit on the plate");
+    }
+  }
+  m.finish();
+  return t;
+}
+
+template <class F>
+void read_list(StrictMap& top, const std::string& key, F read_one) {
+  if (!top.has(key)) return;
+  const YAML::Node list = top.sequence(key);
+  for (std::size_t i = 0; i < list.size(); ++i) read_one(StrictMap(list[i], top.file(), item(key, i)));
+}
+
+std::string obstacle_name(const World& w, const ObstacleRef& ref) {
+  if (ref.kind == ObstacleRef::Kind::circle) {
+    const Circle& c = w.circles[ref.index].circle;
+    return "the cylinder at (" + std::to_string(c.centre.x()) + ", " + std::to_string(c.centre.y()) + ")";
+  }
+  if (ref.index < static_cast<int>(w.walls.size())) return item("walls", ref.index);
+  return item("polygons", ref.index - w.walls.size());
+}
+
+}  // namespace
+
+World load_world(const std::string& path) {
+  StrictMap top(robot::load_yaml_file(path), path, "");
+  World w;
+  w.file = path;
+  w.name = top.text("name", fs::path(path).stem().string());
+  if (top.has("appearance")) {
+    StrictMap a = top.map("appearance");
+    w.appearance.floor_gray = gray(a, "floor_gray", w.appearance.floor_gray);
+    w.appearance.background_gray = gray(a, "background_gray", w.appearance.background_gray);
+    a.finish();
+  }
+  w.robot = read_robot(top.map("robot"), path);
+  read_list(top, "walls", [&](StrictMap m) { w.walls.push_back(read_wall(std::move(m), w.appearance)); });
+  read_list(top, "polygons", [&](StrictMap m) { w.polygons.push_back(read_polygon(std::move(m), w.appearance)); });
+  read_list(top, "circles", [&](StrictMap m) { w.circles.push_back(read_circle(std::move(m))); });
+  if (top.has("barn")) {
+    read_barn(top.map("barn"), path, w);
+  }
+  read_list(top, "targets", [&](StrictMap m) { w.targets.push_back(read_target(std::move(m))); });
+  if (top.has("goal")) {
+    StrictMap g = top.map("goal");
+    w.goal = Goal{g.vec2("position"), g.positive("radius", 1.0)};
+    g.finish();
+  }
+  top.finish();
+
+  // A run that starts in collision would fail at once: say so here instead.
+  const ObstacleMap map = build_obstacle_map(w);
+  if (const auto hit = first_collision(map, w.robot.geometry.footprint, w.robot.start)) {
+    StrictMap robot_map = top.map("robot");
+    throw FileError(path, robot_map.key_line("start"),
+                    "'robot.start' puts the robot's footprint in collision with " + obstacle_name(w, *hit));
+  }
+  return w;
+}
+
+}  // namespace hibre::world
