@@ -5,9 +5,9 @@
 namespace hibre::launcher {
 
 struct ExitStatus {
-  bool signaled = false;     // killed by a signal (then `signal` is set), else exited
-  int code = 0;              // exit code when !signaled
-  int signal = 0;            // signal number when signaled
+  bool signaled = false;  // killed by a signal (then `signal` is set), else exited
+  int code = 0;           // exit code when !signaled
+  int signal = 0;         // signal number when signaled
   bool core_dumped = false;
 
   // From the status word of waitpid(). Only for terminated children

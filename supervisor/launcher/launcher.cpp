@@ -43,24 +43,36 @@ bool alive(ProcessState s) { return s == ProcessState::running || s == ProcessSt
 
 const char* to_string(ProcessState state) {
   switch (state) {
-    case ProcessState::running: return "running";
-    case ProcessState::stopping: return "stopping";
-    case ProcessState::waiting_to_restart: return "waiting_to_restart";
-    case ProcessState::stopped: return "stopped";
-    case ProcessState::exited: return "exited";
-    case ProcessState::failed: return "failed";
+    case ProcessState::running:
+      return "running";
+    case ProcessState::stopping:
+      return "stopping";
+    case ProcessState::waiting_to_restart:
+      return "waiting_to_restart";
+    case ProcessState::stopped:
+      return "stopped";
+    case ProcessState::exited:
+      return "exited";
+    case ProcessState::failed:
+      return "failed";
   }
   return "?";
 }
 
 const char* to_string(Event::Kind kind) {
   switch (kind) {
-    case Event::Kind::exited: return "exited";
-    case Event::Kind::killed: return "killed";
-    case Event::Kind::restart_scheduled: return "restart_scheduled";
-    case Event::Kind::restarted: return "restarted";
-    case Event::Kind::restart_failed: return "restart_failed";
-    case Event::Kind::gave_up: return "gave_up";
+    case Event::Kind::exited:
+      return "exited";
+    case Event::Kind::killed:
+      return "killed";
+    case Event::Kind::restart_scheduled:
+      return "restart_scheduled";
+    case Event::Kind::restarted:
+      return "restarted";
+    case Event::Kind::restart_failed:
+      return "restart_failed";
+    case Event::Kind::gave_up:
+      return "gave_up";
   }
   return "?";
 }
@@ -199,8 +211,14 @@ void Launcher::on_exit(Child& c, const ExitStatus& status, Clock::time_point now
   const std::string who = c.spec.name + " (pid " + std::to_string(c.pid) + ") ";
   annotate(c, "# hibre-launcher: " + who + status.describe());
 
-  Event e{Event::Kind::exited, c.spec.name, c.pid, status, false, false,
-          std::chrono::milliseconds(0), who + status.describe()};
+  Event e{Event::Kind::exited,
+          c.spec.name,
+          c.pid,
+          status,
+          false,
+          false,
+          std::chrono::milliseconds(0),
+          who + status.describe()};
   if (c.state == ProcessState::stopping) {
     c.state = ProcessState::stopped;
     e.expected = true;

@@ -15,7 +15,9 @@
 // Use one Launcher per process, from one long-lived thread: the death signal
 // fires when the thread that forked the child ends, not only the process.
 // The launcher reaps its children by pid only (never waitpid(-1)), so other
-// code may manage children of its own.
+// code may manage children of its own; but SIGCHLD must not be set to
+// SIG_IGN (the kernel would reap them first, and every exit would read as
+// code -1).
 #include <sys/types.h>
 
 #include <chrono>
@@ -52,22 +54,22 @@ struct Event {
   };
   Kind kind;
   std::string name;
-  pid_t pid = -1;                       // the child the event is about
-  std::optional<ExitStatus> status;     // with `exited`
-  bool expected = false;                // with `exited`: the end was asked for
-  bool will_restart = false;            // with `exited`: a restart is scheduled
-  std::chrono::milliseconds delay{0};   // with `restart_scheduled`
-  std::string message;                  // every event: one line for people and logs
+  pid_t pid = -1;                      // the child the event is about
+  std::optional<ExitStatus> status;    // with `exited`
+  bool expected = false;               // with `exited`: the end was asked for
+  bool will_restart = false;           // with `exited`: a restart is scheduled
+  std::chrono::milliseconds delay{0};  // with `restart_scheduled`
+  std::string message;                 // every event: one line for people and logs
 };
 const char* to_string(Event::Kind kind);
 
 struct ProcessInfo {
   std::string name;
   ProcessState state = ProcessState::exited;
-  pid_t pid = -1;                   // current or last pid
-  int restarts = 0;                 // restarts attempted so far
+  pid_t pid = -1;    // current or last pid
+  int restarts = 0;  // restarts attempted so far
   std::optional<ExitStatus> last_exit;
-  std::string executable;           // the resolved path
+  std::string executable;  // the resolved path
   std::string output_path;
 };
 

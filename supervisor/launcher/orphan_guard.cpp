@@ -27,7 +27,7 @@ struct Record {
 // process that may have other threads.
 [[noreturn]] void run_guardian(int read_fd) {
   setpgid(0, 0);
-  struct sigaction ignore {};
+  struct sigaction ignore{};
   ignore.sa_handler = SIG_IGN;
   sigemptyset(&ignore.sa_mask);
   for (int sig : {SIGINT, SIGTERM, SIGHUP, SIGQUIT, SIGTSTP, SIGTTIN, SIGTTOU, SIGPIPE})

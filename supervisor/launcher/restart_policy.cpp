@@ -9,9 +9,12 @@ namespace hibre::launcher {
 
 bool RestartPolicy::wants_restart(const ExitStatus& status) const {
   switch (when) {
-    case When::never: return false;
-    case When::on_failure: return !status.success();
-    case When::always: return true;
+    case When::never:
+      return false;
+    case When::on_failure:
+      return !status.success();
+    case When::always:
+      return true;
   }
   return false;
 }
@@ -33,8 +36,8 @@ void RestartPolicy::validate() const {
                       std::to_string(initial_delay.count()));
   if (max_delay < initial_delay)
     throw LaunchError("restart policy: max_delay (" + std::to_string(max_delay.count()) +
-                      " ms) is less than initial_delay (" +
-                      std::to_string(initial_delay.count()) + " ms)");
+                      " ms) is less than initial_delay (" + std::to_string(initial_delay.count()) +
+                      " ms)");
   if (!(factor >= 1.0) || !std::isfinite(factor))
     throw LaunchError("restart policy: factor must be a finite number >= 1, got " +
                       std::to_string(factor));
@@ -42,9 +45,12 @@ void RestartPolicy::validate() const {
 
 const char* to_string(RestartPolicy::When when) {
   switch (when) {
-    case RestartPolicy::When::never: return "never";
-    case RestartPolicy::When::on_failure: return "on_failure";
-    case RestartPolicy::When::always: return "always";
+    case RestartPolicy::When::never:
+      return "never";
+    case RestartPolicy::When::on_failure:
+      return "on_failure";
+    case RestartPolicy::When::always:
+      return "always";
   }
   return "?";
 }

@@ -15,10 +15,10 @@ struct RestartPolicy {
     always,      // restart after any end that was not asked for by stop()
   };
   When when = When::never;
-  int max_restarts = 3;                           // restarts in the process's whole life
-  std::chrono::milliseconds initial_delay{500};   // before the first restart
-  std::chrono::milliseconds max_delay{10000};     // the back-off never exceeds this
-  double factor = 2.0;                            // delay(k) = initial * factor^k, capped
+  int max_restarts = 3;                          // restarts in the process's whole life
+  std::chrono::milliseconds initial_delay{500};  // before the first restart
+  std::chrono::milliseconds max_delay{10000};    // the back-off never exceeds this
+  double factor = 2.0;                           // delay(k) = initial * factor^k, capped
 
   // Whether this end calls for a restart, ignoring the count.
   bool wants_restart(const ExitStatus& status) const;

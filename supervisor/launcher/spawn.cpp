@@ -29,11 +29,16 @@ enum Stage : int { kStageDeathSignal = 1, kStageStdin, kStageOutput, kStageChdir
 
 const char* stage_text(int stage) {
   switch (stage) {
-    case kStageDeathSignal: return "setting its parent-death signal";
-    case kStageStdin: return "opening /dev/null as stdin";
-    case kStageOutput: return "redirecting its output";
-    case kStageChdir: return "changing to its working directory";
-    case kStageExec: return "exec";
+    case kStageDeathSignal:
+      return "setting its parent-death signal";
+    case kStageStdin:
+      return "opening /dev/null as stdin";
+    case kStageOutput:
+      return "redirecting its output";
+    case kStageChdir:
+      return "changing to its working directory";
+    case kStageExec:
+      return "exec";
   }
   return "starting";
 }
@@ -44,7 +49,7 @@ std::string prefix(const ProcessSpec& spec) { return "cannot start '" + spec.nam
 
 // Checks one candidate path; returns "" when it is a usable executable, else why not.
 std::string check_executable(const std::string& path) {
-  struct stat st {};
+  struct stat st{};
   if (stat(path.c_str(), &st) != 0) return path + ": " + errno_text(errno);
   if (S_ISDIR(st.st_mode)) return path + ": is a directory";
   if (!S_ISREG(st.st_mode)) return path + ": not a regular file";
@@ -81,8 +86,7 @@ std::vector<char*> pointers(std::vector<std::string>& strings) {
 }
 
 [[noreturn]] void run_child(const char* executable, char* const* argv, char* const* envp,
-                            const char* working_dir, int output_fd, int pipe_fd,
-                            pid_t parent) {
+                            const char* working_dir, int output_fd, int pipe_fd, pid_t parent) {
   setpgid(0, 0);
   // Dies with the launcher even when the launcher is SIGKILLed. If the parent
   // died before this line, the death signal will never come: exit now.
@@ -91,7 +95,7 @@ std::vector<char*> pointers(std::vector<std::string>& strings) {
 
   // Ignored signals and the blocked mask survive exec; a module must start
   // with defaults whatever the supervisor did with its own signals.
-  struct sigaction dfl {};
+  struct sigaction dfl{};
   dfl.sa_handler = SIG_DFL;
   sigemptyset(&dfl.sa_mask);
   for (int sig = 1; sig < NSIG; ++sig) {
@@ -159,7 +163,7 @@ std::string resolve_executable(const ProcessSpec& spec) {
 pid_t spawn(const ProcessSpec& spec, const std::string& executable,
             const std::function<void(pid_t)>& on_forked) {
   if (!spec.working_dir.empty()) {
-    struct stat st {};
+    struct stat st{};
     if (stat(spec.working_dir.c_str(), &st) != 0)
       throw LaunchError(prefix(spec) + "working directory " + spec.working_dir + ": " +
                         errno_text(errno));

@@ -16,8 +16,8 @@ struct ExceptionPolicy {
     retry,  // send the request again, up to `retries` times, then do `then`
   };
   Action action = Action::abort;
-  int retries = 0;               // with retry: >= 1
-  Action then = Action::abort;   // with retry: abort or skip once retries are used up
+  int retries = 0;              // with retry: >= 1
+  Action then = Action::abort;  // with retry: abort or skip once retries are used up
 };
 const char* to_string(ExceptionPolicy::Action action);
 

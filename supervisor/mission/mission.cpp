@@ -6,9 +6,12 @@ const char* to_string(ClockMode mode) { return mode == ClockMode::sim ? "sim" : 
 
 const char* to_string(RestartSpec::When when) {
   switch (when) {
-    case RestartSpec::When::never: return "never";
-    case RestartSpec::When::on_failure: return "on_failure";
-    case RestartSpec::When::always: return "always";
+    case RestartSpec::When::never:
+      return "never";
+    case RestartSpec::When::on_failure:
+      return "on_failure";
+    case RestartSpec::When::always:
+      return "always";
   }
   return "?";
 }

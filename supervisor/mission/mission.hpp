@@ -30,11 +30,11 @@ struct RestartSpec {
 const char* to_string(RestartSpec::When when);
 
 struct ModuleSpec {
-  std::string name;              // also its LCM channel prefix: HIBRE/<name>/...
-  std::string binary;            // a path, or a program name (looked up by the supervisor)
+  std::string name;    // also its LCM channel prefix: HIBRE/<name>/...
+  std::string binary;  // a path, or a program name (looked up by the supervisor)
   nlohmann::json parameters = nlohmann::json::object();  // the module's attributes
   RestartSpec restart;
-  SourceLocation where;          // of the module's entry, for later errors
+  SourceLocation where;  // of the module's entry, for later errors
 };
 
 struct Request {
@@ -44,26 +44,26 @@ struct Request {
 };
 
 struct TaskSpec {
-  std::string name;              // unique; e.g. follow-wall, turn-corner, go-to-object
+  std::string name;  // unique; e.g. follow-wall, turn-corner, go-to-object
   Request request;
-  double timeout_s = 0;          // > 0; each attempt has this long to reach DONE
-  PolicyTable on_exception;      // overrides the mission's table
+  double timeout_s = 0;      // > 0; each attempt has this long to reach DONE
+  PolicyTable on_exception;  // overrides the mission's table
   SourceLocation where;
 };
 
 struct Mission {
-  std::string name;              // `name:`, else the file's stem
+  std::string name;  // `name:`, else the file's stem
   std::string description;
-  std::string file;              // the file it was read from
-  std::string world;             // as written: a name under sim/worlds/ or a path
+  std::string file;   // the file it was read from
+  std::string world;  // as written: a name under sim/worlds/ or a path
   SourceLocation world_where;
   ClockMode clock = ClockMode::sim;
-  double timeout_s = 0;          // > 0; the whole mission, from its first request
-  int64_t seed = 1;              // the default seed (the CLI's --seed overrides it)
+  double timeout_s = 0;  // > 0; the whole mission, from its first request
+  int64_t seed = 1;      // the default seed (the CLI's --seed overrides it)
   std::vector<ModuleSpec> modules;
-  std::vector<TaskSpec> tasks;   // at least one, in order
-  PolicyTable on_exception;      // mission-wide defaults for every task
-  std::optional<Request> stop;   // sent whenever the mission ends; default base.Stop
+  std::vector<TaskSpec> tasks;  // at least one, in order
+  PolicyTable on_exception;     // mission-wide defaults for every task
+  std::optional<Request> stop;  // sent whenever the mission ends; default base.Stop
   SuccessCriteria success;
 
   const ModuleSpec* module(const std::string& module_name) const;  // null if absent

@@ -8,7 +8,7 @@ namespace hibre::mission {
 
 struct SourceLocation {
   std::string file;
-  int line = 0;    // 0: unknown (then only the file is printed)
+  int line = 0;  // 0: unknown (then only the file is printed)
   int column = 0;
   std::string str() const {
     if (line <= 0) return file;
@@ -19,7 +19,8 @@ struct SourceLocation {
 class MissionError : public std::runtime_error {
  public:
   MissionError(SourceLocation where, const std::string& message)
-      : std::runtime_error(where.str() + ": " + message), where_(std::move(where)),
+      : std::runtime_error(where.str() + ": " + message),
+        where_(std::move(where)),
         message_(message) {}
   const SourceLocation& where() const { return where_; }
   const std::string& message() const { return message_; }  // without the location

@@ -32,10 +32,10 @@ ExceptionPolicy::Action parse_action(const YAML::Node& node, const std::string& 
   if (s == "skip") return ExceptionPolicy::Action::skip;
   if (s == "retry" && allow_retry)
     throw MissionError(location(node, file), what + ": retry needs a count: {retry: N}");
-  throw MissionError(location(node, file), what + ": expected " +
-                                               (allow_retry ? "abort, skip or {retry: N}"
-                                                            : "abort or skip") +
-                                               ", got '" + s + "'");
+  throw MissionError(location(node, file),
+                     what + ": expected " +
+                         (allow_retry ? "abort, skip or {retry: N}" : "abort or skip") + ", got '" +
+                         s + "'");
 }
 
 ExceptionPolicy parse_policy(const YAML::Node& node, const std::string& file,
@@ -87,8 +87,8 @@ RestartSpec parse_restart(const YAML::Node& node, const std::string& file,
     if (s == "never") return RestartSpec::When::never;
     if (s == "on_failure") return RestartSpec::When::on_failure;
     if (s == "always") return RestartSpec::When::always;
-    throw MissionError(location(n, file), w + ": expected never, on_failure or always, got '" +
-                                              s + "'");
+    throw MissionError(location(n, file),
+                       w + ": expected never, on_failure or always, got '" + s + "'");
   };
   if (!node.IsMap()) {  // the short form: `restart: on_failure`
     r.when = when(node, what);
@@ -148,8 +148,8 @@ Request parse_request(const YamlFields& f, const std::vector<ModuleSpec>& module
   if (!known) {
     std::string list;
     for (const auto& n : names) list += (list.empty() ? "" : ", ") + n;
-    std::string message = f.name("module") + ": '" + r.module + "' is not in the module list (" +
-                          list + ")";
+    std::string message =
+        f.name("module") + ": '" + r.module + "' is not in the module list (" + list + ")";
     const std::string hint = nearest(r.module, names);
     if (!hint.empty()) message += "; did you mean '" + hint + "'?";
     f.fail("module", message);
@@ -184,7 +184,8 @@ void name_tasks(std::vector<TaskSpec>& tasks) {
     if (t.name.empty()) continue;
     auto [it, fresh] = written.emplace(t.name, &t);
     if (!fresh)
-      throw MissionError(t.where, "task name '" + t.name + "' is already used by the task at line " +
+      throw MissionError(t.where, "task name '" + t.name +
+                                      "' is already used by the task at line " +
                                       std::to_string(it->second->where.line));
   }
   std::map<std::string, int> uses;
@@ -204,10 +205,10 @@ void name_tasks(std::vector<TaskSpec>& tasks) {
 SuccessCriteria parse_success(const YAML::Node& node, const std::string& file) {
   SuccessCriteria s;
   if (!node.IsDefined() || node.IsNull()) return s;
-  YamlFields f(node, file, "success",
-               {"outcome", "max_collisions", "min_clearance_m", "max_final_feature_error_px",
-                "max_features_out_of_view_frames", "max_sim_time_s",
-                "max_final_distance_from_start_m"});
+  YamlFields f(
+      node, file, "success",
+      {"outcome", "max_collisions", "min_clearance_m", "max_final_feature_error_px",
+       "max_features_out_of_view_frames", "max_sim_time_s", "max_final_distance_from_start_m"});
   if (auto o = f.optional_string("outcome")) {
     require_name(f, "outcome", *o, kExceptionName, "letters, digits, _");
     s.outcome = *o;
@@ -277,13 +278,13 @@ Mission parse_mission_text(const std::string& yaml, const std::string& file) {
   for (size_t i = 0; i < modules.size(); ++i) {
     ModuleSpec spec = parse_module(modules[i], file, i);
     if (const ModuleSpec* other = m.module(spec.name))
-      throw MissionError(spec.where, "module '" + spec.name +
-                                         "' is already listed at line " +
+      throw MissionError(spec.where, "module '" + spec.name + "' is already listed at line " +
                                          std::to_string(other->where.line));
     m.modules.push_back(std::move(spec));
   }
   const std::vector<YAML::Node> tasks = list(f, "tasks");
-  for (size_t i = 0; i < tasks.size(); ++i) m.tasks.push_back(parse_task(tasks[i], file, i, m.modules));
+  for (size_t i = 0; i < tasks.size(); ++i)
+    m.tasks.push_back(parse_task(tasks[i], file, i, m.modules));
   name_tasks(m.tasks);
   m.on_exception = parse_policy_table(f.get("on_exception"), file, "on_exception");
 
@@ -328,8 +329,8 @@ std::string find_mission(const std::string& name_or_path, const std::string& mis
 
 std::string resolve_world(const std::string& world, const std::string& worlds_dir,
                           const std::string& base_dir, const SourceLocation& where) {
-  const bool is_path = world.find('/') != std::string::npos ||
-                       fs::path(world).extension() == ".yaml";
+  const bool is_path =
+      world.find('/') != std::string::npos || fs::path(world).extension() == ".yaml";
   fs::path p = is_path ? fs::path(world) : fs::path(worlds_dir) / (world + ".yaml");
   if (is_path && p.is_relative() && !base_dir.empty()) p = fs::path(base_dir) / p;
   std::error_code ec;

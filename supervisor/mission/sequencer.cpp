@@ -33,8 +33,8 @@ Sequencer::Sequencer(const Mission& mission)
     if (!(t.timeout_s > 0) || !std::isfinite(t.timeout_s))
       throw std::invalid_argument("sequencer: task '" + t.name + "': timeout_s must be > 0");
     if (modules_.count(t.request.module) == 0)
-      throw std::invalid_argument("sequencer: task '" + t.name + "': module '" +
-                                  t.request.module + "' is not in the mission");
+      throw std::invalid_argument("sequencer: task '" + t.name + "': module '" + t.request.module +
+                                  "' is not in the mission");
     TaskRecord r;
     r.name = t.name;
     records_.push_back(std::move(r));

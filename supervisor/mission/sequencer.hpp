@@ -50,13 +50,32 @@ inline constexpr const char* interrupted = "interrupted";
 }  // namespace exception_name
 
 // ---- events (inputs) ----
-struct TaskAccepted { int64_t request_id; };
-struct TaskDone { int64_t request_id; nlohmann::json output; };
-struct TaskError { int64_t request_id; std::string exception; std::string message; };
-struct TaskInterrupted { int64_t request_id; std::string message; };
-struct ModuleDead { std::string module; bool restarting = false; };  // restarting: the launcher will
-struct ModuleReady { std::string module; };                         // publishing its status again
-struct AbortMission { std::string reason; };                        // e.g. Ctrl-C
+struct TaskAccepted {
+  int64_t request_id;
+};
+struct TaskDone {
+  int64_t request_id;
+  nlohmann::json output;
+};
+struct TaskError {
+  int64_t request_id;
+  std::string exception;
+  std::string message;
+};
+struct TaskInterrupted {
+  int64_t request_id;
+  std::string message;
+};
+struct ModuleDead {  // its status poster stopped, or the launcher saw it exit
+  std::string module;
+  bool restarting = false;  // the launcher will start it again
+};
+struct ModuleReady {  // (re)started and publishing its status again
+  std::string module;
+};
+struct AbortMission {  // e.g. Ctrl-C
+  std::string reason;
+};
 struct TimePassed {};
 using Event = std::variant<TaskAccepted, TaskDone, TaskError, TaskInterrupted, ModuleDead,
                            ModuleReady, AbortMission, TimePassed>;
@@ -65,12 +84,23 @@ using Event = std::variant<TaskAccepted, TaskDone, TaskError, TaskInterrupted, M
 struct SendRequest {
   int64_t request_id;  // unique in the run, increasing from 1
   std::string task;
-  int attempt;         // 1 for the first request of the task
+  int attempt;  // 1 for the first request of the task
   Request request;
 };
-struct AbortRequest { int64_t request_id; std::string task; std::string module; std::string reason; };
-struct StopRobot { std::optional<Request> request; std::string reason; };  // the mission's `stop`
-struct Finish { std::string outcome; std::string message; };
+struct AbortRequest {
+  int64_t request_id;
+  std::string task;
+  std::string module;
+  std::string reason;
+};
+struct StopRobot {
+  std::optional<Request> request;  // the mission's `stop`, if it has one
+  std::string reason;
+};
+struct Finish {
+  std::string outcome;
+  std::string message;
+};
 using Action = std::variant<SendRequest, AbortRequest, StopRobot, Finish>;
 
 struct TaskRecord {
@@ -81,7 +111,7 @@ struct TaskRecord {
   int attempts = 0;                 // requests sent
   std::optional<double> start_s;
   std::optional<double> end_s;
-  nlohmann::json output;            // DONE's output
+  nlohmann::json output;  // DONE's output
 };
 
 class Sequencer {
@@ -100,7 +130,7 @@ class Sequencer {
   bool finished() const { return phase_ == Phase::finished; }
   const std::string& outcome() const { return outcome_; }  // empty until finished
   const std::vector<TaskRecord>& records() const { return records_; }
-  const TaskRecord* current() const;                  // the task in progress, if any
+  const TaskRecord* current() const;  // the task in progress, if any
   std::optional<int64_t> pending_request() const { return request_id_; }
   // The next time at which advance() would act, for a loop that sleeps.
   std::optional<double> next_deadline() const;

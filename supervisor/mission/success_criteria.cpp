@@ -38,8 +38,8 @@ std::vector<std::string> failed_criteria(const SuccessCriteria& c, const RunFigu
                        ", not " + c.outcome);
   check<int64_t>(failures, "collisions", c.max_collisions, f.collisions, true);
   check(failures, "min_clearance_m", c.min_clearance_m, f.min_clearance_m, false);
-  check(failures, "final_feature_error_px", c.max_final_feature_error_px,
-        f.final_feature_error_px, true);
+  check(failures, "final_feature_error_px", c.max_final_feature_error_px, f.final_feature_error_px,
+        true);
   check(failures, "features_out_of_view_frames", c.max_features_out_of_view_frames,
         f.features_out_of_view_frames, true);
   check<double>(failures, "sim_time_s", c.max_sim_time_s, f.sim_time_s, true);

@@ -11,13 +11,13 @@
 namespace hibre::mission {
 
 struct SuccessCriteria {
-  std::string outcome = "reached";                       // the outcome required
+  std::string outcome = "reached";  // the outcome required
   int64_t max_collisions = 0;
-  std::optional<double> min_clearance_m;                 // closest approach to any obstacle
+  std::optional<double> min_clearance_m;  // closest approach to any obstacle
   std::optional<double> max_final_feature_error_px;
   std::optional<int64_t> max_features_out_of_view_frames;
   std::optional<double> max_sim_time_s;
-  std::optional<double> max_final_distance_from_start_m; // for missions that return home
+  std::optional<double> max_final_distance_from_start_m;  // for missions that return home
 };
 
 // What the supervisor measured over a run. An unset figure was not measured;

@@ -11,11 +11,16 @@ namespace {
 
 const char* type_name(const YAML::Node& node) {
   switch (node.Type()) {
-    case YAML::NodeType::Null: return "nothing (null)";
-    case YAML::NodeType::Scalar: return "a scalar";
-    case YAML::NodeType::Sequence: return "a list";
-    case YAML::NodeType::Map: return "a map";
-    case YAML::NodeType::Undefined: return "nothing";
+    case YAML::NodeType::Null:
+      return "nothing (null)";
+    case YAML::NodeType::Scalar:
+      return "a scalar";
+    case YAML::NodeType::Sequence:
+      return "a list";
+    case YAML::NodeType::Map:
+      return "a map";
+    case YAML::NodeType::Undefined:
+      return "nothing";
   }
   return "?";
 }
@@ -31,8 +36,9 @@ const std::string& plain_scalar(const YAML::Node& node, const std::string& file,
   if (!node.IsScalar())
     fail_at(node, file, what + ": expected " + expected + ", got " + type_name(node));
   if (node.Tag() != "?")
-    fail_at(node, file, what + ": expected " + expected + ", got the string \"" + node.Scalar() +
-                            "\" (quoted)");
+    fail_at(
+        node, file,
+        what + ": expected " + expected + ", got the string \"" + node.Scalar() + "\" (quoted)");
   return node.Scalar();
 }
 
@@ -60,8 +66,7 @@ SourceLocation location(const YAML::Node& node, const std::string& file) {
 }
 
 std::string as_string(const YAML::Node& node, const std::string& file, const std::string& what) {
-  if (!node.IsScalar())
-    fail_at(node, file, what + ": expected a string, got " + type_name(node));
+  if (!node.IsScalar()) fail_at(node, file, what + ": expected a string, got " + type_name(node));
   return node.Scalar();
 }
 

@@ -35,7 +35,8 @@ nlohmann::json plain_scalar(const YAML::Node& node, const std::string& file,
     errno = 0;
     const long long v = std::strtoll(s.c_str(), nullptr, 10);
     if (errno == ERANGE)
-      throw MissionError(location(node, file), what + ": integer " + s + " does not fit in 64 bits");
+      throw MissionError(location(node, file),
+                         what + ": integer " + s + " does not fit in 64 bits");
     return static_cast<int64_t>(v);
   }
   if (std::regex_match(s, decimal_pattern())) {
@@ -66,7 +67,8 @@ nlohmann::json yaml_to_json(const YAML::Node& node, const std::string& file,
     case YAML::NodeType::Sequence: {
       nlohmann::json out = nlohmann::json::array();
       size_t i = 0;
-      for (const auto& item : node) out.push_back(yaml_to_json(item, file, what + "[" + std::to_string(i++) + "]"));
+      for (const auto& item : node)
+        out.push_back(yaml_to_json(item, file, what + "[" + std::to_string(i++) + "]"));
       return out;
     }
     case YAML::NodeType::Map: {

@@ -1,9 +1,9 @@
 // The launcher on real processes: sleep, true, false and small shell scripts.
 // The oracle is the kernel (/proc, kill(pid, 0)), not the launcher's own view.
+#include <fcntl.h>
 #include <gtest/gtest.h>
 #include <signal.h>
 #include <unistd.h>
-#include <fcntl.h>
 
 #include <fstream>
 
@@ -142,8 +142,9 @@ TEST(Launcher, OutputEnvironmentAndWorkingDirectory) {
   std::vector<Event> seen;
   ASSERT_TRUE(poll_for(l, Event::Kind::exited, "sh", seen));
   const std::string out = test::read_file(s.output_path);
-  for (const std::string& want : std::vector<std::string>{"to-stdout\n", "to-stderr\n", "var=forty two\n",
-                                 "home=/nowhere\n", dir.path() + "\n", "stdin-empty\n"})
+  for (const std::string& want :
+       std::vector<std::string>{"to-stdout\n", "to-stderr\n", "var=forty two\n", "home=/nowhere\n",
+                                dir.path() + "\n", "stdin-empty\n"})
     EXPECT_NE(out.find(want), std::string::npos) << "missing '" << want << "' in:\n" << out;
   EXPECT_EQ(*find(seen, Event::Kind::exited)->status, ExitStatus::exited(0));
 }
@@ -166,7 +167,7 @@ TEST(Launcher, ChildStartsWithDefaultSignalsAndNoLeakedDescriptors) {
   TempDir dir;
   // The launcher's own process ignores SIGTERM and blocks SIGUSR1 and holds a
   // descriptor without O_CLOEXEC; none of it may reach the child.
-  struct sigaction ignore {}, old_term {};
+  struct sigaction ignore{}, old_term{};
   ignore.sa_handler = SIG_IGN;
   sigaction(SIGTERM, &ignore, &old_term);
   sigset_t block, old_mask;

@@ -96,6 +96,8 @@ TEST_P(NoOrphansWhenTheLauncherDies, EveryDescendantIsKilled) {
     const int count = pids.size() == 4 ? 4 : 0;
     if (write(fds[1], &count, sizeof count) != sizeof count) _exit(1);
     if (count && write(fds[1], pids.data(), sizeof(pid_t) * 4) != sizeof(pid_t) * 4) _exit(1);
+    // The signal's default action, even under a sanitizer that catches SIGSEGV.
+    signal(death.signal, SIG_DFL);
     for (;;) pause();
   }
   close(fds[1]);

@@ -107,7 +107,8 @@ TEST(Restart, StoppedProcessIsNotRestarted) {
 
 TEST(Restart, KilledModuleIsRestartedUnderOnFailure) {
   Launcher l;
-  const pid_t first = l.start(restarting("s", {"sleep", "100"}, RestartPolicy::When::on_failure, 1));
+  const pid_t first =
+      l.start(restarting("s", {"sleep", "100"}, RestartPolicy::When::on_failure, 1));
   ASSERT_EQ(kill(first, SIGKILL), 0);
   const auto t = Launcher::Clock::now();
   std::vector<Event> seen;

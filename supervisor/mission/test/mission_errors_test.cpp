@@ -42,13 +42,15 @@ TEST_P(MissionErrors, NameTheFileTheLineAndTheProblem) {
 }
 
 const BrokenCase kCases[] = {
-    {"unknown top-level key", "seed: 7", "sede: 7", "sede:", "unknown key 'sede' (did you mean 'seed'?)"},
+    {"unknown top-level key", "seed: 7", "sede: 7",
+     "sede:", "unknown key 'sede' (did you mean 'seed'?)"},
     {"unknown task key", "    timeout_s: 20", "    timout_s: 20", "timout_s",
      "unknown key 'timout_s' (did you mean 'timeout_s'?)"},
     {"unknown module key", "    binary: hibre-sim", "    binary: hibre-sim\n    param: {}",
      "param: {}", "unknown key 'param' (did you mean 'parameters'?)"},
     {"task naming a module not in the list", "    module: servo", "    module: servoo",
-     "module: servoo", "'servoo' is not in the module list (sim, base, servo); did you mean 'servo'?"},
+     "module: servoo",
+     "'servoo' is not in the module list (sim, base, servo); did you mean 'servo'?"},
     {"negative task timeout", "timeout_s: 20", "timeout_s: -2", "timeout_s: -2", "must be > 0"},
     {"zero mission timeout", "timeout_s: 30", "timeout_s: 0", "timeout_s: 0", "must be > 0"},
     {"timeout of the wrong type", "timeout_s: 20", "timeout_s: soon", "timeout_s: soon",
@@ -68,7 +70,8 @@ const BrokenCase kCases[] = {
      "  - name: follow-wall\n    module: base", "task name 'follow-wall' is already used"},
     {"repeated key", "seed: 7", "seed: 7\nseed: 8", "seed: 8", "key 'seed' appears twice"},
     {"bad module name", "  - name: servo", "  - name: 9servo", "9servo", "not a valid name"},
-    {"bad service name", "service: FollowWall", "service: Follow Wall", "Follow Wall", "not a valid name"},
+    {"bad service name", "service: FollowWall", "service: Follow Wall", "Follow Wall",
+     "not a valid name"},
     {"args not a map", "args: {distance: 0.8}", "args: [0.8]", "args: [0.8]", "expected a map"},
     {"parameters not a map", "parameters: {max_v: 0.5, mode: \"fast\", limits: [1, 2]}",
      "parameters: fast", "parameters: fast", "expected a map"},
@@ -82,7 +85,8 @@ const BrokenCase kCases[] = {
      "expected abort or skip"},
     {"bad restart", "restart: always", "restart: sometimes", "restart: sometimes",
      "expected never, on_failure or always"},
-    {"negative restarts", "max_restarts: 2", "max_restarts: -1", "max_restarts: -1", "must be 0..1000"},
+    {"negative restarts", "max_restarts: 2", "max_restarts: -1", "max_restarts: -1",
+     "must be 0..1000"},
     {"bad delays", "max_delay_s: 4", "max_delay_s: 0.1", "max_delay_s: 0.1",
      "max_delay_s is less than initial_delay_s"},
     {"unknown success key", "max_collisions: 1", "max_colisions: 1", "max_colisions",
@@ -97,13 +101,12 @@ const BrokenCase kCases[] = {
      "  - base.SetVelocity", "  - base.SetVelocity", "expected a map"},
 };
 
-INSTANTIATE_TEST_SUITE_P(Cases, MissionErrors, ::testing::ValuesIn(kCases),
-                         [](const auto& p) {
-                           std::string n;
-                           for (const char* c = p.param.title; *c; ++c)
-                             n += std::isalnum(static_cast<unsigned char>(*c)) ? *c : '_';
-                           return n;
-                         });
+INSTANTIATE_TEST_SUITE_P(Cases, MissionErrors, ::testing::ValuesIn(kCases), [](const auto& p) {
+  std::string n;
+  for (const char* c = p.param.title; *c; ++c)
+    n += std::isalnum(static_cast<unsigned char>(*c)) ? *c : '_';
+  return n;
+});
 
 int error_line(const std::string& text, std::string* message = nullptr) {
   try {
@@ -119,7 +122,8 @@ TEST(MissionErrorsFile, ListsMustBeNonEmptyLists) {
   const std::string head = "world: w\ntimeout_s: 5\n";
   std::string message;
   EXPECT_EQ(error_line(head + "modules: sim\ntasks: [{module: sim, service: S, timeout_s: 1}]\n",
-                       &message), 3);
+                       &message),
+            3);
   EXPECT_NE(message.find("expected a list"), std::string::npos) << message;
   EXPECT_EQ(error_line(head + "modules: [{name: sim, binary: s}]\ntasks: []\n", &message), 4);
   EXPECT_NE(message.find("must not be empty"), std::string::npos) << message;

@@ -27,7 +27,8 @@ TEST(MissionParser, ReadsEveryField) {
   EXPECT_EQ(m.modules[0].restart.when, RestartSpec::When::never);
   const ModuleSpec& base = m.modules[1];
   EXPECT_EQ(base.binary, "/opt/hibre/bin/hibre-base");
-  EXPECT_EQ(base.parameters, nlohmann::json::parse(R"({"max_v": 0.5, "mode": "fast", "limits": [1, 2]})"));
+  EXPECT_EQ(base.parameters,
+            nlohmann::json::parse(R"({"max_v": 0.5, "mode": "fast", "limits": [1, 2]})"));
   EXPECT_EQ(base.restart.when, RestartSpec::When::on_failure);
   EXPECT_EQ(base.restart.max_restarts, 2);
   EXPECT_DOUBLE_EQ(base.restart.initial_delay_s, 0.25);
@@ -95,15 +96,16 @@ tasks: [{module: sim, service: Reset, timeout_s: 1}]
 }
 
 TEST(MissionParser, StopCanBeChangedOrDisabled) {
-  const std::string text = test::replaced(kValidMission, "success:",
-                                          "stop: {module: servo, service: Halt, args: {hard: true}}\nsuccess:");
+  const std::string text = test::replaced(
+      kValidMission,
+      "success:", "stop: {module: servo, service: Halt, args: {hard: true}}\nsuccess:");
   const Mission m = parse_mission_text(text, "u.yaml");
   ASSERT_TRUE(m.stop);
   EXPECT_EQ(m.stop->module, "servo");
   EXPECT_EQ(m.stop->service, "Halt");
   EXPECT_EQ(m.stop->args, nlohmann::json::parse(R"({"hard": true})"));
-  const Mission none =
-      parse_mission_text(test::replaced(kValidMission, "success:", "stop: none\nsuccess:"), "u.yaml");
+  const Mission none = parse_mission_text(
+      test::replaced(kValidMission, "success:", "stop: none\nsuccess:"), "u.yaml");
   EXPECT_FALSE(none.stop);
 }
 

@@ -82,7 +82,8 @@ nlohmann::json essence(const Mission& m) {
     j["modules"].push_back({mod.name, mod.binary, mod.parameters, to_string(mod.restart.when),
                             mod.restart.max_restarts, mod.restart.initial_delay_s});
   for (const auto& t : m.tasks)
-    j["tasks"].push_back({t.name, t.request.module, t.request.service, t.request.args, t.timeout_s});
+    j["tasks"].push_back(
+        {t.name, t.request.module, t.request.service, t.request.args, t.timeout_s});
   j["stop"] = m.stop ? nlohmann::json{m.stop->module, m.stop->service} : nlohmann::json();
   j["default"] = m.on_exception.fallback ? to_string(m.on_exception.fallback->action) : "";
   j["success"] = {m.success.outcome, m.success.max_collisions,

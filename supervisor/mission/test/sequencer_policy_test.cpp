@@ -22,7 +22,8 @@ TEST(Policies, RetryThenAbortWithTheExceptionsName) {
   Sequencer s(mission({task("a", "servo", 5, table({{"features_lost", retry(2)}}))}));
   SendRequest r = sent(s.start(0));
   for (int attempt = 2; attempt <= 3; ++attempt) {
-    const SendRequest again = sent(s.handle(attempt, TaskError{r.request_id, "features_lost", "lost"}));
+    const SendRequest again =
+        sent(s.handle(attempt, TaskError{r.request_id, "features_lost", "lost"}));
     EXPECT_EQ(again.task, "a");
     EXPECT_EQ(again.attempt, attempt);
     EXPECT_GT(again.request_id, r.request_id);

@@ -32,7 +32,8 @@ SuccessCriteria all_set() {
 
 TEST(SuccessCriteria, AllMetIsSuccess) {
   EXPECT_TRUE(failed_criteria(all_set(), good()).empty());
-  EXPECT_TRUE(failed_criteria(SuccessCriteria{}, good()).empty()) << "defaults: reached, no collision";
+  EXPECT_TRUE(failed_criteria(SuccessCriteria{}, good()).empty())
+      << "defaults: reached, no collision";
 }
 
 TEST(SuccessCriteria, EachBoundFailsOnItsOwn) {
@@ -47,7 +48,8 @@ TEST(SuccessCriteria, EachBoundFailsOnItsOwn) {
   fails([](RunFigures& f) { f.collisions = 2; }, "collisions: 2 > 0");
   fails([](RunFigures& f) { f.min_clearance_m = 0.1; }, "min_clearance_m: 0.1 < 0.2");
   fails([](RunFigures& f) { f.final_feature_error_px = 2.5; }, "final_feature_error_px: 2.5 > 2");
-  fails([](RunFigures& f) { f.features_out_of_view_frames = 3; }, "features_out_of_view_frames: 3 > 0");
+  fails([](RunFigures& f) { f.features_out_of_view_frames = 3; },
+        "features_out_of_view_frames: 3 > 0");
   fails([](RunFigures& f) { f.sim_time_s = 61; }, "sim_time_s: 61 > 60");
   fails([](RunFigures& f) { f.final_distance_from_start_m = 0.25; },
         "final_distance_from_start_m: 0.25 > 0.2");
