@@ -1,0 +1,28 @@
+# The 4-dot target tracker: a pure core (no LCM); the module process wraps it.
+find_package(OpenCV REQUIRED COMPONENTS core imgproc video)
+
+add_library(hibre_tracker_core STATIC config.cpp kalman.cpp blob_finder.cpp detector.cpp tracker.cpp)
+target_include_directories(hibre_tracker_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_include_directories(hibre_tracker_core SYSTEM PUBLIC ${OpenCV_INCLUDE_DIRS})
+target_link_libraries(hibre_tracker_core PUBLIC Eigen3::Eigen opencv_core opencv_imgproc)
+hibre_warnings(hibre_tracker_core)
+
+# Benchmark against ViSP's vpDot2 on frames from the renderer (sim/render).
+find_package(VISP REQUIRED)
+add_library(hibre_tracker_bench STATIC bench_tracker.cpp)
+target_include_directories(hibre_tracker_bench PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_include_directories(hibre_tracker_bench SYSTEM PRIVATE ${VISP_INCLUDE_DIRS})
+target_link_libraries(hibre_tracker_bench PUBLIC hibre_tracker_core hibre_bench_report
+                      PRIVATE hibre_sim_render ${VISP_LIBRARIES})
+hibre_warnings(hibre_tracker_bench)
+
+# Temporary: runs the render and tracker benchmarks until `./hibre bench`
+# gets them.
+add_executable(hibre_tmp_bench_render_tracker bench_main.cpp)
+target_link_libraries(hibre_tmp_bench_render_tracker PRIVATE hibre_tracker_bench hibre_sim_render_bench)
+hibre_warnings(hibre_tmp_bench_render_tracker)
+
+hibre_gtest(hibre_tracker_test
+  test/test_kalman.cpp test/test_blob_finder.cpp test/test_detector.cpp test/test_tracker.cpp
+  test/test_robustness.cpp test/frames.cpp)
+target_link_libraries(hibre_tracker_test PRIVATE hibre_tracker_core hibre_sim_render opencv_video)
