@@ -2,7 +2,7 @@
 # It shows the whole chain (supervisor -> base -> sim) before the servo
 # exists. Format: README.md in this folder.
 description: Drive a 1 m square with timed velocity requests (no sensing in the loop).
-world: empty-room           # sim/worlds/empty-room.yaml
+world: empty_room           # sim/worlds/empty_room.yaml (start at x = -2.5 m, facing +x)
 clock: sim                  # lockstep (the default); `wall` for real time
 timeout_s: 60               # the whole mission
 seed: 1
@@ -17,48 +17,49 @@ modules:
     restart: {when: on_failure, max_restarts: 2, initial_delay_s: 0.5}
 
 # A 1 m square, counter-clockwise: four times a side then a quarter turn.
-# SetVelocity(v [m/s], w [rad/s], duration [s]) drives at (v, w) for
-# `duration`, then stops, and replies DONE.
+# SetVelocity (lcmtypes/base_velocity_t: v [m/s], w [rad/s], pan_rate [rad/s],
+# duration_s [s]) drives at (v, w) and pans at pan_rate for duration_s, then
+# stops, and replies DONE.
 tasks:
   - name: side-1
     module: base
     service: SetVelocity
-    args: {v: 0.25, w: 0.0, duration: 4.0}      # 1 m straight
+    args: {v: 0.25, w: 0.0, pan_rate: 0.0, duration_s: 4.0}        # 1 m straight
     timeout_s: 6
   - name: turn-1
     module: base
     service: SetVelocity
-    args: {v: 0.0, w: 0.5, duration: 3.14159265} # pi/2 rad to the left
+    args: {v: 0.0, w: 0.5, pan_rate: 0.0, duration_s: 3.14159265}  # pi/2 to the left
     timeout_s: 6
   - name: side-2
     module: base
     service: SetVelocity
-    args: {v: 0.25, w: 0.0, duration: 4.0}      # 1 m straight
+    args: {v: 0.25, w: 0.0, pan_rate: 0.0, duration_s: 4.0}        # 1 m straight
     timeout_s: 6
   - name: turn-2
     module: base
     service: SetVelocity
-    args: {v: 0.0, w: 0.5, duration: 3.14159265} # pi/2 rad to the left
+    args: {v: 0.0, w: 0.5, pan_rate: 0.0, duration_s: 3.14159265}  # pi/2 to the left
     timeout_s: 6
   - name: side-3
     module: base
     service: SetVelocity
-    args: {v: 0.25, w: 0.0, duration: 4.0}      # 1 m straight
+    args: {v: 0.25, w: 0.0, pan_rate: 0.0, duration_s: 4.0}        # 1 m straight
     timeout_s: 6
   - name: turn-3
     module: base
     service: SetVelocity
-    args: {v: 0.0, w: 0.5, duration: 3.14159265} # pi/2 rad to the left
+    args: {v: 0.0, w: 0.5, pan_rate: 0.0, duration_s: 3.14159265}  # pi/2 to the left
     timeout_s: 6
   - name: side-4
     module: base
     service: SetVelocity
-    args: {v: 0.25, w: 0.0, duration: 4.0}      # 1 m straight
+    args: {v: 0.25, w: 0.0, pan_rate: 0.0, duration_s: 4.0}        # 1 m straight
     timeout_s: 6
   - name: turn-4
     module: base
     service: SetVelocity
-    args: {v: 0.0, w: 0.5, duration: 3.14159265} # pi/2 rad to the left
+    args: {v: 0.0, w: 0.5, pan_rate: 0.0, duration_s: 3.14159265}  # pi/2 to the left
     timeout_s: 6
 
 on_exception:

@@ -9,4 +9,5 @@ hibre_gtest(hibre_mission_test
 target_link_libraries(hibre_mission_test PRIVATE hibre_mission)
 # The shipped missions are tested where they are.
 target_compile_definitions(hibre_mission_test PRIVATE
-  HIBRE_MISSIONS_DIR="${CMAKE_CURRENT_SOURCE_DIR}/../../missions")
+  HIBRE_MISSIONS_DIR="${CMAKE_CURRENT_SOURCE_DIR}/../../missions"
+  HIBRE_WORLDS_DIR="${PROJECT_SOURCE_DIR}/sim/worlds")

@@ -17,6 +17,7 @@ namespace {
 
 namespace fs = std::filesystem;
 const std::string kMissions = HIBRE_MISSIONS_DIR;
+const std::string kWorlds = HIBRE_WORLDS_DIR;
 
 TEST(Missions, EveryShippedMissionIsValid) {
   int count = 0;
@@ -25,7 +26,8 @@ TEST(Missions, EveryShippedMissionIsValid) {
     ++count;
     EXPECT_NO_THROW({
       const Mission m = parse_mission_file(entry.path().string());
-      Sequencer s(m);  // and the sequencer takes it
+      Sequencer s(m);             // the sequencer takes it
+      resolve_world(m, kWorlds);  // and its world exists in sim/worlds
     }) << entry.path();
   }
   EXPECT_GE(count, 2);
@@ -34,7 +36,7 @@ TEST(Missions, EveryShippedMissionIsValid) {
 TEST(Missions, DriveSquareClosesASquare) {
   const Mission m = parse_mission_file(find_mission("drive-square", kMissions));
   EXPECT_EQ(m.name, "drive-square");
-  EXPECT_EQ(m.world, "empty-room");
+  EXPECT_EQ(m.world, "empty_room");
   EXPECT_EQ(m.clock, ClockMode::sim);
   std::vector<std::string> modules;
   for (const auto& mod : m.modules) modules.push_back(mod.name);
@@ -50,7 +52,8 @@ TEST(Missions, DriveSquareClosesASquare) {
     ASSERT_EQ(t.request.module, "base");
     ASSERT_EQ(t.request.service, "SetVelocity");
     const double v = t.request.args.at("v"), w = t.request.args.at("w");
-    const double d = t.request.args.at("duration");
+    const double d = t.request.args.at("duration_s");
+    EXPECT_EQ(t.request.args.at("pan_rate"), 0.0) << t.name;
     EXPECT_GT(t.timeout_s, d) << t.name << ": the timeout must leave time to finish";
     total_timeouts += t.timeout_s;
     path += std::abs(v) * d;
