@@ -133,7 +133,10 @@ TargetTracker::Measured TargetTracker::measure_dot(const GrayView& frame, const 
       if (!best || dist < (best->centroid - c).squaredNorm()) best = &b;
     }
     if (!nearest) {
-      m.status = PointStatus::not_found;
+      // Nothing where a dot predicted at (or past) the image's edge would be: it left.
+      const double e = dot.half_extent;
+      const bool at_edge = c.x() < e || c.y() < e || c.x() > frame.width - 1 - e || c.y() > frame.height - 1 - e;
+      m.status = at_edge ? PointStatus::out_of_image : PointStatus::not_found;
       return m;
     }
     if (!best) {

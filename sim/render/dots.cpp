@@ -73,10 +73,9 @@ void draw_plate_dots(const Target& t, const Camera& cam, const Plate& plate, uin
   M << R_cp.col(0), R_cp.col(1), t_cp;
   Eigen::Matrix3d K_inv;
   K_inv << 1 / cam.px, 0, -cam.u0 / cam.px, 0, 1 / cam.py, -cam.v0 / cam.py, 0, 0, 1;
+  // A point of the plane at depth z has M (a, b, 1) = z (x, y, 1), hence
+  // G (u, v, 1) = M^-1 K^-1 (u, v, 1) = (a, b, 1) / z: h2 > 0 in front.
   PlateMap m{M.inverse() * K_inv};
-  // M's third row gives depth; G's sign is fixed so that h2 > 0 in front: a
-  // point on the plane at depth z has M (a, b, 1) = z (x, y, 1), hence
-  // G (u, v, 1) = (a, b, 1) / z.
 
   const size_t w = static_cast<size_t>(t.width);
   for (const Dot& dot : plate.dots) {

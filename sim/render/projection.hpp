@@ -23,8 +23,10 @@ std::optional<Eigen::Vector2d> project_to_pixel(const Eigen::Isometry3d& world_T
 // y down, z toward the viewer).
 Eigen::Vector3d dot_centre_world(const Plate& plate, const Dot& dot);
 
-// World positions of a plate's corners: top-left, top-right, bottom-right,
-// bottom-left as seen from the front.
+// World positions of a plate's corners, at local (-w/2, -h/2), (w/2, -h/2),
+// (w/2, h/2), (-w/2, h/2). Seen from the front (+z_local side) +y_local is up
+// (see scene_builders.hpp), so these are bottom-left, bottom-right, top-right,
+// top-left for a plate built by plate_facing.
 std::array<Eigen::Vector3d, 4> plate_corners_world(const Plate& plate);
 
 }  // namespace hibre::render

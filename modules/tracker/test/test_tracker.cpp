@@ -109,9 +109,8 @@ TEST(Tracker, LosesTheTargetLeavingTheImageAndRedetectsIt) {
       ++lost_events;
       EXPECT_FALSE(o.reason.empty());
       EXPECT_FALSE(o.cog_valid);
-      const bool why = std::any_of(o.points.begin(), o.points.end(), [](const TrackedPoint& p) {
-        return p.status == PointStatus::out_of_image || p.status == PointStatus::not_found;
-      });
+      const bool why = std::any_of(o.points.begin(), o.points.end(),
+                                   [](const TrackedPoint& p) { return p.status == PointStatus::out_of_image; });
       EXPECT_TRUE(why) << o.reason;
     }
     if (o.state == TrackerState::lost) {
