@@ -124,45 +124,33 @@ void AngularSweep::test_beams(int k0, int k1, double near, const Ray& ray) {
 
 // The circles of one visible block. First every circle's nearest distance,
 // direction and angular half-width in a branch-free loop over flat arrays
-// (the compiler vectorizes it), then near to far, the exact tests.
+// (the compiler vectorizes it), then the exact tests. (Sorting a block's few
+// circles by distance saved fewer tests than it cost.)
 void AngularSweep::cast_block_circles(uint32_t begin, uint32_t end) {
   const uint32_t count = end - begin;
   near_of_.resize(count);
   angle_of_.resize(count);
-  half_of_.resize(count);
+  ratio_of_.resize(count);
   const double* cx = map_->block_circle_x().data() + begin;
   const double* cy = map_->block_circle_y().data() + begin;
   const double* cr = map_->block_circle_r().data() + begin;
   circle_pass(static_cast<int>(count), cx, cy, cr, fan_->origin.x(), fan_->origin.y(), first_, near_of_.data(),
-              angle_of_.data(), half_of_.data());
-  const double* near = near_of_.data();
-  const double* angle = angle_of_.data();
-  const double* ratio = half_of_.data();
-  local_.clear();
+              angle_of_.data(), ratio_of_.data());
+  const Vec2 o = fan_->origin;
   const double reach = fan_->max_range + kNearMargin;
   for (uint32_t j = 0; j < count; ++j) {
-    if (near[j] > reach) continue;  // out of range
-    const double x = ratio[j];
-    if (!(x < 1 - 1e-9)) {
-      local_.push_back({near[j], 0, -1, begin + j});  // origin inside or on it
-    } else {
-      local_.push_back({near[j], angle[j], half_width(x) + kAngleMargin, begin + j});
-    }
-  }
-  // Near to far within the block (a handful of circles: insertion sort).
-  for (std::size_t i = 1; i < local_.size(); ++i) {
-    for (std::size_t j = i; j > 0 && local_[j].near < local_[j - 1].near; --j) std::swap(local_[j], local_[j - 1]);
-  }
-  const Vec2 o = fan_->origin;
-  for (const CircleView& c : local_) {
-    const Circle s{Vec2(map_->block_circle_x()[c.slot], map_->block_circle_y()[c.slot]), map_->block_circle_r()[c.slot]};
+    const double near = near_of_[j];
+    if (near > reach) continue;  // out of range
+    const Circle s{Vec2(cx[j], cy[j]), cr[j]};
     auto ray = [&](const Vec2& dir) { return ray_circle(o, dir, s); };
-    if (c.half_width < 0) {
-      test_beams(0, n_ - 1, c.near, ray);
+    const double x = ratio_of_[j];
+    if (!(x < 1 - 1e-9)) {
+      test_beams(0, n_ - 1, near, ray);  // origin inside or on it: every beam meets it
       continue;
     }
-    for_each_beam_range(c.centre_angle - c.half_width, c.centre_angle + c.half_width, [&](int k0, int k1) {
-      test_beams(k0, k1, c.near, ray);
+    const double half = half_width(x) + kAngleMargin;
+    for_each_beam_range(angle_of_[j] - half, angle_of_[j] + half, [&](int k0, int k1) {
+      test_beams(k0, k1, near, ray);
       return true;
     });
   }
@@ -220,7 +208,8 @@ void AngularSweep::cast(const ObstacleMap& map, const Fan& fan, double* ranges) 
   }
 
   // The blocks within range and in front, near to far (a bucket sort).
-  near_.clear();
+  near_.resize(map.blocks().size());
+  std::size_t in_range = 0;
   const Vec2 reach = Vec2::Constant(fan.max_range + map.max_circle_radius() + 1e-6);
   map.for_each_block_in_box(fan.origin - reach, fan.origin + reach, [&](uint32_t b) {
     const auto& block = map.blocks()[b];
@@ -230,8 +219,12 @@ void AngularSweep::cast(const ObstacleMap& map, const Fan& fan, double* ranges) 
     const double dist = d.norm();
     const double near = dist - block.radius;
     if (near - kNearMargin > fan.max_range) return;
-    near_.push_back({near, dist > 0 ? 1 / dist : kNoHit, b});
+    Near& n = near_[in_range++];
+    n.near = near;
+    n.inv_dist = dist > 0 ? 1 / dist : kNoHit;
+    n.block = b;
   });
+  near_.resize(in_range);
   bucket_start_.assign(kBuckets + 1, 0);
   const double scale = kBuckets / fan.max_range;
   auto bucket = [&](double near) { return std::clamp(static_cast<int>(near * scale), 0, kBuckets - 1); };

@@ -67,13 +67,7 @@ class AngularSweep {
   std::vector<uint32_t> bucket_start_;
   std::vector<double> best_;
   std::vector<double> group_max_;  // upper bounds of best_ over groups of kGroup beams
-  // A block's circles, precomputed in one vectorizable pass.
-  struct CircleView {
-    double near, centre_angle, half_width;
-    uint32_t slot;  // into the map's block_circle_* arrays
-  };
-  std::vector<double> near_of_, angle_of_, half_of_;
-  std::vector<CircleView> local_;
+  std::vector<double> near_of_, angle_of_, ratio_of_;  // a block's circles, from one vectorized pass
   std::vector<uint32_t> edge_stamp_;
   uint32_t stamp_ = 0;
 };
