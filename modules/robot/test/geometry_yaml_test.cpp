@@ -60,7 +60,7 @@ void expect_error(const std::string& name, const Expected& e) {
   }
 }
 
-TEST(GeometryYaml, PresetsLoadAndAreValid) {
+TEST(RobotGeometryYaml, PresetsLoadAndAreValid) {
   for (const char* name : {"hibre2bis", "pioneer_pan"}) {
     const Geometry g = load_preset(name);
     EXPECT_EQ(g.name, name);
@@ -71,7 +71,7 @@ TEST(GeometryYaml, PresetsLoadAndAreValid) {
   EXPECT_EQ(p.footprint.polygon.size(), 4u);
 }
 
-TEST(GeometryYaml, ValidFileReadsEveryField) {
+TEST(RobotGeometryYaml, ValidFileReadsEveryField) {
   const Geometry g = load_geometry(write("valid.yaml", kValid));
   EXPECT_EQ(g.wheel_radius, 0.1);
   EXPECT_EQ(g.half_axle, 0.25);
@@ -83,7 +83,7 @@ TEST(GeometryYaml, ValidFileReadsEveryField) {
   EXPECT_EQ(g.pan_rate_max, 1);
 }
 
-TEST(GeometryYaml, ErrorsNameFileLineAndProblem) {
+TEST(RobotGeometryYaml, ErrorsNameFileLineAndProblem) {
   expect_error("unknown_key", {std::string(kValid) + "wheel_radus: 0.1\n", 14, "unknown key 'wheel_radus'"});
   expect_error("wrong_type", {with_line("half_axle", "half_axle: wide"), 3, "'half_axle' must be a number"});
   expect_error("negative", {with_line("wheel_radius", "wheel_radius: -0.1"), 2, "'wheel_radius' must be > 0"});
@@ -105,7 +105,7 @@ TEST(GeometryYaml, ErrorsNameFileLineAndProblem) {
   expect_error("not_a_map", {"- 1\n- 2\n", 1, "must be a mapping"});
 }
 
-TEST(GeometryYaml, MissingFileAndBadPresetName) {
+TEST(RobotGeometryYaml, MissingFileAndBadPresetName) {
   EXPECT_THROW(load_geometry("/nonexistent/robot.yaml"), FileError);
   EXPECT_THROW(load_preset("../etc/passwd"), std::invalid_argument);
   EXPECT_THROW(load_preset("no_such_robot"), std::invalid_argument);

@@ -49,7 +49,7 @@ Eigen::Vector4d configuration_rates(const Geometry& g, double theta, const Eigen
   return {r[0], r[1], r[2], r[3] - r[2]};
 }
 
-TEST(CameraJacobian, MatchesFiniteDifferencesOfForwardKinematics) {
+TEST(RobotCameraJacobian, MatchesFiniteDifferencesOfForwardKinematics) {
   std::mt19937 rng(1234);
   std::uniform_real_distribution<double> u(-1, 1);
   for (int trial = 0; trial < 500; ++trial) {
@@ -65,7 +65,7 @@ TEST(CameraJacobian, MatchesFiniteDifferencesOfForwardKinematics) {
   }
 }
 
-TEST(CameraJacobian, TwistFormAgreesWithWheelForm) {
+TEST(RobotCameraJacobian, TwistFormAgreesWithWheelForm) {
   std::mt19937 rng(99);
   std::uniform_real_distribution<double> u(-1, 1);
   for (int trial = 0; trial < 100; ++trial) {
@@ -80,7 +80,7 @@ TEST(CameraJacobian, TwistFormAgreesWithWheelForm) {
   }
 }
 
-TEST(Twist, WheelsRoundTripAndEq13) {
+TEST(RobotTwist, WheelsRoundTripAndEq13) {
   std::mt19937 rng(7);
   std::uniform_real_distribution<double> u(-1, 1);
   for (int trial = 0; trial < 100; ++trial) {
@@ -101,7 +101,7 @@ TEST(Twist, WheelsRoundTripAndEq13) {
   }
 }
 
-TEST(Twist, RightWheelFasterTurnsLeft) {
+TEST(RobotTwist, RightWheelFasterTurnsLeft) {
   Geometry g;
   g.wheel_radius = 0.1;
   g.half_axle = 0.25;
@@ -110,7 +110,7 @@ TEST(Twist, RightWheelFasterTurnsLeft) {
   EXPECT_DOUBLE_EQ(t.omega, 0.1 / 0.5);     // r (2 - 1) / (2 DY), counter-clockwise
 }
 
-TEST(ForwardKinematics, HandWorkedPose) {
+TEST(RobotForwardKinematics, HandWorkedPose) {
   Geometry g;
   g.pan_axis_forward = 0.2;
   g.camera_forward = 0.1;
@@ -125,7 +125,7 @@ TEST(ForwardKinematics, HandWorkedPose) {
   EXPECT_LT((t.rotation().col(0) - Eigen::Vector3d(0, 1, 0)).norm(), 1e-12);   // x right of -x is +y
 }
 
-TEST(CameraJacobian, HandWorkedScrews) {
+TEST(RobotCameraJacobian, HandWorkedScrews) {
   Geometry g;
   g.pan_axis_forward = 0.3;
   g.camera_forward = 0;
@@ -149,7 +149,7 @@ Eigen::Matrix<double, 6, 6> paper_screw_R_ours() {
   return m;
 }
 
-TEST(PaperEq15, HoldsAfterAxisPermutationExceptItsMisprintedRow) {
+TEST(RobotPaperEq15, HoldsAfterAxisPermutationExceptItsMisprintedRow) {
   std::mt19937 rng(42);
   std::uniform_real_distribution<double> u(-1, 1);
   for (int trial = 0; trial < 200; ++trial) {
@@ -166,7 +166,7 @@ TEST(PaperEq15, HoldsAfterAxisPermutationExceptItsMisprintedRow) {
   }
 }
 
-TEST(PaperEq15, PrintedRowTwoIsNotARigidMotion) {
+TEST(RobotPaperEq15, PrintedRowTwoIsNotARigidMotion) {
   // The misprint is real: the literal row disagrees with finite differences.
   Geometry g;
   g.pan_axis_forward = 0.2;

@@ -26,7 +26,7 @@ Eigen::Matrix<double, 6, 3> ours_for_visp_inputs(const Geometry& g, double q_vis
   return camera_jacobian_twist(g, -q_visp) * flip.asDiagonal();
 }
 
-TEST(PioneerPanPreset, JacobianEqualsVispCveTimesEje) {
+TEST(RobotPioneerPanPreset, JacobianEqualsVispCveTimesEje) {
   const Geometry g = load_preset("pioneer_pan");
   std::mt19937 rng(2024);
   std::uniform_real_distribution<double> angle(-M_PI, M_PI);
@@ -56,7 +56,7 @@ TEST(PioneerPanPreset, JacobianEqualsVispCveTimesEje) {
   }
 }
 
-TEST(PioneerPanPreset, CameraPoseEqualsVispFrames) {
+TEST(RobotPioneerPanPreset, CameraPoseEqualsVispFrames) {
   const Geometry g = load_preset("pioneer_pan");
   std::mt19937 rng(5);
   std::uniform_real_distribution<double> angle(-M_PI, M_PI);

@@ -10,7 +10,7 @@
 namespace hibre::world {
 namespace {
 
-TEST(FastAtan2, WithinItsErrorBound) {
+TEST(WorldFastAtan2, WithinItsErrorBound) {
   std::mt19937 rng(1);
   std::uniform_real_distribution<double> u(-1, 1);
   double worst = 0;
@@ -48,7 +48,7 @@ void expect_fan_equals_rays(const ObstacleMap& map, const Vec2& origin, double f
   }
 }
 
-TEST(AngularSweep, EqualsRaysInRandomBarnWorlds) {
+TEST(WorldAngularSweep, EqualsRaysInRandomBarnWorlds) {
   std::mt19937 rng(4242);
   std::uniform_real_distribution<double> x(-5, 0.5), y(-0.5, 10.5), angle(-10, 10);
   AngularSweep sweep;  // reused across worlds and fans, as a Laser does
@@ -61,7 +61,7 @@ TEST(AngularSweep, EqualsRaysInRandomBarnWorlds) {
   }
 }
 
-TEST(AngularSweep, EqualsRaysForOtherFansAndMixedShapes) {
+TEST(WorldAngularSweep, EqualsRaysForOtherFansAndMixedShapes) {
   std::mt19937 rng(777);
   std::uniform_real_distribution<double> pos(-11, 11), angle(-4, 4);
   AngularSweep sweep;
@@ -80,7 +80,7 @@ TEST(AngularSweep, EqualsRaysForOtherFansAndMixedShapes) {
   }
 }
 
-TEST(AngularSweep, OriginOnAnEdgeLineAndAtACorner) {
+TEST(WorldAngularSweep, OriginOnAnEdgeLineAndAtACorner) {
   // A square and a long wall; origins on their edges' lines and corners.
   const ObstacleMap map({Circle{Vec2(3, 3), 0.5}},
                         {{{0, 0}, {2, 0}, {2, 2}, {0, 2}}, {{-5, -1}, {5, -1}, {5, -0.9}, {-5, -0.9}}});

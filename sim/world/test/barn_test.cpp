@@ -16,7 +16,7 @@ namespace {
 
 const std::string kBarn = std::string(HIBRE_WORLDS_DIR) + "/barn";
 
-TEST(Barn, GridsMatchTheFile) {
+TEST(WorldBarn, GridsMatchTheFile) {
   const auto grids = load_barn_grids(kBarn + "/barn_grids_300.txt");
   ASSERT_EQ(grids.size(), 300u);
   // Count each world's '1's straight from the text.
@@ -44,7 +44,7 @@ TEST(Barn, GridsMatchTheFile) {
   EXPECT_NEAR(centres.front().y(), 5.175, 1e-12);
 }
 
-TEST(Barn, ContainmentMatchesMetaJson) {
+TEST(WorldBarn, ContainmentMatchesMetaJson) {
   std::ifstream in(kBarn + "/barn_meta.json");
   const auto meta = nlohmann::json::parse(in);
   const std::string text = meta.at("containment").get<std::string>();
@@ -71,7 +71,7 @@ TEST(Barn, ContainmentMatchesMetaJson) {
   EXPECT_EQ(barn_containment_centres().size(), expected.size());
 }
 
-TEST(Barn, MalformedGridFiles) {
+TEST(WorldBarn, MalformedGridFiles) {
   auto write = [](const std::string& text) {
     const std::string path = ::testing::TempDir() + "/grid.txt";
     std::ofstream(path) << text;

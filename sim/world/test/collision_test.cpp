@@ -23,7 +23,7 @@ robot::Footprint unit_square() {  // 1 m x 1 m centred on C
   return f;
 }
 
-TEST(Collision, CircleFootprintAgainstCircle) {
+TEST(WorldCollision, CircleFootprintAgainstCircle) {
   const ObstacleMap map({Circle{Vec2(2, 0), 0.5}}, {});
   EXPECT_NEAR(clearance(map, circle(0.5), {0, 0, 0}).distance, 1.0, 1e-12);
   EXPECT_FALSE(collides(map, circle(0.5), {0, 0, 0}));
@@ -33,7 +33,7 @@ TEST(Collision, CircleFootprintAgainstCircle) {
   EXPECT_EQ(clearance(map, circle(0.5), {1.5, 0.1, 0}).distance, 0);
 }
 
-TEST(Collision, SquareFootprintRotates) {
+TEST(WorldCollision, SquareFootprintRotates) {
   const ObstacleMap map({Circle{Vec2(2, 0), 0.5}}, {});
   // Facing +x, the square's front face is at x = 0.5: clearance 2 - 0.5 - 0.5.
   EXPECT_NEAR(clearance(map, unit_square(), {0, 0, 0}).distance, 1.0, 1e-12);
@@ -43,7 +43,7 @@ TEST(Collision, SquareFootprintRotates) {
   EXPECT_TRUE(collides(map, unit_square(), {0.9, 0, M_PI / 4}));  // corner at 1.607
 }
 
-TEST(Collision, PolygonsInsideAndAround) {
+TEST(WorldCollision, PolygonsInsideAndAround) {
   // A large square obstacle, and a small one.
   const std::vector<Vec2> big{{-10, -10}, {10, -10}, {10, 10}, {-10, 10}};
   const std::vector<Vec2> small{{5, 5}, {5.1, 5}, {5.1, 5.1}, {5, 5.1}};
@@ -62,13 +62,13 @@ TEST(Collision, PolygonsInsideAndAround) {
   EXPECT_EQ(c.nearest->index, 0);
 }
 
-TEST(Collision, NoObstacles) {
+TEST(WorldCollision, NoObstacles) {
   const ObstacleMap empty({}, {});
   EXPECT_FALSE(collides(empty, unit_square(), {0, 0, 0}));
   EXPECT_EQ(clearance(empty, unit_square(), {0, 0, 0}).distance, kNoHit);
 }
 
-TEST(Collision, GridTestAgreesWithClearanceOverAllObstacles) {
+TEST(WorldCollision, GridTestAgreesWithClearanceOverAllObstacles) {
   std::mt19937 rng(99);
   std::uniform_real_distribution<double> x(-4.6, 0.1), y(-0.1, 9.7), theta(-M_PI, M_PI);
   robot::Footprint jackal;  // a BARN-sized rectangle

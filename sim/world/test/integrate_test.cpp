@@ -37,7 +37,7 @@ State rk4(const robot::Geometry& g, State s, const robot::WheelCommand& q, doubl
 
 double angle_diff(double a, double b) { return std::abs(std::remainder(a - b, 2 * M_PI)); }
 
-TEST(Integrate, ExactArcMatchesFineNumericalIntegration) {
+TEST(WorldIntegrate, ExactArcMatchesFineNumericalIntegration) {
   const robot::Geometry g = geometry();
   std::mt19937 rng(3);
   std::uniform_real_distribution<double> u(-1, 1);
@@ -53,7 +53,7 @@ TEST(Integrate, ExactArcMatchesFineNumericalIntegration) {
   }
 }
 
-TEST(Integrate, ClosedFormCases) {
+TEST(WorldIntegrate, ClosedFormCases) {
   const robot::Geometry g = geometry();
   // Straight: both wheels at 2 rad/s, 0.2 m/s for 3 s along 30 degrees.
   State s = integrate(g, {1, 2, M_PI / 6}, {2, 2, 0}, 3);
@@ -71,7 +71,7 @@ TEST(Integrate, ClosedFormCases) {
   EXPECT_LT(angle_diff(s.theta, M_PI / 2), 1e-12);
 }
 
-TEST(Integrate, ManySmallStepsEqualOneLargeStep) {
+TEST(WorldIntegrate, ManySmallStepsEqualOneLargeStep) {
   const robot::Geometry g = geometry();
   const robot::WheelCommand q{4, 1.5, 0.3};
   State a{0.3, -0.2, 0.7, 0, 0, 0};
@@ -85,7 +85,7 @@ TEST(Integrate, ManySmallStepsEqualOneLargeStep) {
   EXPECT_NEAR(a.wheel_le, 1.5, 1e-9);
 }
 
-TEST(Integrate, SlipScalesGroundSpeedNotEncoders) {
+TEST(WorldIntegrate, SlipScalesGroundSpeedNotEncoders) {
   const robot::Geometry g = geometry();
   const State s = integrate(g, {}, {2, 2, 0}, 1.0, Slip{0.5, 0.5});
   EXPECT_NEAR(s.x, 0.1, 1e-12);  // half of 0.2 m
@@ -97,7 +97,7 @@ TEST(Integrate, SlipScalesGroundSpeedNotEncoders) {
   EXPECT_NEAR(t.theta, 0.1 / 0.5 * 1.0, 1e-12);  // omega = r (2 - 1) / (2 DY)
 }
 
-TEST(Integrate, PanStopsAtLimitsAndThetaWraps) {
+TEST(WorldIntegrate, PanStopsAtLimitsAndThetaWraps) {
   const robot::Geometry g = geometry();
   EXPECT_DOUBLE_EQ(integrate(g, {0, 0, 0, 1.5}, {0, 0, 1}, 1.0).pan, 2.0);
   EXPECT_DOUBLE_EQ(integrate(g, {0, 0, 0, -1.5}, {0, 0, -1}, 1.0).pan, -2.0);
@@ -107,7 +107,7 @@ TEST(Integrate, PanStopsAtLimitsAndThetaWraps) {
   EXPECT_NEAR(wrap_angle(-M_PI), M_PI, 1e-15);
 }
 
-TEST(Integrate, RejectsBadInput) {
+TEST(WorldIntegrate, RejectsBadInput) {
   const robot::Geometry g = geometry();
   EXPECT_THROW(integrate(g, {}, {1, 1, 0}, -0.1), std::invalid_argument);
   EXPECT_THROW(integrate(g, {}, {1, 1, 0}, NAN), std::invalid_argument);
@@ -116,7 +116,7 @@ TEST(Integrate, RejectsBadInput) {
   EXPECT_THROW(SlipModel(1, -0.1, 1), std::invalid_argument);
 }
 
-TEST(SlipModel, SeededAndDistributed) {
+TEST(WorldSlipModel, SeededAndDistributed) {
   SlipModel a(0.95, 0.02, 7), b(0.95, 0.02, 7), c(0.95, 0.02, 8);
   double sum = 0, sum2 = 0;
   bool differs = false;

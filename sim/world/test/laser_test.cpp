@@ -28,7 +28,7 @@ LaserConfig exact() {
   return c;
 }
 
-TEST(Laser, LmsLikeBeamsInARoom) {
+TEST(WorldLaser, LmsLikeBeamsInARoom) {
   Laser laser(exact());
   LaserScan scan;
   laser.scan(room(), {1, 0, 0}, scan);
@@ -44,7 +44,7 @@ TEST(Laser, LmsLikeBeamsInARoom) {
   for (int i = 0; i < 361; ++i) EXPECT_EQ(scan.hit[i], 1) << i;
 }
 
-TEST(Laser, NoHitGivesMaxRangeAndFlag) {
+TEST(WorldLaser, NoHitGivesMaxRangeAndFlag) {
   LaserConfig c = exact();
   c.max_range = 3.5;
   Laser laser(c);
@@ -57,7 +57,7 @@ TEST(Laser, NoHitGivesMaxRangeAndFlag) {
   for (int i = 0; i < 361; ++i) EXPECT_EQ(scan.hit[i], 0);
 }
 
-TEST(Laser, MountingOffset) {
+TEST(WorldLaser, MountingOffset) {
   LaserConfig c = exact();
   c.mount_x = 0.2;
   c.mount_y = 0.1;
@@ -72,7 +72,7 @@ TEST(Laser, MountingOffset) {
   EXPECT_LT((laser.origin({1, 0, M_PI / 2}) - Vec2(0.9, 0.2)).norm(), 1e-15);
 }
 
-TEST(Laser, ScanEqualsPerBeamRaycasts) {
+TEST(WorldLaser, ScanEqualsPerBeamRaycasts) {
   std::mt19937 rng(5);
   std::uniform_real_distribution<double> x(-4.4, -0.1), y(0.1, 9.6), theta(-M_PI, M_PI);
   LaserConfig c = exact();
@@ -95,7 +95,7 @@ TEST(Laser, ScanEqualsPerBeamRaycasts) {
   }
 }
 
-TEST(Laser, NoiseIsGaussianSeededAndBounded) {
+TEST(WorldLaser, NoiseIsGaussianSeededAndBounded) {
   LaserConfig c;
   c.noise_std = 0.05;
   c.seed = 11;
@@ -124,7 +124,7 @@ TEST(Laser, NoiseIsGaussianSeededAndBounded) {
   EXPECT_NEAR(std::sqrt(sum2 / n), 0.05, 0.01);
 }
 
-TEST(Laser, ConfigValidationAndYaml) {
+TEST(WorldLaser, ConfigValidationAndYaml) {
   LaserConfig c;
   c.beams = 1;
   EXPECT_THROW(Laser{c}, std::invalid_argument);

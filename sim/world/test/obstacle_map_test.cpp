@@ -17,7 +17,7 @@ ObstacleMap square_and_circle() {
   return ObstacleMap({Circle{Vec2(0, 5), 1}}, {{{1, -0.5}, {2, -0.5}, {2, 0.5}, {1, 0.5}}}, 0.25);
 }
 
-TEST(ObstacleMap, KnownAnswersThroughTheGrid) {
+TEST(WorldObstacleMap, KnownAnswersThroughTheGrid) {
   const ObstacleMap map = square_and_circle();
   for (bool grid : {true, false}) {
     auto cast = [&](Vec2 o, Vec2 d, double max) {
@@ -37,7 +37,7 @@ TEST(ObstacleMap, KnownAnswersThroughTheGrid) {
   }
 }
 
-TEST(ObstacleMap, EmptyWorldHitsNothing) {
+TEST(WorldObstacleMap, EmptyWorldHitsNothing) {
   const ObstacleMap map({}, {});
   EXPECT_EQ(map.raycast(Vec2(0, 0), kX, 8), kNoHit);
 }
@@ -57,7 +57,7 @@ void expect_grid_equals_brute_force(const ObstacleMap& map, std::mt19937& rng, c
   }
 }
 
-TEST(ObstacleMap, GridEqualsBruteForceInRandomBarnWorlds) {
+TEST(WorldObstacleMap, GridEqualsBruteForceInRandomBarnWorlds) {
   std::mt19937 rng(2718);
   for (int world = 0; world < 12; ++world) {
     // Several densities and cell sizes, aligned with BARN's lattice or not.
@@ -67,7 +67,7 @@ TEST(ObstacleMap, GridEqualsBruteForceInRandomBarnWorlds) {
   }
 }
 
-TEST(ObstacleMap, GridEqualsBruteForceWithWallsAndPolygons) {
+TEST(WorldObstacleMap, GridEqualsBruteForceWithWallsAndPolygons) {
   std::mt19937 rng(31415);
   for (int world = 0; world < 8; ++world) {
     const ObstacleMap map = testing::random_mixed_map(rng, 20 + 15 * world);

@@ -10,7 +10,7 @@ namespace {
 
 const Vec2 kX(1, 0), kY(0, 1);
 
-TEST(RayCircle, KnownAnswers) {
+TEST(WorldRayCircle, KnownAnswers) {
   const Circle c{Vec2(5, 0), 1};
   EXPECT_DOUBLE_EQ(ray_circle(Vec2(0, 0), kX, c), 4);   // head-on
   EXPECT_EQ(ray_circle(Vec2(0, 0), -kX, c), kNoHit);    // behind
@@ -23,7 +23,7 @@ TEST(RayCircle, KnownAnswers) {
   EXPECT_NEAR(ray_circle(Vec2(0, 0), d45, Circle{Vec2(3, 3), 1}), std::sqrt(18.0) - 1, 1e-12);
 }
 
-TEST(RayCircle, GrazingRays) {
+TEST(WorldRayCircle, GrazingRays) {
   const Circle c{Vec2(5, 1), 1};
   EXPECT_DOUBLE_EQ(ray_circle(Vec2(0, 0), kX, c), 5);  // tangent: touches at (5, 0)
   EXPECT_EQ(ray_circle(Vec2(0, -1e-7), kX, c), kNoHit);  // just below: misses
@@ -32,7 +32,7 @@ TEST(RayCircle, GrazingRays) {
   EXPECT_NEAR(ray_circle(Vec2(0, e), kX, c), 5 - std::sqrt(1 - (1 - e) * (1 - e)), 1e-12);
 }
 
-TEST(RaySegment, KnownAnswers) {
+TEST(WorldRaySegment, KnownAnswers) {
   const Vec2 a(2, -1), b(2, 1);
   EXPECT_DOUBLE_EQ(ray_segment(Vec2(0, 0), kX, a, b), 2);
   EXPECT_DOUBLE_EQ(ray_segment(Vec2(0, 1), kX, a, b), 2);       // through an end point
@@ -45,7 +45,7 @@ TEST(RaySegment, KnownAnswers) {
   EXPECT_DOUBLE_EQ(ray_segment(Vec2(2, 0), kX, a, b), 0);  // starting on it
 }
 
-TEST(Distances, KnownAnswers) {
+TEST(WorldDistances, KnownAnswers) {
   EXPECT_DOUBLE_EQ(point_segment_distance(Vec2(0, 1), Vec2(-1, 0), Vec2(1, 0)), 1);
   EXPECT_DOUBLE_EQ(point_segment_distance(Vec2(4, 4), Vec2(-1, 0), Vec2(1, 0)), 5);  // to the end (1, 0)
   EXPECT_DOUBLE_EQ(segment_segment_distance(Vec2(0, 0), Vec2(1, 0), Vec2(0, 2), Vec2(1, 2)), 2);
@@ -57,7 +57,7 @@ TEST(Distances, KnownAnswers) {
   EXPECT_DOUBLE_EQ(point_polygon_distance(Vec2(5, 6), square), 5);
 }
 
-TEST(Polygons, ContainmentAreaSimplicity) {
+TEST(WorldPolygons, ContainmentAreaSimplicity) {
   const std::vector<Vec2> l_shape{{0, 0}, {3, 0}, {3, 1}, {1, 1}, {1, 3}, {0, 3}};
   EXPECT_TRUE(point_in_polygon(Vec2(0.5, 2.5), l_shape));
   EXPECT_FALSE(point_in_polygon(Vec2(2, 2), l_shape));  // in the notch

@@ -25,7 +25,7 @@ World small_world() {
   return w;
 }
 
-TEST(ToScene, FacesCylindersPlates) {
+TEST(WorldToScene, FacesCylindersPlates) {
   const render::Scene s = to_scene(small_world());
   EXPECT_EQ(s.floor_gray, 40);
   EXPECT_EQ(s.background_gray, 170);
@@ -55,7 +55,7 @@ TEST(ToScene, FacesCylindersPlates) {
   EXPECT_EQ(s.plates[0].dots[1].radius, 0.03);
 }
 
-TEST(ToScene, PlateFrameAndDotsAsSeenFromTheFront) {
+TEST(WorldToScene, PlateFrameAndDotsAsSeenFromTheFront) {
   const World w = small_world();
   const render::Plate p = to_scene(w).plates[0];
   const Eigen::Matrix3d r = p.world_T_plate.linear();
