@@ -67,7 +67,6 @@ void Laser::directions(const robot::BasePose& base, std::vector<Vec2>& out) cons
 void Laser::scan_exact(const ObstacleMap& map, const robot::BasePose& base, LaserScan& out) {
   const std::size_t n = cos_.size();
   directions(base, dirs_);
-  hits_.resize(n);
   Fan fan;
   fan.origin = origin(base);
   fan.first_angle = base.theta + config_.mount_yaw + angle_min_;
@@ -75,15 +74,15 @@ void Laser::scan_exact(const ObstacleMap& map, const robot::BasePose& base, Lase
   fan.beams = static_cast<int>(n);
   fan.dirs = dirs_.data();
   fan.max_range = config_.max_range;
-  sweep_.cast(map, fan, hits_.data());
   out.ranges.resize(n);
   out.hit.resize(n);
   out.angle_min = angle_min_;
   out.angle_step = angle_step_;
+  sweep_.cast(map, fan, out.ranges.data());
   for (std::size_t i = 0; i < n; ++i) {
-    const bool hit = hits_[i] != kNoHit;
+    const bool hit = out.ranges[i] != kNoHit;
     out.hit[i] = hit;
-    out.ranges[i] = hit ? hits_[i] : config_.max_range;
+    if (!hit) out.ranges[i] = config_.max_range;
   }
 }
 

@@ -64,7 +64,6 @@ class Laser {
   double angle_min_, angle_step_;
   std::vector<double> cos_, sin_;  // beam directions in the laser frame
   std::vector<Vec2> dirs_;         // in the world, for the current scan
-  std::vector<double> hits_;
   AngularSweep sweep_;
   // Gaussian draws by Marsaglia's polar method on 32-bit mt19937 outputs:
   // the same numbers with every standard library (std::normal_distribution's
