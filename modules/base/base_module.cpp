@@ -1,0 +1,301 @@
+#include "base/base_module.hpp"
+
+#include <cmath>
+#include <memory>
+#include <regex>
+
+#include <hibre/base_limits_t.hpp>
+#include <hibre/base_velocity_t.hpp>
+#include <hibre/empty_t.hpp>
+#include <hibre/hw_encoders_t.hpp>
+#include <hibre/hw_motors_t.hpp>
+#include <hibre/odometry_t.hpp>
+#include <hibre/text_t.hpp>
+#include <hibre/wheel_command_t.hpp>
+
+#include "base/driver.hpp"
+#include "context.hpp"
+#include "robot/geometry_yaml.hpp"
+
+namespace hibre::base {
+
+robot::Geometry load_robot(const std::string& preset_or_path) {
+  static const std::regex preset_name("[a-z0-9_]+");
+  if (std::regex_match(preset_or_path, preset_name)) return robot::load_preset(preset_or_path);
+  return robot::load_geometry(preset_or_path);
+}
+
+namespace {
+
+constexpr const char* kDefaultRobot = "hibre2bis";
+
+// The module's state. The driver is configured from the parameters by sync()
+// at the start of every codel, so that SetParameter takes effect at once.
+struct State {
+  Driver driver{load_robot(kDefaultRobot), 0.1};
+  rt::Bus* motors_bus = nullptr;
+  std::string robot = kDefaultRobot;  // the parameters the driver was configured with
+  double watchdog_s = 0.1;
+  double max_wheel_speed = -1, max_wheel_accel = -1, max_pan_rate = -1;
+  int64_t commands_seen = 0, encoders_seen = 0;  // input counts already taken
+  int64_t bad_commands = 0, bad_encoders = 0;    // not finite: ignored
+};
+State& base(rt::Context& ctx) { return ctx.state<State>(); }
+
+// A limit parameter: 0 means the robot's physical limit; a larger value than
+// that (after the robot changed) is capped to it.
+double effective(double param, double physical) { return param > 0 ? std::min(param, physical) : physical; }
+
+void sync(rt::Context& ctx) {
+  State& st = base(ctx);
+  const auto& p = ctx.params();
+  const std::string robot = p.string("robot");
+  if (robot != st.robot) {
+    st.driver.set_geometry(load_robot(robot));  // the validator loaded it already
+    st.robot = robot;
+    st.max_wheel_speed = -1;  // re-apply the limits to the new robot
+  }
+  if (p.number("watchdog_s") != st.watchdog_s) {
+    st.watchdog_s = p.number("watchdog_s");
+    st.driver.set_watchdog(st.watchdog_s);
+  }
+  const double speed = p.number("max_wheel_speed"), accel = p.number("max_wheel_accel"),
+               pan_rate = p.number("max_pan_rate");
+  if (speed != st.max_wheel_speed || accel != st.max_wheel_accel || pan_rate != st.max_pan_rate) {
+    const Limits phys = st.driver.physical_limits();
+    Limits l = phys;
+    l.wheel_speed_max = effective(speed, phys.wheel_speed_max);
+    l.wheel_accel_max = effective(accel, phys.wheel_accel_max);
+    l.pan_rate_max = effective(pan_rate, phys.pan_rate_max);
+    st.driver.set_limits(l);
+    st.max_wheel_speed = speed;
+    st.max_wheel_accel = accel;
+    st.max_pan_rate = pan_rate;
+  }
+}
+
+void fill(rt::Context& ctx, hibre::odometry_t& o) {
+  const Driver& d = base(ctx).driver;
+  o.header.source = ctx.module();
+  o.header.utime = ctx.now_utime();
+  o.x = d.pose().x;
+  o.y = d.pose().y;
+  o.theta = d.pose().theta;
+  if (const auto& e = d.encoders()) {
+    const robot::BaseTwist t =
+        robot::to_twist(d.geometry(), {e->right_wheel_speed, e->left_wheel_speed, e->pan_rate});
+    o.v = t.v;
+    o.w = t.omega;
+    o.pan = e->pan_angle;
+    o.pan_rate = e->pan_rate;
+    o.q_ri = e->right_wheel_speed;
+    o.q_le = e->left_wheel_speed;
+  }
+  o.cmd_q_ri = d.last_command().q_ri;
+  o.cmd_q_le = d.last_command().q_le;
+  o.cmd_q_pan = d.last_command().q_pl;
+  o.enabled = d.enabled();
+}
+
+// Takes the inputs that came since the last period.
+void read_inputs(rt::Context& ctx) {
+  State& st = base(ctx);
+  if (const auto* slot = ctx.input_slot("encoders"); slot && slot->count != st.encoders_seen) {
+    st.encoders_seen = slot->count;
+    const auto* e = ctx.input<hibre::hw_encoders_t>("encoders");
+    if (!st.driver.on_encoders({e->right_wheel_angle, e->left_wheel_angle, e->pan_angle,
+                                e->right_wheel_speed, e->left_wheel_speed, e->pan_rate}))
+      ++st.bad_encoders;
+  }
+  if (const auto* slot = ctx.input_slot("command"); slot && slot->count != st.commands_seen) {
+    st.commands_seen = slot->count;
+    const auto* c = ctx.input<hibre::wheel_command_t>("command");
+    // The watchdog counts from this period: when the task first sees the command.
+    if (!st.driver.on_command({c->q_ri, c->q_le, c->q_pan}, ctx.now_utime())) ++st.bad_commands;
+  }
+}
+
+void every_period(rt::Context& ctx) {
+  State& st = base(ctx);
+  sync(ctx);
+  read_inputs(ctx);
+  const PeriodOutput out = st.driver.period(ctx.now_utime(), ctx.period_s());
+  if (st.motors_bus) {
+    hibre::hw_motors_t m{};
+    m.utime = ctx.now_utime();
+    m.q_ri = out.motors.q_ri;
+    m.q_le = out.motors.q_le;
+    m.q_pan = out.motors.q_pl;
+    st.motors_bus->publish(ctx.params().string("motors_channel"), m);
+  }
+  hibre::odometry_t o{};
+  fill(ctx, o);
+  o.watchdog_tripped = out.watchdog_tripped;
+  o.command_source = to_string(out.source);
+  ctx.publish("odometry", o);
+}
+
+class SetVelocity : public rt::Activity<hibre::base_velocity_t, hibre::odometry_t> {
+ public:
+  rt::Outcome start(rt::Context& ctx) override {
+    sync(ctx);
+    Driver& d = base(ctx).driver;
+    const DriveRequest r{input.v, input.w, input.pan_rate, input.duration_s};
+    if (auto refused = d.check_drive(r)) {
+      const char* exception = refused->kind == Refusal::Kind::Disabled ? kDisabled
+                              : refused->kind == Refusal::Kind::Limit  ? kLimit
+                                                                       : rt::exc::kInvalidArgument;
+      return rt::Outcome::Error(exception, refused->message);
+    }
+    token_ = d.start_drive(r);
+    return rt::Outcome::Ok();
+  }
+  rt::Step step(rt::Context& ctx) override {
+    Driver& d = base(ctx).driver;
+    const DriveStatus s = d.drive_status(token_);
+    phase_ = s.phase;
+    if (s.phase == DrivePhase::Driving || s.phase == DrivePhase::Stopping) return rt::Step::Continue();
+    d.end_drive(token_);
+    if (s.phase == DrivePhase::Finished) {
+      fill(ctx, output);
+      return rt::Step::Done();
+    }
+    if (s.reason == "disabled") return rt::Step::Fail(kDisabled, "SetVelocity ended by Disable");
+    if (s.reason == "stopped") return rt::Step::Fail(kStopped, "SetVelocity ended by Stop");
+    return rt::Step::Fail(rt::exc::kInternal, "SetVelocity lost its drive (" + s.reason + ")");
+  }
+  // Interrupted (by another SetVelocity), aborted or shut down: a ramped stop.
+  void stop(rt::Context& ctx) override { base(ctx).driver.end_drive(token_); }
+  std::string state() const override { return phase_ == DrivePhase::Stopping ? "stopping" : "driving"; }
+
+ private:
+  uint64_t token_ = 0;
+  DrivePhase phase_ = DrivePhase::Driving;
+};
+
+using Empty = hibre::empty_t;
+
+// A limit parameter's validator: 0 (the robot's) or in (0, the robot's physical limit].
+rt::Validator limit_validator(std::shared_ptr<State> st, double Limits::*field) {
+  return [st, field](const nlohmann::json& v) -> std::optional<std::string> {
+    const double x = v.get<double>();
+    const double phys = st->driver.physical_limits().*field;
+    if (!std::isfinite(x) || x < 0) return "must be finite and >= 0 (0: the robot's limit)";
+    if (x > phys) return "is above the robot's physical limit " + std::to_string(phys);
+    return std::nullopt;
+  };
+}
+
+}  // namespace
+
+void attach_motors_bus(rt::ModuleSpec& spec, rt::Bus& bus) {
+  std::static_pointer_cast<State>(spec.state_object())->motors_bus = &bus;
+}
+
+rt::ModuleSpec make_spec() {
+  auto st = std::make_shared<State>();
+  rt::ModuleSpec spec("base",
+                      "the wheel and pan driver: limits (speed, acceleration keeping the curvature, "
+                      "pan rate and angle), a watchdog on the command's reception time, odometry "
+                      "from the encoders (eq. 13, exact arcs)");
+  spec.state(st);
+  spec.period(0.01)
+      .parameter("robot", rt::ParamType::String, kDefaultRobot,
+                 "robot geometry and physical limits: a preset name (modules/robot/presets) or a "
+                 "YAML path",
+                 [](const nlohmann::json& v) -> std::optional<std::string> {
+                   try {
+                     load_robot(v.get<std::string>());
+                     return std::nullopt;
+                   } catch (const std::exception& e) {
+                     return std::string(e.what());
+                   }
+                 })
+      .parameter("watchdog_s", rt::ParamType::Number, 0.1,
+                 "stop (ramped) when the latest command was received longer ago than this (s)",
+                 rt::validators::in_range(0.01, 60))
+      .parameter("max_wheel_speed", rt::ParamType::Number, 0.0,
+                 "wheel speed limit (rad/s); 0: the robot's", limit_validator(st, &Limits::wheel_speed_max))
+      .parameter("max_wheel_accel", rt::ParamType::Number, 0.0,
+                 "wheel acceleration limit (rad/s^2); 0: the robot's",
+                 limit_validator(st, &Limits::wheel_accel_max))
+      .parameter("max_pan_rate", rt::ParamType::Number, 0.0, "pan rate limit (rad/s); 0: the robot's",
+                 limit_validator(st, &Limits::pan_rate_max))
+      .parameter("motors_channel", rt::ParamType::String, kDefaultMotorsChannel,
+                 "channel of the motor commands (hibre.hw_motors_t)",
+                 [](const nlohmann::json& v) -> std::optional<std::string> {
+                   if (v.get<std::string>().empty()) return "must not be empty";
+                   return std::nullopt;
+                 })
+      .exception(kDisabled, "the base is disabled (SetVelocity refused, or ended by Disable)")
+      .exception(kLimit, "the requested velocity is beyond the current limits")
+      .exception(kStopped, "SetVelocity ended early by Stop")
+      .poster<hibre::odometry_t>("odometry",
+                                 "pose from the encoders, measured and commanded speeds, state; "
+                                 "every period")
+      .input<hibre::wheel_command_t>("command", kDefaultCommandChannel,
+                                     "wheel and pan velocity command (servo, avoid or a user)")
+      .input<hibre::hw_encoders_t>("encoders", kDefaultEncodersChannel,
+                                   "wheel angles and speeds, pan angle and rate (hardware)");
+  spec.function<Empty, Empty>("Enable", "drive the motors again (after Disable)",
+                              [](rt::Context& ctx, const Empty&, Empty&) {
+                                base(ctx).driver.enable();
+                                return rt::Outcome::Ok();
+                              });
+  spec.function<Empty, Empty>("Disable",
+                              "zero command at once and always until Enable; ends SetVelocity",
+                              [](rt::Context& ctx, const Empty&, Empty&) {
+                                base(ctx).driver.disable();
+                                return rt::Outcome::Ok();
+                              });
+  spec.function<Empty, Empty>("Stop",
+                              "ramped stop; ends SetVelocity; the base waits for a newer command",
+                              [](rt::Context& ctx, const Empty&, Empty&) {
+                                base(ctx).driver.stop();
+                                return rt::Outcome::Ok();
+                              });
+  spec.function<hibre::base_limits_t, Empty>(
+      "SetLimits", "wheel speed, wheel acceleration and pan rate limits (0 keeps one as it is)",
+      [](rt::Context& ctx, const hibre::base_limits_t& in, Empty&) {
+        sync(ctx);
+        const Driver& d = base(ctx).driver;
+        Limits wanted = d.limits();
+        const std::pair<double, double*> fields[] = {{in.max_wheel_speed, &wanted.wheel_speed_max},
+                                                     {in.max_wheel_accel, &wanted.wheel_accel_max},
+                                                     {in.max_pan_rate, &wanted.pan_rate_max}};
+        for (const auto& [value, target] : fields)
+          if (value != 0) *target = value;  // a NaN is not 0: check_within refuses it
+        if (auto why = check_within(wanted, d.physical_limits()))
+          return rt::Outcome::Error(rt::exc::kInvalidArgument, *why);
+        // Through the parameters, so that GetParameters shows the limits in force.
+        ctx.params().set("max_wheel_speed", wanted.wheel_speed_max);
+        ctx.params().set("max_wheel_accel", wanted.wheel_accel_max);
+        ctx.params().set("max_pan_rate", wanted.pan_rate_max);
+        sync(ctx);
+        return rt::Outcome::Ok();
+      });
+  spec.function<Empty, Empty>("ResetOdometry", "odometry pose back to (0, 0, 0)",
+                              [](rt::Context& ctx, const Empty&, Empty&) {
+                                base(ctx).driver.reset_odometry();
+                                return rt::Outcome::Ok();
+                              });
+  spec.function<Empty, hibre::text_t>(
+      "Statistics", "counts of inputs ignored as not finite, as JSON",
+      [](rt::Context& ctx, const Empty&, hibre::text_t& out) {
+        const State& s = base(ctx);
+        out.text = nlohmann::json{{"commands", s.commands_seen},
+                                  {"bad_commands", s.bad_commands},
+                                  {"encoders", s.encoders_seen},
+                                  {"bad_encoders", s.bad_encoders}}
+                       .dump();
+        return rt::Outcome::Ok();
+      });
+  spec.activity<SetVelocity>("SetVelocity",
+                             "drive at (v, w) and pan at pan_rate for duration_s, then stop (ramped); "
+                             "DONE at rest, with the odometry")
+      .raises({kDisabled, kLimit, kStopped});
+  spec.every_period(every_period);
+  return spec;
+}
+
+}  // namespace hibre::base

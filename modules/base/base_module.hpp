@@ -1,0 +1,42 @@
+#pragma once
+// The base module ("base", executable hibre-base): the robot's wheel and pan
+// driver. Its declaration (parameters, services, posters, inputs, exceptions,
+// period) is make_spec() in base_module.cpp; the logic is the pure core
+// driver.hpp (limiter.hpp, odometry.hpp).
+//
+//   inputs   command   hibre.wheel_command_t  HIBRE/servo/command
+//            encoders  hibre.hw_encoders_t    HIBRE_HW/encoders
+//   output   hibre.hw_motors_t on HIBRE_HW/motors (parameter motors_channel), every period
+//   poster   odometry  hibre.odometry_t       HIBRE/base/odometry, every period
+//   period   10 ms
+#include <string>
+
+#include "bus.hpp"
+#include "robot/geometry.hpp"
+#include "spec.hpp"
+
+namespace hibre::base {
+
+inline const char* const kDefaultMotorsChannel = "HIBRE_HW/motors";
+inline const char* const kDefaultCommandChannel = "HIBRE/servo/command";
+inline const char* const kDefaultEncodersChannel = "HIBRE_HW/encoders";
+
+// Exceptions of the base's services (besides the runtime's).
+inline const char* const kDisabled = "disabled";  // SetVelocity while disabled, or ended by Disable
+inline const char* const kLimit = "limit";        // SetVelocity beyond the limits
+inline const char* const kStopped = "stopped";    // SetVelocity ended early by Stop
+
+rt::ModuleSpec make_spec();
+
+// The bus the motor commands go out on: the runtime publishes only posters
+// (HIBRE/<module>/<name>) and hw_motors_t goes to the hardware's own channel.
+// Until it is attached, nothing goes to the motors. The bus must outlive the
+// module's task.
+void attach_motors_bus(rt::ModuleSpec& spec, rt::Bus& bus);
+
+// The geometry of a robot parameter: a preset name ([a-z0-9_]+, in
+// modules/robot/presets) or a path to a YAML file. Throws with a message
+// naming the file and what is wrong.
+robot::Geometry load_robot(const std::string& preset_or_path);
+
+}  // namespace hibre::base
