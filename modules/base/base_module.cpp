@@ -197,7 +197,8 @@ rt::ModuleSpec make_spec() {
   rt::ModuleSpec spec("base",
                       "the wheel and pan driver: limits (speed, acceleration keeping the curvature, "
                       "pan rate and angle), a watchdog on the command's reception time, odometry "
-                      "from the encoders (eq. 13, exact arcs)");
+                      "from the encoders (eq. 13, exact arcs); every period it sends hibre.hw_motors_t "
+                      "on the channel of parameter motors_channel (HIBRE_HW/motors)");
   spec.state(st);
   spec.period(0.01)
       .parameter("robot", rt::ParamType::String, kDefaultRobot,
