@@ -164,12 +164,17 @@ class Decoder {
   json decode_array(const StructType& t, const Member& m, size_t d, const json::object_t& done,
                     const Path& p, int depth) {
     const Dimension& dim = m.dims[d];
-    int64_t count = dim.fixed_size;
-    if (dim.variable) {
-      // The size member comes earlier in the struct, so it is decoded already.
-      count = done.at(t.members[static_cast<size_t>(dim.size_member)].name).get<int64_t>();
-      if (count < 0) fail(p, "negative array size " + dim.size_text + " = " + std::to_string(count));
+    // A size member comes earlier in the struct, so it is decoded already.
+    const auto size_of = [&](const Dimension& v) {
+      return done.at(t.members[static_cast<size_t>(v.size_member)].name).get<int64_t>();
+    };
+    if (d == 0) {  // all sizes, even those an empty outer dimension never reaches
+      for (const auto& v : m.dims) {
+        if (v.variable && size_of(v) < 0)
+          fail(p, "negative array size " + v.size_text + " = " + std::to_string(size_of(v)));
+      }
     }
+    const int64_t count = dim.variable ? size_of(dim) : dim.fixed_size;
     check_count(count, element_min_size(m, d + 1), p);
     const bool last = d + 1 == m.dims.size();
     const auto n = static_cast<size_t>(count);

@@ -26,13 +26,21 @@ add_custom_command(
 add_custom_target(hibre_lcm_schema_test_gen DEPENDS ${test_gen_stamp})
 
 # The list of generated C++ types, taken from lcm-gen's output headers (not
-# from our parser), so that a type our parser missed still shows up.
+# from our parser), so that a type our parser missed still shows up. It
+# depends on those headers (lcmtypes/ names them after the files), so that it
+# is redone whenever lcm-gen runs again, e.g. for a new .lcm file.
 set(type_table ${CMAKE_CURRENT_BINARY_DIR}/type_table.hpp)
+set(hibre_headers)
+foreach(f ${hibre_lcm})
+  get_filename_component(n ${f} NAME_WE)
+  list(APPEND hibre_headers ${hibre_gen}/hibre/${n}.hpp)
+endforeach()
 add_custom_command(
   OUTPUT ${type_table}
   COMMAND ${CMAKE_COMMAND} -DOUT=${type_table} -DDIRS=${hibre_gen}:${test_gen}
           -P ${CMAKE_CURRENT_SOURCE_DIR}/make_type_table.cmake
-  DEPENDS ${test_gen_stamp} ${hibre_lcm} ${CMAKE_CURRENT_SOURCE_DIR}/make_type_table.cmake
+  DEPENDS ${test_gen_stamp} ${hibre_lcm} ${hibre_headers}
+          ${CMAKE_CURRENT_SOURCE_DIR}/make_type_table.cmake
   COMMENT "lcm schema test: table of generated types"
   VERBATIM)
 

@@ -174,6 +174,10 @@ TEST(LcmSchemaDecode, BadSizesAndStrings) {
                 ": 2147483647 elements of at least 4 bytes, " +
                 std::to_string(arrays.size() - (8 + 4 + 2 + 2 + 1 + 8 + 24 + 24)) + " bytes left");
 
+  arrays = cpp_encode(schematest::arrays_t{});  // no rows, so table[rows][cols] never reads cols
+  arrays[14] = arrays[15] = 0xFF;                // cols = -1
+  EXPECT_EQ(decode_error("arrays_t", arrays), "table: negative array size cols = -1");
+
   const size_t text_at = 8 + 1 + 2 + 4 + 8 + 4 + 8;  // the string length of primitives_t.text
   auto prims = cpp_encode(test::some_primitives());
   put_int32(prims, text_at, 0);

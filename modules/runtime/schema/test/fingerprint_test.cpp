@@ -5,7 +5,6 @@
 
 #include <gtest/gtest.h>
 
-#include <regex>
 #include <set>
 #include <sstream>
 
@@ -44,9 +43,11 @@ std::optional<uint64_t> base_hash_in_header(const std::string& full_name) {
     } catch (const std::runtime_error&) {
       continue;
     }
-    std::smatch m;
-    if (std::regex_search(text, m, std::regex("uint64_t hash = 0x([0-9a-f]{16})LL")))
-      return std::stoull(m[1].str(), nullptr, 16);
+    // (Not std::regex: GCC 12 warns inside it in sanitizer builds.)
+    const std::string marker = "uint64_t hash = 0x";
+    const size_t at = text.find(marker);
+    if (at != std::string::npos && text.compare(at + marker.size() + 16, 2, "LL") == 0)
+      return std::stoull(text.substr(at + marker.size(), 16), nullptr, 16);
   }
   return std::nullopt;
 }

@@ -3,6 +3,7 @@
 // bytes that decode to the same JSON.
 #include <gtest/gtest.h>
 
+#include <cstdlib>
 #include <random>
 
 #include "hibre/lcmschema/decoder.hpp"
@@ -19,9 +20,10 @@ using Bytes = std::vector<uint8_t>;
 Bytes mutate(Bytes b, std::mt19937_64& rng) {
   switch (rng() % 5) {
     case 0:  // flip a few bytes; keep the fingerprint often, to get past it
-      for (int k = 0, n = 1 + static_cast<int>(rng() % 4); k < n && !b.empty(); ++k)
-        b[(rng() % 2 ? 8 : 0) + rng() % std::max<size_t>(1, b.size() - 8) % b.size()] ^=
-            static_cast<uint8_t>(1 + rng() % 255);
+      for (int k = 0, n = 1 + static_cast<int>(rng() % 4); k < n && !b.empty(); ++k) {
+        const size_t at = b.size() > 8 && rng() % 2 ? 8 + rng() % (b.size() - 8) : rng() % b.size();
+        b[at] ^= static_cast<uint8_t>(1 + rng() % 255);
+      }
       break;
     case 1:  // cut
       b.resize(rng() % (b.size() + 1));
@@ -46,7 +48,9 @@ Bytes mutate(Bytes b, std::mt19937_64& rng) {
 
 TEST(LcmSchemaFuzz, MutatedBuffersDecodeOrFailCleanly) {
   const Registry& registry = test::test_registry();
-  std::mt19937_64 rng(4242);
+  // Deterministic by default; HIBRE_FUZZ_SEED=n explores other cases.
+  const char* seed_text = std::getenv("HIBRE_FUZZ_SEED");
+  std::mt19937_64 rng(seed_text != nullptr ? std::strtoull(seed_text, nullptr, 10) : 4242);
   size_t decoded = 0, refused = 0;
   for (const StructType* type : registry.types()) {
     for (int seed = 0; seed < 8; ++seed) {

@@ -96,6 +96,25 @@ TEST(LcmSchemaRegistry, RejectsWithFileAndLine) {
             std::string::npos);
 }
 
+TEST(LcmSchemaRegistry, DescribeWritesTheDeclarationBack) {
+  const Registry r = test::registry_of({{"d.lcm", R"(package p;
+struct d_t {
+  const int8_t A = 1, B = 0x2;
+  int32_t n;  // comments are not kept
+  q.other_t things[n][3];
+  string names[n];
+}
+)"},
+                                        {"o.lcm", "package q; struct other_t { }"}});
+  EXPECT_EQ(describe(r.get("p.d_t")),
+            "struct p.d_t\n{\n  const int8_t A = 1;\n  const int8_t B = 0x2;\n  int32_t n;\n"
+            "  q.other_t things[n][3];\n  string names[n];\n}\n");
+  // What it writes parses to the same type.
+  const Registry again = test::registry_of(
+      {{"again.lcm", describe(r.get("p.d_t"))}, {"o.lcm", "package q; struct other_t { }"}});
+  EXPECT_EQ(again.get("p.d_t").fingerprint, r.get("p.d_t").fingerprint);
+}
+
 TEST(LcmSchemaRegistry, MinimumEncodedSizes) {
   const Registry r = test::registry_of({{"a.lcm", R"(
 struct a_t { int8_t a; int16_t b; int32_t c; int64_t d; float e; double f; boolean g; byte h; }
