@@ -158,6 +158,7 @@ class SetVelocity : public rt::Activity<hibre::base_velocity_t, hibre::odometry_
     d.end_drive(token_);
     if (s.phase == DrivePhase::Finished) {
       fill(ctx, output);
+      output.command_source = to_string(CommandSource::Drive);
       return rt::Step::Done();
     }
     if (s.reason == "disabled") return rt::Step::Fail(kDisabled, "SetVelocity ended by Disable");

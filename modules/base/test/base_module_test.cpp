@@ -163,9 +163,13 @@ TEST(BaseModule, SetVelocityRunsForItsDurationAndEndsStopped) {
   ASSERT_EQ(r.status, S::Done);
   hibre::odometry_t out{};
   ASSERT_TRUE(rt::decode(r.payload.data(), r.payload.size(), out));
-  // The ramp down mirrors the ramp up: v * duration, as the hardware moved.
+  EXPECT_EQ(out.command_source, "SetVelocity");
+  EXPECT_EQ(out.cmd_q_ri, 0);
+  // The ramp down mirrors the ramp up: v * duration, as the hardware moved. The
+  // encoders of the last non-zero command came back before the period that
+  // sent zero, so the DONE output is the final pose.
   EXPECT_NEAR(rig.truth.x, 0.25, 1e-9);
-  // The odometry lags the motors by a period (encoders come back after them).
+  EXPECT_NEAR(out.x, 0.25, 1e-9);
   rig.periods(1);
   EXPECT_NEAR(rig.last_odometry().x, 0.25, 1e-9);
   EXPECT_EQ(rig.module.status().n_activities, 0);
