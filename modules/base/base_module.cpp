@@ -39,6 +39,7 @@ struct State {
   double max_wheel_speed = -1, max_wheel_accel = -1, max_pan_rate = -1;
   int64_t commands_seen = 0, encoders_seen = 0;  // input counts already taken
   int64_t bad_commands = 0, bad_encoders = 0;    // not finite: ignored
+  std::string config_error;  // the robot parameter that could not be loaded (the last one)
 };
 State& base(rt::Context& ctx) { return ctx.state<State>(); }
 
@@ -51,9 +52,14 @@ void sync(rt::Context& ctx) {
   const auto& p = ctx.params();
   const std::string robot = p.string("robot");
   if (robot != st.robot) {
-    st.driver.set_geometry(load_robot(robot));  // the validator loaded it already
     st.robot = robot;
-    st.max_wheel_speed = -1;  // re-apply the limits to the new robot
+    try {
+      st.driver.set_geometry(load_robot(robot));  // the validator loaded it already...
+      st.config_error.clear();
+    } catch (const std::exception& e) {
+      st.config_error = e.what();  // ...but the file may have changed since: keep the last robot
+    }
+    st.max_wheel_speed = -1;  // re-apply the limits to the robot in force
   }
   if (p.number("watchdog_s") != st.watchdog_s) {
     st.watchdog_s = p.number("watchdog_s");
@@ -282,13 +288,15 @@ rt::ModuleSpec make_spec() {
                                 return rt::Outcome::Ok();
                               });
   spec.function<Empty, hibre::text_t>(
-      "Statistics", "counts of inputs ignored as not finite, as JSON",
+      "Statistics", "inputs seen and ignored as not finite, the robot in force, as JSON",
       [](rt::Context& ctx, const Empty&, hibre::text_t& out) {
         const State& s = base(ctx);
         out.text = nlohmann::json{{"commands", s.commands_seen},
                                   {"bad_commands", s.bad_commands},
                                   {"encoders", s.encoders_seen},
-                                  {"bad_encoders", s.bad_encoders}}
+                                  {"bad_encoders", s.bad_encoders},
+                                  {"robot", s.driver.geometry().name},
+                                  {"config_error", s.config_error}}
                        .dump();
         return rt::Outcome::Ok();
       });

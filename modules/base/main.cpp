@@ -12,7 +12,9 @@
 #include "base/base_module.hpp"
 #include "module.hpp"
 
-int main(int argc, char** argv) {
+namespace {
+
+int run(int argc, char** argv) {
   using namespace hibre;
   rt::ModuleSpec spec = base::make_spec();
   CLI::App app{spec.doc(), "hibre-base"};
@@ -66,6 +68,17 @@ int main(int argc, char** argv) {
     module.run();
     return 0;
   } catch (const std::exception& e) {
+    std::fprintf(stderr, "hibre-base: %s\n", e.what());
+    return 2;
+  }
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  try {
+    return run(argc, argv);
+  } catch (const std::exception& e) {  // e.g. the default robot preset cannot be read
     std::fprintf(stderr, "hibre-base: %s\n", e.what());
     return 2;
   }
