@@ -26,3 +26,17 @@ hibre_gtest(hibre_tracker_test
   test/test_kalman.cpp test/test_blob_finder.cpp test/test_detector.cpp test/test_tracker.cpp
   test/test_robustness.cpp test/frames.cpp)
 target_link_libraries(hibre_tracker_test PRIVATE hibre_tracker_core hibre_sim_render opencv_video)
+
+# The module process: the core behind the component runtime.
+add_library(hibre_tracker_module STATIC tracker_module.cpp)
+target_include_directories(hibre_tracker_module PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(hibre_tracker_module PUBLIC hibre_tracker_core hibre_runtime)
+hibre_warnings(hibre_tracker_module)
+
+add_executable(hibre-tracker main.cpp)
+target_link_libraries(hibre-tracker PRIVATE hibre_tracker_module)
+hibre_warnings(hibre-tracker)
+
+hibre_gtest(hibre_tracker_module_test test/test_tracker_module.cpp test/frames.cpp)
+target_include_directories(hibre_tracker_module_test PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/test)
+target_link_libraries(hibre_tracker_module_test PRIVATE hibre_tracker_module hibre_sim_render)

@@ -125,13 +125,19 @@ TargetTracker::Measured TargetTracker::measure_dot(const GrayView& frame, const 
     // Nearest blob of plausible size; else report why the nearest one fails.
     const Blob* best = nullptr;
     const Blob* nearest = nullptr;
+    m.candidates.clear();
     for (const Blob& b : blobs) {
       const double dist = (b.centroid - c).squaredNorm();
       if (!nearest || dist < (nearest->centroid - c).squaredNorm()) nearest = &b;
       const double ratio = static_cast<double>(b.pixel_count) / dot.pixel_count;
       if (ratio > cfg_.max_area_change || ratio < 1 / cfg_.max_area_change) continue;
+      m.candidates.push_back(b);
       if (!best || dist < (best->centroid - c).squaredNorm()) best = &b;
     }
+    std::sort(m.candidates.begin(), m.candidates.end(), [&c](const Blob& a, const Blob& b) {
+      return (a.centroid - c).squaredNorm() < (b.centroid - c).squaredNorm();
+    });
+    if (m.candidates.size() > 4) m.candidates.resize(4);
     if (!nearest) {
       // Nothing where a dot predicted at (or past) the image's edge would be: it left.
       const double e = dot.half_extent;
@@ -149,30 +155,71 @@ TargetTracker::Measured TargetTracker::measure_dot(const GrayView& frame, const 
       continue;
     }
     m.blob = *best;
-    if (best->touches_image_border) {
-      m.status = PointStatus::out_of_image;
-      return m;
+    if (best->touches_window_border && !best->touches_image_border && attempt == 0) {
+      centre = best->centroid;
+      h = std::min<double>(2 * h, std::max<double>(cfg_.max_window_half, half_min));
+      continue;
     }
-    if (best->touches_window_border) {
-      if (attempt == 0) {
-        centre = best->centroid;
-        h = std::min<double>(2 * h, std::max<double>(cfg_.max_window_half, half_min));
-        continue;
-      }
-      m.status = PointStatus::merged;
-      return m;
-    }
-    if (best->bright - best->dark < cfg_.detector.min_contrast) {
-      m.status = PointStatus::low_contrast;
-    } else if (best->fill_ratio < cfg_.min_fill_ratio || best->fill_ratio > cfg_.max_fill_ratio ||
-               best->enclosure < cfg_.min_enclosure) {
-      m.status = PointStatus::shape_jump;
-    } else {
-      m.status = PointStatus::ok;
-    }
+    m.status = classify(*best);
     return m;
   }
   return m;
+}
+
+PointStatus TargetTracker::classify(const Blob& b) const {
+  if (b.touches_image_border) return PointStatus::out_of_image;
+  if (b.touches_window_border) return PointStatus::merged;
+  if (b.bright - b.dark < cfg_.detector.min_contrast) return PointStatus::low_contrast;
+  if (b.fill_ratio < cfg_.min_fill_ratio || b.fill_ratio > cfg_.max_fill_ratio || b.enclosure < cfg_.min_enclosure)
+    return PointStatus::shape_jump;
+  return PointStatus::ok;
+}
+
+// Two dots took one blob: the target moved by more than half its dot spacing
+// from the prediction (typically right after a detection, when the velocity
+// is not known yet), and each dot's nearest blob is a neighbour's. The
+// one-to-one assignment of dots to the candidate blobs of their windows with
+// the least sum of squared distances to the predictions undoes that: a common
+// shift costs less when every dot takes its own blob.
+void TargetTracker::resolve_shared_blobs(std::array<Measured, 4>& m) const {
+  bool shared = false;
+  for (size_t i = 0; i < 4; ++i) {
+    for (size_t j = i + 1; j < 4; ++j) {
+      shared = shared || (m[i].blob.pixel_count > 0 && m[j].blob.pixel_count > 0 &&
+                          overlap(m[i].blob.box, m[j].blob.box));
+    }
+  }
+  if (!shared) return;
+  for (const Measured& x : m) {
+    if (x.candidates.empty()) return;  // a dot with nothing to take: it is lost anyway
+  }
+  std::array<size_t, 4> pick{}, best{};
+  double best_cost = -1;
+  // At most 4^4 assignments.
+  for (pick[0] = 0; pick[0] < m[0].candidates.size(); ++pick[0]) {
+    for (pick[1] = 0; pick[1] < m[1].candidates.size(); ++pick[1]) {
+      for (pick[2] = 0; pick[2] < m[2].candidates.size(); ++pick[2]) {
+        for (pick[3] = 0; pick[3] < m[3].candidates.size(); ++pick[3]) {
+          bool distinct = true;
+          double cost = 0;
+          for (size_t i = 0; i < 4 && distinct; ++i) {
+            const Blob& bi = m[i].candidates[pick[i]];
+            cost += (bi.centroid - dots_[i].filter.position()).squaredNorm();
+            for (size_t j = 0; j < i; ++j) distinct = distinct && !overlap(bi.box, m[j].candidates[pick[j]].box);
+          }
+          if (distinct && (best_cost < 0 || cost < best_cost)) {
+            best_cost = cost;
+            best = pick;
+          }
+        }
+      }
+    }
+  }
+  if (best_cost < 0) return;
+  for (size_t k = 0; k < 4; ++k) {
+    m[k].blob = m[k].candidates[best[k]];
+    m[k].status = classify(m[k].blob);
+  }
 }
 
 void TargetTracker::track(const GrayView& frame, double dt, TrackerOutput& out) {
@@ -181,6 +228,7 @@ void TargetTracker::track(const GrayView& frame, double dt, TrackerOutput& out) 
     dots_[k].filter.predict(dt, cfg_.acceleration_psd);
     m[k] = measure_dot(frame, dots_[k]);
   }
+  resolve_shared_blobs(m);
   // A dot's blob that covers another dot's predicted position, or two dots on
   // one blob or on touching blobs: merged.
   for (size_t i = 0; i < 4; ++i) {

@@ -8,6 +8,7 @@
 // -> (found again) -> tracking. Detecting and lost both search the whole
 // frame on every frame; `reset` returns to detecting.
 #include <array>
+#include <vector>
 
 #include "blob_finder.hpp"
 #include "config.hpp"
@@ -40,9 +41,12 @@ class TargetTracker {
     Blob blob;
     PointStatus status = PointStatus::not_found;
     PixelRect window;
+    std::vector<Blob> candidates;  // blobs of plausible size in the window, nearest first (at most 4)
   };
 
-  Measured measure_dot(const GrayView& frame, const Dot& dot) ;
+  Measured measure_dot(const GrayView& frame, const Dot& dot);
+  PointStatus classify(const Blob& b) const;
+  void resolve_shared_blobs(std::array<Measured, 4>& m) const;
   void track(const GrayView& frame, double dt, TrackerOutput& out);
   void detect(const GrayView& frame, TrackerOutput& out);
   void fill_point(TrackedPoint& p, const Eigen::Vector2d& pixel) const;

@@ -191,5 +191,25 @@ TEST(Tracker, ReportsTwoDotsMerging) {
   EXPECT_TRUE(merged);
 }
 
+// Right after a detection the Kalman velocity is zero, so a target moving by
+// more than half its dot spacing per frame puts each dot's prediction nearer
+// a neighbour's blob: the one-to-one assignment keeps every dot on its own.
+TEST(Tracker, KeepsEachDotOnItsOwnBlobWhenTheFirstMoveExceedsHalfTheSpacing) {
+  const render::Scene s = render::typical_room();
+  // 2.5 m from the plate the dots are 48 px apart; turning 0.06 rad a frame
+  // moves them 36 px.
+  const Trajectory r = run(s, 8, [](double t) {
+    return render::camera_looking({7.995 - 2.5, 3.0, 1.0}, 0.06 * t / kDt);
+  });
+  for (size_t i = 0; i < r.out.size(); ++i) {
+    ASSERT_EQ(r.out[i].state, TrackerState::tracking) << "frame " << i << ": " << r.out[i].reason;
+    EXPECT_EQ(r.out[i].detections, 1u);
+  }
+  expect_valid_points_accurate(r);
+  const double first_move = (*r.frames[1].truth[0] - *r.frames[0].truth[0]).norm();
+  const double spacing = (*r.frames[0].truth[1] - *r.frames[0].truth[0]).norm();
+  EXPECT_GT(first_move, 0.6 * spacing);
+}
+
 }  // namespace
 }  // namespace hibre::tracker
