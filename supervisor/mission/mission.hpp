@@ -58,12 +58,14 @@ struct Mission {
   std::string world;  // as written: a name under sim/worlds/ or a path
   SourceLocation world_where;
   ClockMode clock = ClockMode::sim;
+  SourceLocation clock_where;  // of `clock:`, or of the mission's map when it is not written
   double timeout_s = 0;  // > 0; the whole mission, from its first request
   int64_t seed = 1;      // the default seed (the CLI's --seed overrides it)
   std::vector<ModuleSpec> modules;
   std::vector<TaskSpec> tasks;  // at least one, in order
   PolicyTable on_exception;     // mission-wide defaults for every task
   std::optional<Request> stop;  // sent whenever the mission ends; default base.Stop
+  SourceLocation stop_where;    // of `stop:`, or of the mission's map for the default
   SuccessCriteria success;
 
   const ModuleSpec* module(const std::string& module_name) const;  // null if absent

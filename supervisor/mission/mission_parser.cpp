@@ -258,6 +258,7 @@ Mission parse_mission_text(const std::string& yaml, const std::string& file) {
   m.description = f.optional_string("description").value_or("");
   m.world = f.string("world");
   m.world_where = f.where("world");
+  m.clock_where = f.where("clock");
   if (auto clock = f.optional_string("clock")) {
     if (*clock == "sim") {
       m.clock = ClockMode::sim;
@@ -289,6 +290,7 @@ Mission parse_mission_text(const std::string& yaml, const std::string& file) {
   m.on_exception = parse_policy_table(f.get("on_exception"), file, "on_exception");
 
   const YAML::Node stop = f.get("stop");
+  m.stop_where = f.where("stop");
   if (stop.IsScalar() && stop.Scalar() == "none") {
     m.stop.reset();
   } else if (stop.IsDefined()) {

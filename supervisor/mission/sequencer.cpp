@@ -241,8 +241,9 @@ void Sequencer::on(double now, const ModuleReady& e, std::vector<Action>& out) {
 }
 
 void Sequencer::on(double now, const AbortMission& e, std::vector<Action>& out) {
+  const std::string how = e.outcome.empty() ? std::string(outcome::aborted) : e.outcome;
   abort_pending("the mission was aborted: " + e.reason, out);
-  finish(now, outcome::aborted, "aborted: " + e.reason, out);
+  finish(now, how, how + ": " + e.reason, out);
 }
 
 void Sequencer::on(double, const TimePassed&, std::vector<Action>&) {}

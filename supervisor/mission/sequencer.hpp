@@ -41,6 +41,7 @@ inline constexpr const char* reached = "reached";
 inline constexpr const char* timeout = "timeout";
 inline constexpr const char* module_failed = "module_failed";
 inline constexpr const char* aborted = "aborted";
+inline constexpr const char* collision = "collision";  // the simulator saw the robot touch an obstacle
 }  // namespace outcome
 
 // The exception names the sequencer itself gives to policies.
@@ -73,8 +74,9 @@ struct ModuleDead {  // its status poster stopped, or the launcher saw it exit
 struct ModuleReady {  // (re)started and publishing its status again
   std::string module;
 };
-struct AbortMission {  // e.g. Ctrl-C
+struct AbortMission {  // e.g. Ctrl-C, or a collision the simulator saw
   std::string reason;
+  std::string outcome = outcome::aborted;  // the mission's outcome, e.g. outcome::collision
 };
 struct TimePassed {};
 using Event = std::variant<TaskAccepted, TaskDone, TaskError, TaskInterrupted, ModuleDead,

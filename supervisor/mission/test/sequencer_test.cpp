@@ -200,6 +200,20 @@ TEST(Sequencer, AbortAndEventsAfterTheEnd) {
   EXPECT_EQ(s.outcome(), "aborted");
 }
 
+TEST(Sequencer, AnAbortMayNameTheOutcome) {
+  Sequencer s(mission({task("a", "base", 5), task("b", "base", 5)}));
+  const SendRequest a = sent(s.start(0));
+  const auto actions = s.handle(2.5, AbortMission{"touched wall-3", outcome::collision});
+  ASSERT_EQ(kinds(actions), "abort stop finish");
+  EXPECT_EQ(std::get<AbortRequest>(actions[0]).request_id, a.request_id);
+  EXPECT_EQ(finished(actions).outcome, "collision");
+  EXPECT_NE(finished(actions).message.find("wall-3"), std::string::npos);
+  EXPECT_EQ(s.outcome(), "collision");
+  EXPECT_EQ(s.records()[0].outcome, "collision");
+  EXPECT_EQ(s.records()[0].end_s, 2.5);
+  EXPECT_EQ(s.records()[1].outcome, "not_run");
+}
+
 TEST(Sequencer, BadInputIsRefused) {
   Sequencer s(mission({task("a", "base", 5)}));
   EXPECT_THROW(s.advance(0), std::logic_error) << "before start";

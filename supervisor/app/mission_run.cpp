@@ -1,0 +1,275 @@
+// MissionRun's phases: start, wait until every module is up, run the
+// sequencer (in lockstep: one step per tick, see LockstepGate), stop the
+// robot, stop the processes, write the summary.
+#include "app/mission_run.hpp"
+
+#include <signal.h>
+
+#include <filesystem>
+#include <fstream>
+
+#include "run/progress.hpp"
+
+namespace hibre::supervisor {
+namespace {
+
+namespace fs = std::filesystem;
+
+std::vector<std::string> without(std::vector<std::string> names, const std::string& name) {
+  std::vector<std::string> out;
+  for (auto& n : names)
+    if (n != name) out.push_back(std::move(n));
+  return out;
+}
+
+constexpr double kDeliveryWaitS = 1.0;   // for ACCEPTED before acknowledging a tick
+constexpr double kStopReplyWaitS = 1.5;  // for the stop request's reply at the end
+constexpr double kSimStopWaitS = 6.0;    // for the sim to end its last step
+
+}  // namespace
+
+MissionRun::MissionRun(RunConfig config)
+    : config_(std::move(config)),
+      mission_(*config_.mission),
+      console_(config_.show_progress, config_.tty),
+      bus_(""),
+      recorder_(std::make_unique<Recorder>((fs::path(config_.out_dir) / "run.lcmlog").string())),
+      client_(bus_, kSupervisorName),
+      link_(client_, *config_.book),
+      seq_(mission_),
+      liveness_(config_.dead_after_s, config_.startup_s) {
+  console_.log_to((fs::path(config_.out_dir) / "supervisor.log").string());
+  if (config_.plan.lockstep)
+    gate_.emplace(without(config_.plan.lockstep_members, kSupervisorName), config_.dead_after_s);
+  subscribe();
+}
+
+MissionRun::~MissionRun() = default;
+
+int MissionRun::run(const std::atomic<int>& signals) {
+  signals_ = &signals;
+  console_.line("mission '" + mission_.name + "' (" + mission_.file + "), " +
+                (config_.plan.lockstep ? "sim (lockstep)" : "wall") + " clock, world " +
+                config_.world_file + "; output in " + config_.out_dir);
+  if (start_modules() && wait_until_ready()) {
+    start_mission();
+    run_mission();
+  }
+  console_.end_progress();
+  finish_stop_requests();
+  stop_processes();
+  return write_summary();
+}
+
+bool MissionRun::start_modules() {
+  for (const auto& m : config_.plan.modules) {
+    try {
+      const pid_t pid = launcher_.start(m.process);
+      pids_[m.name].push_back(pid);
+      liveness_.expect(m.name, wall_s());
+      std::string cmd;
+      for (const auto& a : m.process.argv) cmd += (cmd.empty() ? "" : " ") + a;
+      console_.line("started " + m.name + " (pid " + std::to_string(pid) + "): " + cmd);
+    } catch (const launcher::LaunchError& e) {
+      fail_startup(mission::outcome::module_failed, e.what());
+      return false;
+    }
+  }
+  return true;
+}
+
+bool MissionRun::wait_until_ready() {
+  for (;;) {
+    pump(5);
+    service();
+    if (!outcome_.empty()) return false;
+    if (signals_->load() > signals_seen_) {
+      signals_seen_ = signals_->load();
+      fail_startup(mission::outcome::aborted, "interrupted by a signal while starting");
+      return false;
+    }
+    bool ready = liveness_.all_ready();
+    if (gate_) ready = ready && gate_->latest().has_value();
+    if (ready) return true;
+    std::string waiting;
+    for (const auto& n : liveness_.not_ready()) waiting += (waiting.empty() ? "" : ", ") + n;
+    Progress p;
+    p.phase = "starting";
+    p.wall_s = wall_s();
+    p.note = waiting.empty() ? "waiting for the first tick" : "waiting for " + waiting;
+    console_.progress(progress_line(p));
+  }
+}
+
+void MissionRun::start_mission() {
+  double now = wall_s();
+  if (gate_) {
+    // The first tick, once every module has acknowledged it.
+    std::optional<Tick> t;
+    while (!(t = gate_->take_ready(wall_s()))) {
+      pump(2);
+      service();
+      if (!outcome_.empty()) return;
+    }
+    acted_ = t;
+    now = static_cast<double>(t->utime) * 1e-6;
+  }
+  phase_ = Phase::running;
+  mission_wall_start_ = wall_s();
+  sim_start_ = sim_now_s();
+  measuring_ = true;
+  if (truth_) meter_.add_truth(*truth_);
+  char buf[96];
+  std::snprintf(buf, sizeof buf, "every module is up after %.2f s; the mission starts", wall_s());
+  console_.line(buf);
+  apply(seq_.start(now));
+  if (gate_) {
+    wait_for_delivery();
+    publish_ack(acted_->tick);
+  }
+}
+
+void MissionRun::run_mission() {
+  while (phase_ == Phase::running && !seq_.finished()) {
+    if (signals_->load() > signals_seen_) {
+      signals_seen_ = signals_->load();
+      handle(mission::AbortMission{"interrupted by a signal (SIGINT or SIGTERM)"});
+      break;
+    }
+    if (gate_) {
+      pump(2);
+      service();
+      step_lockstep();
+    } else {
+      pump(5);
+      service();
+      act(wall_s());
+    }
+    show_progress();
+  }
+}
+
+void MissionRun::step_lockstep() {
+  if (auto t = gate_->take_ready(wall_s())) {
+    acted_ = t;
+    for (const auto& m : gate_->take_stragglers())
+      console_.line(m + " has not acknowledged tick " + std::to_string(t->tick) + " within " +
+                    std::to_string(config_.dead_after_s) +
+                    " s: not waited for until it acknowledges again");
+    act(static_cast<double>(t->utime) * 1e-6);
+    wait_for_delivery();
+    publish_ack(t->tick);
+  }
+  if (gate_->take_reack() && acted_) publish_ack(acted_->tick);
+}
+
+void MissionRun::act(double now) {
+  for (const auto& e : link_.take_events()) handle(e);
+  if (seq_.started() && !seq_.finished()) apply(seq_.advance(now));
+  const Figures& f = meter_.figures();
+  if (measuring_ && !collision_reported_ && f.first_collision_utime) {
+    collision_reported_ = true;
+    char buf[160];
+    std::snprintf(buf, sizeof buf, "the robot touched %s at t = %.3f s (simulator's truth)",
+                  f.first_collision_with.empty() ? "an obstacle" : f.first_collision_with.c_str(),
+                  static_cast<double>(*f.first_collision_utime) * 1e-6);
+    handle(mission::AbortMission{buf, mission::outcome::collision});
+  }
+}
+
+// A request sent at tick T must reach its module before tick T+1 for the
+// run to repeat: wait for its ACCEPTED (or answer) before acknowledging T.
+void MissionRun::wait_for_delivery() {
+  const double until = wall_s() + kDeliveryWaitS;
+  while (!link_.all_delivered() && wall_s() < until) {
+    pump(1);
+    service();
+  }
+}
+
+void MissionRun::stop_robot(const std::string& outcome) {
+  std::vector<mission::Request> requests;
+  if (mission_.stop) requests.push_back(*mission_.stop);
+  // A mission that cannot go on also disables the base, so that nothing
+  // drives it until someone enables it again.
+  if (outcome != mission::outcome::reached && mission_.module("base") &&
+      config_.book->service("base", "Disable"))
+    requests.push_back({"base", "Disable", nlohmann::json::object()});
+  for (const auto& r : requests) {
+    if (!alive(r.module)) {
+      console_.line("cannot send " + r.module + "." + r.service + ": " + r.module + " is not running");
+      continue;
+    }
+    try {
+      stop_requests_.push_back(link_.send_plain(r));
+      console_.line("stopping the robot: " + r.module + "." + r.service);
+    } catch (const std::exception& e) {
+      console_.line("cannot send " + r.module + "." + r.service + ": " + e.what());
+    }
+  }
+  stop_requests_deadline_ = wall_s() + kStopReplyWaitS;
+}
+
+void MissionRun::finish_stop_requests() {
+  if (!stop_requests_deadline_) return;
+  auto all_answered = [&] {
+    for (int64_t id : stop_requests_) {
+      auto r = link_.reply(id);
+      if (!r || !r->final()) return false;
+    }
+    return true;
+  };
+  while (!all_answered() && wall_s() < *stop_requests_deadline_) {
+    pump(2);
+    service();
+    if (gate_) step_lockstep();
+  }
+  for (int64_t id : stop_requests_) {
+    auto r = link_.reply(id);
+    if (!r || !r->final())
+      console_.line("no final reply to a stop request (" + r.value_or(rt::Reply{}).service + ")");
+    else if (r->status != rt::Reply::Status::Done)
+      console_.line(r->service + ": " + rt::to_string(r->status) + " " + r->exception + " " +
+                    r->message);
+  }
+}
+
+void MissionRun::stop_processes() {
+  phase_ = Phase::stopping;
+  for (const auto& m : config_.plan.modules) liveness_.forget(m.name);
+  auto hurry = [&] {
+    if (signals_->load() <= signals_seen_) return;
+    signals_seen_ = signals_->load();
+    console_.line("a second signal: killing every module now");
+    for (const auto& p : launcher_.processes())
+      if (p.state == launcher::ProcessState::running || p.state == launcher::ProcessState::stopping)
+        ::kill(-p.pid, SIGKILL);
+  };
+  // The sim first, while the others still acknowledge its ticks, so that
+  // it ends its step at once instead of waiting for acknowledgements that
+  // will never come.
+  if (launcher_.has(kSimModule)) {
+    launcher_.request_stop(kSimModule);
+    const double until = wall_s() + kSimStopWaitS;
+    while (launcher_.info(kSimModule).state == launcher::ProcessState::stopping &&
+           wall_s() < until) {
+      pump(2);
+      service();
+      if (gate_) step_lockstep();
+      hurry();
+    }
+  }
+  for (const auto& p : launcher_.processes()) launcher_.request_stop(p.name);
+  while (launcher_.any_active()) {
+    pump(2);
+    service();
+    hurry();
+  }
+  // The modules' last status posters and replies, published as they ended.
+  const double until = wall_s() + 0.1;
+  while (wall_s() < until) pump(5);
+  recorder_->close();
+  if (recorder_->failed()) console_.line("WARNING: writing the log failed at least once (disk full?)");
+}
+
+}  // namespace hibre::supervisor

@@ -1,0 +1,248 @@
+// MissionRun's inputs: the bus (status posters, ticks, acknowledgements,
+// the ground truth, camera frames), the launcher's events and the liveness
+// rules; and the sequencer's actions as they are carried out.
+#include <signal.h>
+
+#include <cstring>
+
+#include <hibre/clock_tick_t.hpp>
+#include <hibre/ground_truth_t.hpp>
+#include <hibre/image_t.hpp>
+#include <hibre/module_status_t.hpp>
+#include <hibre/tick_ack_t.hpp>
+
+#include "app/mission_run.hpp"
+#include "module.hpp"
+
+namespace hibre::supervisor {
+namespace {
+
+// The simulator's channels (sim/app/sim_module.hpp).
+const char* const kTruthChannel = "HIBRE_SIM/truth";
+const char* const kCameraChannel = "HIBRE_HW/camera";
+
+template <class... F>
+struct overloaded : F... {
+  using F::operator()...;
+};
+template <class... F>
+overloaded(F...) -> overloaded<F...>;
+
+int64_t read_be64(const uint8_t* p) {
+  uint64_t v = 0;
+  for (int i = 0; i < 8; ++i) v = (v << 8) | p[i];
+  return static_cast<int64_t>(v);
+}
+
+TruthSample to_sample(const hibre::ground_truth_t& t) {
+  TruthSample s;
+  s.utime = t.utime;
+  s.x = t.x;
+  s.y = t.y;
+  s.theta = t.theta;
+  s.min_clearance = t.min_clearance;
+  s.collision = t.collision;
+  s.collided_with = t.collided_with;
+  s.n_points = t.n_points;
+  for (bool in : t.points_in_view) s.n_in_view += in ? 1 : 0;
+  return s;
+}
+
+}  // namespace
+
+void MissionRun::subscribe() {
+  recorder_->attach(bus_);
+  for (const auto& m : config_.plan.modules) {
+    const std::string name = m.name;
+    bus_.subscribe(rt::status_channel(name), [this, name](const rt::Message& msg) {
+      hibre::module_status_t st{};
+      if (!rt::decode(msg.data, msg.size, st) || st.module != name || !launcher_.has(name)) return;
+      // A status from an earlier process of the module is no sign of life.
+      if (st.pid != launcher_.info(name).pid) return;
+      if (!liveness_.heard(name, wall_s())) return;
+      console_.line(name + " is up (pid " + std::to_string(st.pid) + ", " + st.clock + " clock)");
+      if (phase_ == Phase::running) handle(mission::ModuleReady{name});
+    });
+  }
+  bus_.subscribe(kTruthChannel, [this](const rt::Message& msg) {
+    hibre::ground_truth_t t{};
+    if (!rt::decode(msg.data, msg.size, t)) return;
+    truth_ = to_sample(t);
+    if (measuring_) meter_.add_truth(*truth_);
+  });
+  bus_.subscribe(kCameraChannel, [this](const rt::Message& msg) {
+    // Only the stamp is needed: read it in place rather than copy a frame.
+    if (!measuring_ || msg.size < 16 || read_be64(msg.data) != hibre::image_t::getHash()) return;
+    meter_.add_camera_frame(read_be64(msg.data + 8));
+  });
+  if (!gate_) return;
+  bus_.subscribe(rt::kTickChannel, [this](const rt::Message& msg) {
+    hibre::clock_tick_t t{};
+    if (!rt::decode(msg.data, msg.size, t)) return;
+    gate_->on_tick({t.tick, t.utime}, wall_s());
+    // The clock source's ticks (resent every 20 ms while it waits) are its
+    // sign of life: its status poster pauses while it waits.
+    if (liveness_.heard(kSimModule, wall_s()))
+      console_.line(std::string(kSimModule) + " is up (ticking)");
+  });
+  bus_.subscribe(rt::kAckChannel, [this](const rt::Message& msg) {
+    hibre::tick_ack_t a{};
+    if (!rt::decode(msg.data, msg.size, a) || a.module == kSupervisorName) return;
+    gate_->on_ack(a.tick, a.module);
+  });
+}
+
+void MissionRun::pump(int timeout_ms) { client_.spin(timeout_ms); }
+
+void MissionRun::service() {
+  for (const auto& e : launcher_.poll()) on_launcher_event(e);
+  for (const auto& s : liveness_.check(wall_s())) on_silence(s);
+}
+
+void MissionRun::on_launcher_event(const launcher::Event& e) {
+  using K = launcher::Event::Kind;
+  switch (e.kind) {
+    case K::exited: {
+      if (e.expected) return;
+      down_.insert(e.name);
+      liveness_.forget(e.name);
+      if (gate_) gate_->leave(e.name);
+      link_.forget_module(e.name);
+      console_.line(e.message + (e.will_restart ? "" : "; not restarted"));
+      if (phase_ == Phase::starting) {
+        const bool refused = e.status && !e.status->signaled && e.status->code == 2;
+        fail_startup(mission::outcome::module_failed,
+                     "module '" + e.name + "' " + (e.status ? e.status->describe() : "ended") +
+                         " while starting" + log_tail(e.name),
+                     refused);
+      } else if (phase_ == Phase::running) {
+        handle(mission::ModuleDead{e.name, e.will_restart});
+      }
+      return;
+    }
+    case K::restarted:
+      pids_[e.name].push_back(e.pid);
+      down_.erase(e.name);
+      liveness_.expect(e.name, wall_s());
+      if (gate_) gate_->join(e.name);
+      console_.line(e.message);
+      return;
+    case K::gave_up:
+      console_.line(e.message);
+      if (phase_ == Phase::running) handle(mission::ModuleDead{e.name, false});
+      return;
+    case K::killed:
+    case K::restart_scheduled:
+    case K::restart_failed:
+      console_.line(e.message);
+      return;
+  }
+}
+
+void MissionRun::on_silence(const Silence& s) {
+  if (phase_ == Phase::stopping) return;
+  char buf[200];
+  if (s.never_heard) {
+    std::snprintf(buf, sizeof buf, "%s did not publish its status within %.1f s of its start",
+                  s.module.c_str(), s.silent_s);
+  } else {
+    std::snprintf(buf, sizeof buf, "%s published no status for %.2f s: declared dead",
+                  s.module.c_str(), s.silent_s);
+  }
+  // Its process may still run (hung): kill it, so that the launcher reports
+  // its end and applies its restart policy like for any other death.
+  if (launcher_.has(s.module)) {
+    const launcher::ProcessInfo p = launcher_.info(s.module);
+    if (p.state == launcher::ProcessState::running) {
+      ::kill(-p.pid, SIGKILL);
+      console_.line(std::string(buf) + "; SIGKILL sent to pid " + std::to_string(p.pid));
+      return;
+    }
+  }
+  console_.line(buf);
+}
+
+void MissionRun::handle(const mission::Event& e) {
+  if (!seq_.started() || seq_.finished()) return;
+  apply(seq_.handle(seq_now(), e));
+}
+
+void MissionRun::apply(const std::vector<mission::Action>& actions) {
+  for (const auto& action : actions) {
+    std::visit(
+        overloaded{
+            [&](const mission::SendRequest& r) {
+              try {
+                link_.send(r);
+              } catch (const std::exception& ex) {
+                // InterfaceBook::check() has ruled this out; say so if not.
+                console_.line("task " + r.task + ": cannot encode its request: " + ex.what());
+                return;
+              }
+              console_.line("task " + r.task + ": " + r.request.module + "." + r.request.service +
+                            " " + r.request.args.dump() +
+                            (r.attempt > 1 ? " (attempt " + std::to_string(r.attempt) + ")" : ""));
+            },
+            [&](const mission::AbortRequest& a) {
+              link_.abort(a);
+              console_.line("task " + a.task + ": aborting its request: " + a.reason);
+            },
+            [&](const mission::StopRobot&) {},  // sent with Finish, once the outcome is known
+            [&](const mission::Finish& f) {
+              outcome_ = f.outcome;
+              message_ = f.message;
+              mission_wall_end_ = wall_s();
+              sim_end_ = sim_now_s();
+              measuring_ = false;
+              console_.end_progress();
+              console_.line("mission ended: " + f.outcome + " (" + f.message + ")");
+              stop_robot(f.outcome);
+            },
+        },
+        action);
+  }
+  task_clock_.observe(seq_.records(), sim_now_s());
+}
+
+void MissionRun::publish_ack(int64_t tick) {
+  hibre::tick_ack_t ack{};
+  ack.tick = tick;
+  ack.module = kSupervisorName;
+  bus_.publish(rt::kAckChannel, ack);
+}
+
+bool MissionRun::alive(const std::string& module) const {
+  return down_.count(module) == 0 && launcher_.has(module) &&
+         launcher_.info(module).state == launcher::ProcessState::running;
+}
+
+double MissionRun::wall_s() const {
+  return std::chrono::duration<double>(Clock::now() - start_).count();
+}
+
+double MissionRun::seq_now() const {
+  if (gate_) return acted_ ? static_cast<double>(acted_->utime) * 1e-6 : 0.0;
+  return wall_s();
+}
+
+std::optional<double> MissionRun::sim_now_s() const {
+  if (gate_) {
+    if (!acted_) return std::nullopt;
+    return static_cast<double>(acted_->utime) * 1e-6;
+  }
+  if (!truth_) return std::nullopt;
+  return static_cast<double>(truth_->utime) * 1e-6;
+}
+
+void MissionRun::fail_startup(const std::string& outcome, const std::string& message,
+                              bool bad_input) {
+  if (!outcome_.empty()) return;
+  outcome_ = outcome;
+  message_ = message;
+  bad_input_ = bad_input_ || bad_input;
+  phase_ = Phase::stopping;
+  console_.end_progress();
+  console_.line("the mission cannot start: " + message);
+}
+
+}  // namespace hibre::supervisor

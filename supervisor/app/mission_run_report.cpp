@@ -1,0 +1,109 @@
+// MissionRun's reports: the progress line while it runs, summary.json and
+// the last lines at the end.
+#include <cstdio>
+#include <deque>
+#include <filesystem>
+#include <fstream>
+
+#include "app/mission_run.hpp"
+#include "run/progress.hpp"
+
+namespace hibre::supervisor {
+namespace {
+namespace fs = std::filesystem;
+}  // namespace
+
+void MissionRun::show_progress() {
+  Progress p;
+  p.phase = phase_ == Phase::running ? "running" : "stopping";
+  if (const mission::TaskRecord* r = seq_.current()) {
+    p.task = r->name;
+    p.attempt = r->attempts;
+    p.task_count = static_cast<int>(seq_.records().size());
+    for (size_t i = 0; i < seq_.records().size(); ++i)
+      if (&seq_.records()[i] == r) p.task_index = static_cast<int>(i) + 1;
+  }
+  if (auto now = sim_now_s(); now && sim_start_) p.sim_s = *now - *sim_start_;
+  p.wall_s = mission_wall_start_ ? wall_s() - *mission_wall_start_ : 0;
+  for (const auto& m : down_) p.note += (p.note.empty() ? "" : ", ") + m + " down";
+  console_.progress(progress_line(p));
+}
+
+std::string MissionRun::log_tail(const std::string& module) const {
+  const fs::path path = fs::path(config_.out_dir) / (module + ".log");
+  std::ifstream in(path);
+  std::deque<std::string> lines;
+  for (std::string line; std::getline(in, line);) {
+    if (line.rfind("# hibre-launcher:", 0) == 0) continue;
+    lines.push_back(line);
+    if (lines.size() > 6) lines.pop_front();
+  }
+  std::string out = "; " + path.string();
+  if (lines.empty()) return out + " is empty";
+  out += " ends with:";
+  for (const auto& l : lines) out += "\n    " + l;
+  return out;
+}
+
+int MissionRun::write_summary() {
+  SummaryInput in;
+  in.mission = &mission_;
+  in.clock = config_.plan.lockstep ? "sim" : "wall";
+  in.seed = config_.plan.seed;
+  in.world_file = config_.world_file;
+  in.outcome = outcome_.empty() ? std::string(mission::outcome::aborted) : outcome_;
+  in.message = message_;
+  in.tasks = &seq_.records();
+  in.task_clock = &task_clock_;
+  in.figures = meter_.figures();
+  in.has_truth = meter_.figures().samples > 0;
+  if (sim_start_ && sim_end_) in.sim_time_s = *sim_end_ - *sim_start_;
+  if (mission_wall_start_)
+    in.wall_time_s = mission_wall_end_.value_or(wall_s()) - *mission_wall_start_;
+  in.startup_wall_s = mission_wall_start_.value_or(wall_s());
+  for (const auto& p : launcher_.processes()) {
+    ModuleReport r;
+    r.name = p.name;
+    for (int pid : pids_[p.name]) r.pids.push_back(pid);
+    r.restarts = p.restarts;
+    r.state = launcher::to_string(p.state);
+    r.last_exit = p.last_exit ? p.last_exit->describe() : "";
+    r.log = fs::path(p.output_path).filename().string();
+    in.modules.push_back(std::move(r));
+  }
+  in.log_file = "run.lcmlog";
+  in.log_events = recorder_->events();
+  in.log_channels = recorder_->channels();
+
+  const nlohmann::json summary = make_summary(in);
+  const fs::path path = fs::path(config_.out_dir) / "summary.json";
+  {
+    std::ofstream out(path);
+    out << summary.dump(2) << '\n';
+  }
+  const bool success = summary["success"].get<bool>();
+  std::string figures;
+  char buf[256];
+  if (!summary["sim_time_s"].is_null() && !summary["real_time_factor"].is_null()) {
+    std::snprintf(buf, sizeof buf, "sim %.2f s in %.2f s wall (x%.1f real time)",
+                  summary["sim_time_s"].get<double>(), summary["wall_time_s"].get<double>(),
+                  summary["real_time_factor"].get<double>());
+    figures += buf;
+  }
+  if (!summary["path_length_m"].is_null()) {
+    std::snprintf(buf, sizeof buf, "; path %.3f m, min clearance %.3f m, %lld collision(s)",
+                  summary["path_length_m"].get<double>(),
+                  summary["min_clearance_m"].is_null() ? 0.0 : summary["min_clearance_m"].get<double>(),
+                  static_cast<long long>(summary["collisions"].get<int64_t>()));
+    figures += buf;
+  }
+  console_.line(std::string(success ? "SUCCESS" : "FAILURE") + ": outcome " + in.outcome +
+                (figures.empty() ? "" : "; " + figures));
+  for (const auto& f : summary["failed_criteria"]) console_.line("  failed: " + f.get<std::string>());
+  console_.line("log " + recorder_->path() + " (" + std::to_string(recorder_->events()) +
+                " messages); summary " + path.string());
+  if (bad_input_) return kBadInput;
+  return success ? kSuccess : kFailure;
+}
+
+}  // namespace hibre::supervisor

@@ -1,0 +1,110 @@
+#include "run/summary.hpp"
+
+#include <cmath>
+
+namespace hibre::supervisor {
+namespace {
+
+using nlohmann::json;
+
+template <class T>
+json or_null(const std::optional<T>& v) {
+  return v ? json(*v) : json(nullptr);
+}
+
+// Rounded for people reading the file; far below what anything measures.
+double tidy(double v) { return std::round(v * 1e6) / 1e6; }
+json tidy(const std::optional<double>& v) { return v ? json(tidy(*v)) : json(nullptr); }
+
+}  // namespace
+
+void TaskClock::observe(const std::vector<mission::TaskRecord>& records,
+                        std::optional<double> sim_s) {
+  if (marks_.size() < records.size()) marks_.resize(records.size());
+  if (!sim_s) return;
+  for (size_t i = 0; i < records.size(); ++i) {
+    if (records[i].start_s && !marks_[i].start) marks_[i].start = sim_s;
+    if (records[i].end_s && !marks_[i].end) marks_[i].end = sim_s;
+  }
+}
+
+std::optional<double> TaskClock::duration(size_t task) const {
+  if (task >= marks_.size() || !marks_[task].start || !marks_[task].end) return std::nullopt;
+  return *marks_[task].end - *marks_[task].start;
+}
+
+mission::RunFigures run_figures(const SummaryInput& in) {
+  mission::RunFigures r;
+  r.outcome = in.outcome;
+  r.collisions = in.figures.collisions;
+  r.sim_time_s = in.sim_time_s.value_or(0);
+  if (in.has_truth) {
+    r.min_clearance_m = in.figures.min_clearance_m;
+    r.features_out_of_view_frames = in.figures.features_out_of_view_frames;
+    r.final_distance_from_start_m = in.figures.final_distance_from_start_m;
+  }
+  // final_feature_error_px: measured once the tracker publishes features.
+  return r;
+}
+
+json make_summary(const SummaryInput& in) {
+  const mission::Mission& m = *in.mission;
+  const std::vector<std::string> failed =
+      mission::failed_criteria(m.success, run_figures(in));
+  const Figures& f = in.figures;
+  json s;
+  s["mission"] = m.name;
+  s["mission_file"] = m.file;
+  s["success"] = failed.empty();
+  s["outcome"] = in.outcome;
+  s["message"] = in.message;
+  s["failed_criteria"] = failed;
+  s["sim_time_s"] = tidy(in.sim_time_s);
+  s["wall_time_s"] = tidy(in.wall_time_s);
+  s["real_time_factor"] =
+      in.sim_time_s && in.wall_time_s > 0 ? json(tidy(*in.sim_time_s / in.wall_time_s)) : json(nullptr);
+  s["path_length_m"] = in.has_truth ? json(tidy(f.path_length_m)) : json(nullptr);
+  s["min_clearance_m"] = in.has_truth ? tidy(f.min_clearance_m) : json(nullptr);
+  s["collisions"] = in.has_truth ? json(f.collisions) : json(nullptr);
+  s["features_out_of_view_frames"] = in.has_truth ? or_null(f.features_out_of_view_frames) : json(nullptr);
+  s["final_feature_error_px"] = nullptr;  // measured once the tracker exists
+  s["final_distance_from_start_m"] = in.has_truth ? tidy(f.final_distance_from_start_m) : json(nullptr);
+  s["camera_frames"] = f.camera_frames;
+  if (f.first_collision_utime) {
+    s["first_collision"] = {{"sim_time_s", tidy(static_cast<double>(*f.first_collision_utime) * 1e-6)},
+                            {"with", f.first_collision_with}};
+  }
+  json tasks = json::array();
+  if (in.tasks) {
+    for (size_t i = 0; i < in.tasks->size(); ++i) {
+      const mission::TaskRecord& r = (*in.tasks)[i];
+      json t{{"name", r.name},
+             {"outcome", r.outcome},
+             {"sim_time_s", in.task_clock ? tidy(in.task_clock->duration(i)) : json(nullptr)},
+             {"attempts", r.attempts}};
+      if (!r.exception.empty()) {
+        t["exception"] = r.exception;
+        t["message"] = r.message;
+      }
+      tasks.push_back(std::move(t));
+    }
+  }
+  s["tasks"] = std::move(tasks);
+  s["clock"] = in.clock;
+  s["seed"] = in.seed;
+  s["world"] = in.world_file;
+  s["startup_wall_time_s"] = tidy(in.startup_wall_s);
+  json modules = json::array();
+  for (const auto& mr : in.modules)
+    modules.push_back({{"name", mr.name},
+                       {"pids", mr.pids},
+                       {"restarts", mr.restarts},
+                       {"state", mr.state},
+                       {"last_exit", mr.last_exit},
+                       {"log", mr.log}});
+  s["modules"] = std::move(modules);
+  s["log"] = {{"file", in.log_file}, {"events", in.log_events}, {"channels", in.log_channels}};
+  return s;
+}
+
+}  // namespace hibre::supervisor
