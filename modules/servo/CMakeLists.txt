@@ -2,6 +2,7 @@
 # hibre_servo_core is the pure core (Eigen only); the LCM module wires it later.
 add_library(hibre_servo_core STATIC
   checks.cpp
+  depth_estimate.cpp
   gain_schedule.cpp
   interaction.cpp
   servo_law.cpp)
@@ -9,6 +10,15 @@ add_library(hibre_servo_core STATIC
 target_include_directories(hibre_servo_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/..)
 target_link_libraries(hibre_servo_core PUBLIC Eigen3::Eigen)
 hibre_warnings(hibre_servo_core)
+
+# The module process: the core behind the component runtime (servo_module.hpp).
+add_library(hibre_servo_module STATIC goto_request.cpp servo_module.cpp)
+target_link_libraries(hibre_servo_module PUBLIC hibre_servo_core hibre_robot hibre_runtime)
+hibre_warnings(hibre_servo_module)
+
+add_executable(hibre-servo main.cpp)
+target_link_libraries(hibre-servo PRIVATE hibre_servo_module)
+hibre_warnings(hibre-servo)
 
 # ViSP is the oracle of the tests and the anchor of the benchmark only. Its
 # package config adds -fopenmp (and more) to CMAKE_CXX_FLAGS of the directory
@@ -32,6 +42,7 @@ function(hibre_servo_visp_targets)
   hibre_gtest(hibre_servo_test
     test/visp_oracle.cpp
     test/test_checks.cpp
+    test/test_depth_estimate.cpp
     test/test_gain_schedule.cpp
     test/test_interaction.cpp
     test/test_servo_law.cpp
@@ -40,3 +51,6 @@ function(hibre_servo_visp_targets)
   target_include_directories(hibre_servo_test SYSTEM PRIVATE ${VISP_INCLUDE_DIRS})
 endfunction()
 hibre_servo_visp_targets()
+
+hibre_gtest(hibre_servo_module_test test/test_servo_module.cpp)
+target_link_libraries(hibre_servo_module_test PRIVATE hibre_servo_module)

@@ -1,0 +1,338 @@
+#include "servo/servo_module.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <memory>
+#include <optional>
+#include <regex>
+#include <sstream>
+#include <stdexcept>
+
+#include <hibre/empty_t.hpp>
+#include <hibre/features_t.hpp>
+#include <hibre/goto_object_t.hpp>
+#include <hibre/goto_result_t.hpp>
+#include <hibre/odometry_t.hpp>
+#include <hibre/servo_state_t.hpp>
+#include <hibre/wheel_command_t.hpp>
+
+#include "context.hpp"
+#include "robot/geometry_yaml.hpp"
+#include "robot/kinematics.hpp"
+#include "servo/depth_estimate.hpp"
+#include "servo/goto_request.hpp"
+
+namespace hibre::servo {
+
+robot::Geometry load_robot(const std::string& preset_or_path) {
+  static const std::regex preset_name("[a-z0-9_]+");
+  if (std::regex_match(preset_or_path, preset_name)) return robot::load_preset(preset_or_path);
+  return robot::load_geometry(preset_or_path);
+}
+
+namespace {
+
+constexpr const char* kDefaultRobot = "hibre2bis";
+
+struct State {
+  const void* owner = nullptr;     // the GotoObject that publishes the posters, if one runs
+  hibre::servo_state_t poster{};   // the latest content, republished while idle
+};
+State& shared(rt::Context& ctx) { return ctx.state<State>(); }
+
+void publish_command(rt::Context& ctx, double q_ri, double q_le, double q_pan) {
+  hibre::wheel_command_t c{};
+  c.q_ri = q_ri;
+  c.q_le = q_le;
+  c.q_pan = q_pan;
+  ctx.publish("command", c);
+}
+
+Intrinsics intrinsics_of(const rt::Parameters& p) {
+  return {p.number("px"), p.number("py"), p.number("u0"), p.number("v0")};
+}
+
+std::string describe_or_empty(const GainSchedule& s, bool used) { return used ? s.describe() : ""; }
+
+const char* depth_name(DepthChoice d) { return to_string(d); }
+
+std::string format(double v) {
+  std::ostringstream o;
+  o << v;
+  return o.str();
+}
+
+class GotoObject : public rt::Activity<hibre::goto_object_t, hibre::goto_result_t> {
+ public:
+  rt::Outcome start(rt::Context& ctx) override {
+    camera_ = intrinsics_of(ctx.params());
+    try {
+      geometry_ = load_robot(ctx.params().string("robot"));
+      task_ = make_goto_task(input, camera_);
+    } catch (const std::exception& e) {
+      return rt::Outcome::Error(rt::exc::kInvalidArgument, e.what());
+    }
+    start_utime_ = ctx.now_utime();
+    fill_options();
+    shared(ctx).owner = this;
+    return rt::Outcome::Ok();
+  }
+
+  rt::Step step(rt::Context& ctx) override {
+    const double elapsed = static_cast<double>(ctx.now_utime() - start_utime_) * 1e-6;
+    poster_.elapsed_s = elapsed;
+    if (elapsed >= task_.timeout_s)
+      return end(ctx, "failed", rt::Step::Fail(kTimeout, "not at the goal after " + format(task_.timeout_s) +
+                                                             " s: max |e| = " + format(poster_.error_max_px) +
+                                                             " px, tolerance " + format(task_.tolerance_px) + " px"));
+    const auto* features = ctx.input<hibre::features_t>("features");
+    const auto* odometry = ctx.input<hibre::odometry_t>("odometry");
+    const std::string features_problem = check_features(ctx, features);
+    const std::string odometry_problem = check_odometry(ctx, odometry);
+    if (!servoing_) {
+      // Acquiring: wait (with a zero command) for both inputs, at most acquire_s.
+      if (features_problem.empty() && odometry_problem.empty()) {
+        servoing_ = true;
+        servo_start_utime_ = ctx.now_utime();
+      } else if (elapsed >= ctx.params().number("acquire_s")) {
+        return features_problem.empty()
+                   ? end(ctx, "failed", rt::Step::Fail(kNoOdometry, odometry_problem))
+                   : end(ctx, "failed", rt::Step::Fail(kFeaturesLost, features_problem));
+      } else {
+        poster_.state = "acquiring";
+        publish_command(ctx, 0, 0, 0);
+        ctx.publish("servo", poster_);
+        return rt::Step::Continue();
+      }
+    }
+    if (!features_problem.empty()) return end(ctx, "failed", rt::Step::Fail(kFeaturesLost, features_problem));
+    if (!odometry_problem.empty()) return end(ctx, "failed", rt::Step::Fail(kNoOdometry, odometry_problem));
+    return control(ctx, *features, *odometry);
+  }
+
+  void stop(rt::Context& ctx) override {
+    publish_command(ctx, 0, 0, 0);
+    if (shared(ctx).owner != this) return;  // a newer GotoObject took over
+    poster_.state = "stopped";
+    poster_.message = "interrupted";
+    poster_.command[0] = poster_.command[1] = poster_.command[2] = 0;
+    ctx.publish("servo", poster_);
+    shared(ctx).poster = poster_;
+    shared(ctx).owner = nullptr;
+  }
+
+  std::string state() const override { return servoing_ ? "servoing" : "acquiring"; }
+
+ private:
+  void fill_options() {
+    const ServoOptions& o = task_.options;
+    const bool scalar = o.gain.shape == GainShape::scalar;
+    poster_.state = "acquiring";
+    poster_.depth = depth_name(o.depth);
+    poster_.solver = task_.solver_name;
+    poster_.gain_shape = to_string(o.gain.shape);
+    poster_.scalar_argument = scalar ? to_string(o.gain.scalar_argument) : "";
+    poster_.gain = describe_or_empty(o.gain.scalar, scalar);
+    poster_.gain_u = describe_or_empty(o.gain.u, !scalar);
+    poster_.gain_v = describe_or_empty(o.gain.v, !scalar);
+    poster_.z_star = task_.z_star(0);
+    poster_.tolerance_px = task_.tolerance_px;
+    poster_.ramp_s = task_.ramp_s;
+    const int n = task_.n_points;
+    poster_.n_points = static_cast<int16_t>(n);
+    poster_.n_features = static_cast<int16_t>(2 * n);
+    poster_.s_px.assign(static_cast<size_t>(n), std::vector<double>(2, 0.0));
+    poster_.s_star_px.assign(static_cast<size_t>(n), std::vector<double>(2, 0.0));
+    for (int i = 0; i < n; ++i) {
+      poster_.s_star_px[static_cast<size_t>(i)] = {task_.s_star_px(2 * i), task_.s_star_px(2 * i + 1)};
+    }
+    poster_.depth_used.assign(static_cast<size_t>(n), 0.0);
+    poster_.e.assign(static_cast<size_t>(2 * n), 0.0);
+    poster_.lambda.assign(static_cast<size_t>(2 * n), 0.0);
+  }
+
+  // Why the features cannot drive the robot now, or "".
+  std::string check_features(rt::Context& ctx, const hibre::features_t* f) const {
+    if (f == nullptr) return "no features from the tracker";
+    const double age = static_cast<double>(ctx.now_utime() - f->header.utime) * 1e-6;
+    if (age > ctx.params().number("max_features_age_s"))
+      return "the latest features are " + format(age) + " s old";
+    if (f->n_points != task_.n_points || f->points.size() != static_cast<size_t>(task_.n_points))
+      return "the tracker gives " + std::to_string(f->n_points) + " points, the task has " +
+             std::to_string(task_.n_points) + " (tracker state " + f->state + ")";
+    if (!f->valid || f->state != "tracking")
+      return "tracker state " + f->state + (f->reason.empty() ? "" : ": " + f->reason);
+    for (size_t i = 0; i < f->points.size(); ++i) {
+      const auto& p = f->points[i];
+      if (!p.valid || !std::isfinite(p.u) || !std::isfinite(p.v))
+        return "point " + std::to_string(i) + " is not valid (" + p.status + ")";
+    }
+    return "";
+  }
+
+  std::string check_odometry(rt::Context& ctx, const hibre::odometry_t* o) const {
+    if (o == nullptr) return "no odometry from the base";
+    const double age = static_cast<double>(ctx.now_utime() - o->header.utime) * 1e-6;
+    if (age > ctx.params().number("max_odometry_age_s"))
+      return "the latest odometry is " + format(age) + " s old";
+    if (!std::isfinite(o->pan)) return "the odometry's pan angle is not finite";
+    return "";
+  }
+
+  rt::Step control(rt::Context& ctx, const hibre::features_t& f, const hibre::odometry_t& odometry) {
+    const int n = task_.n_points;
+    Eigen::VectorXd s_px(2 * n);
+    for (int i = 0; i < n; ++i) {
+      s_px(2 * i) = f.points[static_cast<size_t>(i)].u;
+      s_px(2 * i + 1) = f.points[static_cast<size_t>(i)].v;
+    }
+    ServoInput in;
+    in.s = to_normalized(s_px, camera_);
+    in.s_star = task_.s_star;
+    in.depth_star = task_.z_star;
+    in.depth = task_.z_star;
+    if (task_.options.depth != DepthChoice::desired) {
+      const std::optional<Eigen::VectorXd> z = depth_from_apparent_size(in.s, task_.s_star, task_.z_star(0));
+      if (!z)
+        return end(ctx, "failed",
+                   rt::Step::Fail(kSingular, "the current points coincide: their depth cannot be estimated"));
+      in.depth = *z;
+    }
+    in.jacobian = robot::camera_jacobian(geometry_, odometry.pan);
+    ServoOutput out;
+    try {
+      out = compute_servo_law(in, task_.options);
+    } catch (const std::invalid_argument& e) {
+      return end(ctx, "failed", rt::Step::Fail(kFeaturesLost, std::string("unusable features: ") + e.what()));
+    }
+    ++periods_;
+    if (f.frame_utime != last_frame_utime_) {
+      ++frames_;
+      last_frame_utime_ = f.frame_utime;
+    }
+    poster_.features_utime = f.header.utime;
+    poster_.frame_utime = f.frame_utime;
+    poster_.features_age_s = static_cast<double>(ctx.now_utime() - f.header.utime) * 1e-6;
+    poster_.pan = odometry.pan;
+    for (int i = 0; i < n; ++i) {
+      poster_.s_px[static_cast<size_t>(i)] = {s_px(2 * i), s_px(2 * i + 1)};
+      poster_.depth_used[static_cast<size_t>(i)] = in.depth(i);
+    }
+    for (int i = 0; i < 2 * n; ++i) {
+      poster_.e[static_cast<size_t>(i)] = out.error(i);
+      poster_.lambda[static_cast<size_t>(i)] = out.lambda(i);
+    }
+    poster_.error_max_px = error_max_px(out.error, camera_);
+    poster_.inverse_condition = out.inverse_condition;
+    poster_.periods = periods_;
+    for (int j = 0; j < 3; ++j) poster_.q_dot[j] = out.q_dot.size() > j ? out.q_dot(j) : 0.0;
+    if (out.status == ServoStatus::singular)
+      return end(ctx, "failed",
+                 rt::Step::Fail(kSingular, "L J is singular: sigma_min / sigma_max = " +
+                                               format(out.inverse_condition)));
+    if (poster_.error_max_px < task_.tolerance_px) {
+      output.error_max_px = poster_.error_max_px;
+      output.elapsed_s = poster_.elapsed_s;
+      output.periods = periods_;
+      output.frames = frames_;
+      return end(ctx, "done", rt::Step::Done());
+    }
+    // Soft start: the command grows from zero over ramp_s, so that the first
+    // one is not a step from rest.
+    const double since = static_cast<double>(ctx.now_utime() - servo_start_utime_) * 1e-6;
+    const double scale = task_.ramp_s > 0 ? std::min(1.0, since / task_.ramp_s) : 1.0;
+    for (int j = 0; j < 3; ++j) poster_.command[j] = scale * poster_.q_dot[j];
+    poster_.state = "servoing";
+    publish_command(ctx, poster_.command[0], poster_.command[1], poster_.command[2]);
+    ctx.publish("servo", poster_);
+    return rt::Step::Continue();
+  }
+
+  // Ends the task: a zero command, the final poster, and the module idle.
+  rt::Step end(rt::Context& ctx, const char* state, rt::Step how) {
+    publish_command(ctx, 0, 0, 0);
+    poster_.state = state;
+    poster_.message = how.error.message;
+    poster_.command[0] = poster_.command[1] = poster_.command[2] = 0;
+    ctx.publish("servo", poster_);
+    shared(ctx).poster = poster_;
+    if (shared(ctx).owner == this) shared(ctx).owner = nullptr;
+    return how;
+  }
+
+  Intrinsics camera_;
+  robot::Geometry geometry_;
+  GotoTask task_;
+  hibre::servo_state_t poster_{};
+  int64_t start_utime_ = 0;
+  int64_t servo_start_utime_ = 0;
+  bool servoing_ = false;
+  int64_t periods_ = 0;
+  int64_t frames_ = 0;
+  int64_t last_frame_utime_ = -1;
+};
+
+class Stop : public rt::Activity<hibre::empty_t, hibre::empty_t> {
+ public:
+  rt::Step step(rt::Context& ctx) override {
+    publish_command(ctx, 0, 0, 0);
+    return rt::Step::Done();
+  }
+  std::string state() const override { return "stopping"; }
+};
+
+rt::Validator loadable_robot() {
+  return [](const nlohmann::json& v) -> std::optional<std::string> {
+    try {
+      load_robot(v.get<std::string>());
+      return std::nullopt;
+    } catch (const std::exception& e) {
+      return std::string("is not a usable robot: ") + e.what();
+    }
+  };
+}
+
+}  // namespace
+
+rt::ModuleSpec make_spec() {
+  namespace v = rt::validators;
+  using rt::ParamType;
+  auto st = std::make_shared<State>();
+  st->poster.state = "idle";
+  rt::ModuleSpec spec("servo", "gain-scheduled image-based visual servoing on point features (paper, Section II)");
+  spec.state(st);
+  spec.period(0.05)
+      .parameter("robot", ParamType::String, kDefaultRobot,
+                 "robot geometry for the Jacobian (eq. 13-15): a preset (modules/robot/presets) or a file",
+                 loadable_robot())
+      .parameter("px", ParamType::Number, 600.0, "focal length in pixels, x (normalizes s and s*)", v::positive())
+      .parameter("py", ParamType::Number, 600.0, "focal length in pixels, y", v::positive())
+      .parameter("u0", ParamType::Number, 320.0, "principal point u (px)", v::in_range(0, 16384))
+      .parameter("v0", ParamType::Number, 240.0, "principal point v (px)", v::in_range(0, 16384))
+      .parameter("max_features_age_s", ParamType::Number, 0.5,
+                 "features older than this are lost (features_lost)", v::positive())
+      .parameter("max_odometry_age_s", ParamType::Number, 0.5,
+                 "odometry older than this is lost (no_odometry)", v::positive())
+      .parameter("acquire_s", ParamType::Number, 1.0,
+                 "GotoObject waits this long for valid features and odometry before failing", v::positive())
+      .exception(kFeaturesLost, "the tracker lost the target (or its features stopped coming)")
+      .exception(kNoOdometry, "no recent odometry: the pan angle is unknown")
+      .exception(kTimeout, "the goal was not reached within the task's timeout_s")
+      .exception(kSingular, "L J is rank-deficient: no command")
+      .poster<hibre::wheel_command_t>("command",
+                                      "joint velocities (q_ri, q_le, q_pan) for the base, every period of a task")
+      .poster<hibre::servo_state_t>("servo", "e, every lambda_i, the law's output, the command and the options")
+      .input<hibre::features_t>("features", kDefaultFeaturesChannel, "the tracker's features poster")
+      .input<hibre::odometry_t>("odometry", kDefaultOdometryChannel, "the base's odometry (its pan angle)");
+  spec.activity<GotoObject>("GotoObject",
+                            "bring the tracked points to s* (goto_object_t); DONE below tolerance_px")
+      .raises({kFeaturesLost, kNoOdometry, kTimeout, kSingular});
+  spec.activity<Stop>("Stop", "a zero command; interrupts GotoObject").interrupts({"GotoObject"});
+  spec.every_period([](rt::Context& ctx) {
+    State& s = shared(ctx);
+    if (s.owner == nullptr) ctx.publish("servo", s.poster);
+  });
+  return spec;
+}
+
+}  // namespace hibre::servo
