@@ -106,7 +106,7 @@ void InterfaceBook::check_parameters(const mission::ModuleSpec& m, const std::st
     }
     const std::string type = spec->value("type", "");
     if (!has_type(value, type))
-      throw MissionError(m.where, what + ".parameters." + name + ": expected a " + type +
+      throw MissionError(m.where, what + ".parameters." + name + ": must be of type " + type +
                                       ", got " + value.dump());
   }
 }

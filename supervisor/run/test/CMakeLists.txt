@@ -6,7 +6,7 @@ hibre_gtest(hibre_run_test
   figures_test.cpp
   summary_test.cpp
   progress_test.cpp)
-target_link_libraries(hibre_run_test PRIVATE hibre_run)
+target_link_libraries(hibre_run_test PRIVATE hibre_run hibre_runtime)
 target_compile_definitions(hibre_run_test PRIVATE
   HIBRE_MISSIONS_DIR="${PROJECT_SOURCE_DIR}/supervisor/missions"
   HIBRE_WORLDS_DIR="${PROJECT_SOURCE_DIR}/sim/worlds")
