@@ -14,3 +14,4 @@ endfunction()
 
 hibre_process_test(process.runtime_cli runtime/test_example_processes.py)
 hibre_process_test(process.lockstep runtime/test_lockstep_processes.py)
+hibre_process_test(process.supervisor_drive_square supervisor/test_drive_square.py)

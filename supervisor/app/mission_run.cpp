@@ -39,6 +39,7 @@ MissionRun::MissionRun(RunConfig config)
       seq_(mission_),
       liveness_(config_.dead_after_s, config_.startup_s) {
   console_.log_to((fs::path(config_.out_dir) / "supervisor.log").string());
+  if (auto desired = desired_points(mission_)) meter_.set_desired_points(*desired);
   if (config_.plan.lockstep)
     gate_.emplace(without(config_.plan.lockstep_members, kSupervisorName), config_.dead_after_s);
   subscribe();

@@ -45,6 +45,7 @@ TruthSample to_sample(const hibre::ground_truth_t& t) {
   s.collided_with = t.collided_with;
   s.n_points = t.n_points;
   for (bool in : t.points_in_view) s.n_in_view += in ? 1 : 0;
+  for (const auto& uv : t.points_px) s.points_px.push_back({uv[0], uv[1]});
   return s;
 }
 

@@ -118,6 +118,9 @@ RunPlan plan_run(const mission::Mission& m, const RunSettings& settings) {
     p.argv = {*exe};
     p.output_path = (fs::path(settings.out_dir) / (spec.name + ".log")).string();
     p.restart = to_launcher_policy(spec.restart);
+    // Marks every process of the run (children's children too), so that
+    // tools and tests can find what belongs to it.
+    p.env["HIBRE_RUN_DIR"] = settings.out_dir;
     if (launch.lockstep) members.push_back(spec.name);
     if (!is_sim) {
       p.argv.insert(p.argv.end(), {"--name", spec.name, "--clock", clock});

@@ -10,7 +10,8 @@
 // The sim is the lockstep clock source: under the sim clock it waits for
 // every other module and for the supervisor itself, which acknowledges ticks
 // like a module so that the simulator never runs ahead of the sequencer and
-// the recorder.
+// the recorder. Every process gets HIBRE_RUN_DIR=<out_dir> in its
+// environment.
 #include <cstdint>
 #include <optional>
 #include <string>

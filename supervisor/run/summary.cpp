@@ -43,7 +43,7 @@ mission::RunFigures run_figures(const SummaryInput& in) {
     r.features_out_of_view_frames = in.figures.features_out_of_view_frames;
     r.final_distance_from_start_m = in.figures.final_distance_from_start_m;
   }
-  // final_feature_error_px: measured once the tracker publishes features.
+  if (in.has_truth) r.final_feature_error_px = in.figures.final_feature_error_px;
   return r;
 }
 
@@ -67,7 +67,7 @@ json make_summary(const SummaryInput& in) {
   s["min_clearance_m"] = in.has_truth ? tidy(f.min_clearance_m) : json(nullptr);
   s["collisions"] = in.has_truth ? json(f.collisions) : json(nullptr);
   s["features_out_of_view_frames"] = in.has_truth ? or_null(f.features_out_of_view_frames) : json(nullptr);
-  s["final_feature_error_px"] = nullptr;  // measured once the tracker exists
+  s["final_feature_error_px"] = in.has_truth ? tidy(f.final_feature_error_px) : json(nullptr);
   s["final_distance_from_start_m"] = in.has_truth ? tidy(f.final_distance_from_start_m) : json(nullptr);
   s["camera_frames"] = f.camera_frames;
   if (f.first_collision_utime) {

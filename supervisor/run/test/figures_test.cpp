@@ -5,6 +5,8 @@
 
 #include <cmath>
 
+#include "mission/mission_parser.hpp"
+
 namespace hibre::supervisor {
 namespace {
 
@@ -118,6 +120,51 @@ TEST(FigureMeter, NonFinitePosesAreNotMeasured) {
   m.add_truth(at(3, 1, 0));
   EXPECT_DOUBLE_EQ(m.figures().path_length_m, 1.0);
   EXPECT_EQ(m.figures().samples, 2);
+}
+
+TEST(FeatureError, IsTheLargestDotDistanceUnderTheBestPairing) {
+  const Pixels desired{{260, 180}, {380, 180}, {380, 300}, {260, 300}};
+  // The same square, dots listed in another order, each moved by a known
+  // offset: the largest is 5 px (a 3-4-5 triangle).
+  const Pixels dots{{380 + 1, 300}, {260, 180 - 2}, {260 + 3, 300 + 4}, {380, 180 + 0.5}};
+  EXPECT_DOUBLE_EQ(*feature_error_px(dots, desired), 5.0);
+  EXPECT_DOUBLE_EQ(*feature_error_px(desired, desired), 0.0);
+  EXPECT_FALSE(feature_error_px({}, {}));
+  EXPECT_FALSE(feature_error_px(dots, Pixels(desired.begin(), desired.begin() + 3)));
+}
+
+TEST(FeatureError, TheMeterMeasuresItAtTheLastSample) {
+  FigureMeter m;
+  m.set_desired_points({{100, 100}, {200, 100}});
+  TruthSample s = at(1, 0, 0);
+  s.points_px = {{110, 100}, {200, 100}};
+  m.add_truth(s);
+  EXPECT_DOUBLE_EQ(*m.figures().final_feature_error_px, 10.0);
+  s.utime = 2;
+  s.points_px = {{101, 100}, {200, 100}};
+  m.add_truth(s);
+  EXPECT_DOUBLE_EQ(*m.figures().final_feature_error_px, 1.0);
+  FigureMeter without;
+  without.add_truth(s);
+  EXPECT_FALSE(without.figures().final_feature_error_px) << "no desired points: not measured";
+}
+
+TEST(FeatureError, TheDesiredPointsAreTheLastTasksSStar) {
+  const mission::Mission m = mission::parse_mission_text(R"(world: w
+timeout_s: 60
+modules:
+  - {name: servo, binary: hibre-servo}
+tasks:
+  - {module: servo, service: GotoObject, timeout_s: 5, args: {s_star_px: [[1, 2], [3, 4]]}}
+  - {module: servo, service: GotoObject, timeout_s: 5, args: {s_star_px: [[5, 6.5]]}}
+  - {module: servo, service: Other, timeout_s: 5, args: {s_star_px: "not points"}}
+)", "m.yaml");
+  const auto d = desired_points(m);
+  ASSERT_TRUE(d);
+  EXPECT_EQ(*d, (Pixels{{5, 6.5}}));
+  mission::Mission none = m;
+  for (auto& t : none.tasks) t.request.args = nlohmann::json::object();
+  EXPECT_FALSE(desired_points(none));
 }
 
 }  // namespace

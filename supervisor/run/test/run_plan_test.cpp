@@ -91,6 +91,7 @@ TEST_F(RunPlanTest, CommandLinesOfTheModulesAndOfTheSimInLockstep) {
                                            R"({"max_v":0.5,"robot":"hibre2bis"})"};
   EXPECT_EQ(base.process.argv, base_argv);
   EXPECT_EQ(base.process.output_path, "/runs/r1/base.log");
+  EXPECT_EQ(base.process.env.at("HIBRE_RUN_DIR"), "/runs/r1");
   EXPECT_EQ(base.process.restart.when, launcher::RestartPolicy::When::never);
 
   // No parameters: no --params at all.

@@ -91,7 +91,7 @@ TEST(Summary, ASuccessfulRun) {
   EXPECT_DOUBLE_EQ(s["min_clearance_m"].get<double>(), 0.9);
   EXPECT_EQ(s["collisions"], 0);
   EXPECT_EQ(s["features_out_of_view_frames"], 12);
-  EXPECT_TRUE(s["final_feature_error_px"].is_null()) << "until the tracker exists";
+  EXPECT_TRUE(s["final_feature_error_px"].is_null()) << "no desired points in this mission";
   ASSERT_EQ(s["tasks"].size(), 2u);
   EXPECT_EQ(s["tasks"][0]["name"], "a");
   EXPECT_EQ(s["tasks"][0]["outcome"], "done");
@@ -106,6 +106,21 @@ TEST(Summary, ASuccessfulRun) {
   EXPECT_EQ(s["log"]["channels"]["HIBRE/base/status"], 75);
   EXPECT_EQ(s["seed"], 3);
   EXPECT_EQ(s["clock"], "sim");
+}
+
+TEST(Summary, TheFinalFeatureErrorMeetsItsCriterion) {
+  Fixture f;
+  f.mission.success.max_final_feature_error_px = 2.0;
+  f.in.figures.final_feature_error_px = 1.5;
+  nlohmann::json s = make_summary(f.in);
+  EXPECT_DOUBLE_EQ(s["final_feature_error_px"].get<double>(), 1.5);
+  EXPECT_EQ(s["success"], true);
+  f.in.figures.final_feature_error_px = 2.5;
+  s = make_summary(f.in);
+  EXPECT_EQ(s["success"], false);
+  ASSERT_EQ(s["failed_criteria"].size(), 1u);
+  EXPECT_NE(s["failed_criteria"][0].get<std::string>().find("final_feature_error_px"),
+            std::string::npos);
 }
 
 TEST(Summary, EveryFailedCriterionIsListed) {
