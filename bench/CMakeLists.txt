@@ -9,3 +9,15 @@ add_executable(hibre-bench-runtime bench_runtime.cpp)
 target_link_libraries(hibre-bench-runtime PRIVATE hibre_bench_report hibre_runtime hibre_example
                       CLI11::CLI11 Threads::Threads)
 hibre_warnings(hibre-bench-runtime)
+
+# The parts' benchmark functions, gathered per `hibre bench NAME`.
+if(EXISTS ${PROJECT_SOURCE_DIR}/sim/app/bench_sim.hpp)
+  add_executable(hibre-bench-sim bench_sim_main.cpp)
+  target_link_libraries(hibre-bench-sim PRIVATE hibre_sim_world_bench hibre_sim_render_bench
+                        hibre_sim_bench hibre_bench_report CLI11::CLI11)
+  hibre_warnings(hibre-bench-sim)
+endif()
+add_executable(hibre-bench-servo bench_servo_main.cpp)
+target_link_libraries(hibre-bench-servo PRIVATE hibre_servo_bench hibre_tracker_bench
+                      hibre_bench_report CLI11::CLI11)
+hibre_warnings(hibre-bench-servo)

@@ -15,7 +15,7 @@ add_custom_command(
   OUTPUT ${headers} ${pyfiles}
   COMMAND ${CMAKE_COMMAND} -E rm -rf ${gen_cpp} ${gen_py}
   COMMAND ${CMAKE_COMMAND} -E make_directory ${gen_cpp} ${gen_py}
-  COMMAND ${LCM_GEN} --cpp --cpp-hpath ${gen_cpp} --python --ppath ${gen_py} ${HIBRE_LCM_FILES}
+  COMMAND ${LCM_GEN} --cpp --cpp-std c++11 --cpp-hpath ${gen_cpp} --python --ppath ${gen_py} ${HIBRE_LCM_FILES}
   DEPENDS ${HIBRE_LCM_FILES}
   COMMENT "lcm-gen: C++ and Python for ${CMAKE_CURRENT_SOURCE_DIR}"
   VERBATIM)

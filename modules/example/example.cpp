@@ -101,6 +101,8 @@ rt::ModuleSpec make_spec() {
                  rt::validators::positive())
       .exception("too_far", "the target is beyond max_target")
       .poster<hibre::example_state_t>("state", "position, velocity and target, every period")
+      .output<hibre::example_state_t>("halted", "HIBRE_EXAMPLE/halted",
+                                      "the state where Halt stopped the point")
       .input<hibre::example_state_t>("upstream", "HIBRE/upstream/state",
                                      "another module's state, copied into ours (for lockstep tests)");
   spec.function<hibre::empty_t, hibre::example_state_t>(
@@ -124,6 +126,15 @@ rt::ModuleSpec make_spec() {
                                                   line(ctx) = State{};
                                                   return rt::Outcome::Ok();
                                                 });
+  spec.function<hibre::empty_t, hibre::example_state_t>(
+        "Halt", "stop any motion now; sends the state where it stopped on the `halted` output",
+        [](rt::Context& ctx, const hibre::empty_t&, hibre::example_state_t& out) {
+          line(ctx).point.velocity = 0;
+          fill(ctx, out);
+          ctx.send("halted", out);
+          return rt::Outcome::Ok();
+        })
+      .interrupts({"MoveTo", "Wait"});
   spec.activity<MoveTo>("MoveTo", "move to a target at a speed; DONE when reached")
       .interrupts({"Wait"})
       .raises({"too_far"});

@@ -4,6 +4,7 @@
 #include <sys/time.h>
 
 #include <chrono>
+#include <cstdio>
 #include <cstdlib>
 #include <stdexcept>
 
@@ -20,8 +21,13 @@ static std::string resolve_url(const std::string& url) {
 struct Bus::Subscription {
   Handler handler;
   void on_message(const lcm::ReceiveBuffer* rbuf, const std::string& channel) {
-    handler(Message{channel, static_cast<const uint8_t*>(rbuf->data), rbuf->data_size,
-                    rbuf->recv_utime});
+    // An exception must not cross LCM's C callback: it would abort the process.
+    try {
+      handler(Message{channel, static_cast<const uint8_t*>(rbuf->data), rbuf->data_size,
+                      rbuf->recv_utime});
+    } catch (const std::exception& e) {
+      std::fprintf(stderr, "hibre: handler of %s threw: %s\n", channel.c_str(), e.what());
+    }
   }
 };
 

@@ -5,6 +5,7 @@
 #include <cstdint>
 #include <functional>
 #include <memory>
+#include <exception>
 #include <string>
 #include <vector>
 
@@ -73,10 +74,17 @@ std::vector<uint8_t> encode(const T& msg) {
 
 // Decodes bytes into an lcm-gen type; false when the fingerprint is not T's or
 // the data is truncated or malformed.
+// lcm-gen's decoders resize arrays from the length fields they read, so a
+// negative or huge length throws (std::length_error, std::bad_alloc): caught
+// here, so that no message can bring a module down.
 template <class T>
 bool decode(const uint8_t* data, size_t size, T& msg) {
   if (size < 8 || size > static_cast<size_t>(INT32_MAX)) return false;
-  return msg.decode(data, 0, static_cast<int>(size)) == static_cast<int>(size);
+  try {
+    return msg.decode(data, 0, static_cast<int>(size)) == static_cast<int>(size);
+  } catch (const std::exception&) {
+    return false;
+  }
 }
 
 }  // namespace hibre::rt

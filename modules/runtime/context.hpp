@@ -2,6 +2,8 @@
 // Context: what a codel sees of its module: the clock, the parameters, the
 // posters it publishes and the inputs it reads. No LCM in sight.
 #include <cstdint>
+#include <cstdio>
+#include <cstdlib>
 #include <map>
 #include <memory>
 #include <string>
@@ -49,6 +51,18 @@ class Context {
     bus_.publish(poster_channel(module_, poster), msg);
   }
 
+  // Publishes on a declared output's channel (ModuleSpec::output).
+  template <class T>
+  void send(const std::string& output, const T& msg) {
+    auto it = outputs_.find(output);
+    if (it == outputs_.end()) {
+      std::fprintf(stderr, "hibre: module '%s' sends on undeclared output '%s'\n", module_.c_str(),
+                   output.c_str());
+      std::abort();
+    }
+    bus_.publish(it->second, msg);
+  }
+
   // The latest value of an input, or null before the first one.
   template <class T>
   const T* input(const std::string& name) const {
@@ -76,6 +90,9 @@ class Context {
   void set_period(double s) { period_s_ = s; }
   InputSlot& slot(const std::string& name) { return inputs_[name]; }
   void set_state(std::shared_ptr<void> s) { state_ = std::move(s); }
+  void set_output_channel(const std::string& output, std::string channel) {
+    outputs_[output] = std::move(channel);
+  }
 
  private:
   std::string module_;
@@ -86,6 +103,7 @@ class Context {
   std::map<std::string, int64_t> sequences_;
   std::map<std::string, InputSlot> inputs_;
   std::shared_ptr<void> state_;
+  std::map<std::string, std::string> outputs_;
 };
 
 }  // namespace hibre::rt

@@ -2,6 +2,7 @@
 
 #include <unistd.h>
 
+#include <algorithm>
 #include <chrono>
 #include <csignal>
 #include <cstdio>
@@ -19,7 +20,7 @@ namespace hibre::rt {
 
 namespace {
 std::atomic<bool> g_signalled{false};
-extern "C" void on_signal(int) { g_signalled = true; }
+extern "C" void hibre_module_on_signal(int) { g_signalled = true; }
 constexpr size_t kRepliesKept = 4096;
 constexpr int64_t kStatusMinIntervalUs = 100000;  // status at most 10 Hz of module time
 constexpr int64_t kStatusWallIntervalUs = 200000; // and at least 5 Hz of wall time (liveness)
@@ -35,8 +36,8 @@ std::string reply_channel(const std::string& module) { return "HIBRE/" + module 
 std::string status_channel(const std::string& module) { return "HIBRE/" + module + "/status"; }
 
 void Module::install_signal_handlers() {
-  std::signal(SIGINT, on_signal);
-  std::signal(SIGTERM, on_signal);
+  std::signal(SIGINT, hibre_module_on_signal);
+  std::signal(SIGTERM, hibre_module_on_signal);
 }
 
 Module::Module(ModuleSpec& spec, Bus& bus, ModuleOptions options)
@@ -54,6 +55,10 @@ Module::Module(ModuleSpec& spec, Bus& bus, ModuleOptions options)
   status_.period_s = spec_.period_s();
 
   bus_.subscribe(request_channel(name_), [this](const Message& m) { on_request(m); });
+  for (const auto& out : spec_.outputs()) {
+    auto it = options_.remap.find(out.name);
+    ctx_.set_output_channel(out.name, it != options_.remap.end() ? it->second : out.default_channel);
+  }
   for (const auto& in : spec_.inputs()) {
     auto it = options_.remap.find(in.name);
     const std::string channel = it != options_.remap.end() ? it->second : in.default_channel;
@@ -227,6 +232,16 @@ void Module::handle_builtin_or_service(const hibre::request_t& req) {
       start_activity(req, *svc);
       return;
     } else {
+      // A function that declares interrupts (e.g. Stop) ends those activities first.
+      for (size_t i = 0; i < running_.size();) {
+        const auto& victims = svc->interrupt_list;
+        if (std::find(victims.begin(), victims.end(), running_[i].service->name) != victims.end()) {
+          interrupt(running_[i], "interrupted by " + svc->name + " from " + client);
+          running_.erase(running_.begin() + static_cast<long>(i));
+        } else {
+          ++i;
+        }
+      }
       try {
         o = svc->run_function(ctx_, req.payload.data(), req.payload.size(), out);
       } catch (const std::exception& e) {

@@ -25,7 +25,7 @@ enum class ClockMode { Wall, Sim };
 struct ModuleOptions {
   std::string name;                            // "" = the spec's name
   ClockMode clock = ClockMode::Wall;
-  std::map<std::string, std::string> remap;    // input name -> channel
+  std::map<std::string, std::string> remap;    // input or output name -> channel
 };
 
 // Channels of the component model.
@@ -60,6 +60,10 @@ class Module {
   void shutdown(const std::string& why);
 
   // The status as it would be published now.
+  // What the status poster says of the clock (e.g. "sim" for a clock source
+  // that runs its own task by hand).
+  void set_clock_label(std::string label) { status_.clock = std::move(label); }
+
   const hibre::module_status_t& status() {
     refresh_activities();
     return status_;

@@ -24,6 +24,21 @@ std::pair<std::string, nlohmann::json> parse_assignment(const std::string& a) {
 }
 }  // namespace
 
+void apply_parameters(Parameters& params, const std::vector<std::string>& assignments,
+                      const std::string& json_object) {
+  if (!json_object.empty()) {
+    auto j = nlohmann::json::parse(json_object, nullptr, false);
+    if (j.is_discarded() || !j.is_object())
+      throw std::runtime_error("--params is not a JSON object: " + json_object);
+    for (auto& [k, v] : j.items())
+      if (auto err = params.set(k, v)) throw std::runtime_error("parameter " + *err);
+  }
+  for (const auto& p : assignments) {
+    auto [k, v] = parse_assignment(p);
+    if (auto err = params.set(k, v)) throw std::runtime_error("parameter " + *err);
+  }
+}
+
 int module_main(ModuleSpec& spec, int argc, char** argv) {
   CLI::App app{spec.doc(), "hibre-" + spec.name()};
   std::string name = spec.name();
@@ -52,17 +67,7 @@ int module_main(ModuleSpec& spec, int argc, char** argv) {
     return 0;
   }
   try {
-    if (!params_json.empty()) {
-      auto j = nlohmann::json::parse(params_json, nullptr, false);
-      if (j.is_discarded() || !j.is_object())
-        throw std::runtime_error("--params is not a JSON object: " + params_json);
-      for (auto& [k, v] : j.items())
-        if (auto err = spec.params().set(k, v)) throw std::runtime_error("parameter " + *err);
-    }
-    for (const auto& p : params) {
-      auto [k, v] = parse_assignment(p);
-      if (auto err = spec.params().set(k, v)) throw std::runtime_error("parameter " + *err);
-    }
+    apply_parameters(spec.params(), params, params_json);
     ModuleOptions options;
     options.name = name;
     options.clock = clock == "sim" ? ClockMode::Sim : ClockMode::Wall;

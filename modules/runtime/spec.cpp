@@ -96,6 +96,9 @@ nlohmann::json ModuleSpec::interface_json(const std::string& module_name) const 
                       {"type", i.type},
                       {"channel", i.default_channel},
                       {"doc", i.doc}});
+  json outputs = json::array();
+  for (const auto& o : outputs_)
+    outputs.push_back({{"name", o.name}, {"type", o.type}, {"channel", o.default_channel}, {"doc", o.doc}});
   json exceptions = json::array();
   for (const auto& [n, d] : exceptions_) exceptions.push_back({{"name", n}, {"doc", d}});
   for (const char* n : {exc::kUnknownService, exc::kBadPayload, exc::kInvalidArgument,
@@ -103,7 +106,7 @@ nlohmann::json ModuleSpec::interface_json(const std::string& module_name) const 
     exceptions.push_back({{"name", n}, {"doc", "built in"}});
   return {{"module", module_name},     {"doc", doc_},         {"period_s", period_s_},
           {"parameters", params_.describe()}, {"services", services}, {"posters", posters},
-          {"inputs", inputs},          {"exceptions", exceptions}};
+          {"inputs", inputs},          {"outputs", outputs},  {"exceptions", exceptions}};
 }
 
 std::string ModuleSpec::interface_text(const std::string& module_name) const {
@@ -141,6 +144,11 @@ std::string ModuleSpec::interface_text(const std::string& module_name) const {
     for (const auto& i : inputs_)
       o << "  " << i.name << " <- " << i.default_channel << " (" << i.type << "): " << i.doc
         << "\n";
+  }
+  if (!outputs_.empty()) {
+    o << "\noutputs (remap with --remap NAME=CHANNEL):\n";
+    for (const auto& x : outputs_)
+      o << "  " << x.name << " -> " << x.default_channel << " (" << x.type << "): " << x.doc << "\n";
   }
   o << "\nexceptions:\n";
   for (const auto& [n, d] : exceptions_) o << "  " << n << ": " << d << "\n";

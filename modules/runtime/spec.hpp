@@ -52,6 +52,15 @@ struct PosterSpec {
   std::string doc;
 };
 
+// A fixed-channel output (not a poster of HIBRE/<module>/...), e.g. a driver's
+// command to the hardware on HIBRE_HW/motors. Remappable like inputs.
+struct OutputSpec {
+  std::string name;
+  std::string type;
+  std::string default_channel;
+  std::string doc;
+};
+
 struct InputSpec {
   std::string name;
   std::string type;
@@ -102,6 +111,12 @@ class ModuleSpec {
                    return msg;
                  }};
     inputs_.push_back(std::move(in));
+    return *this;
+  }
+
+  template <class T>
+  ModuleSpec& output(std::string name, std::string default_channel, std::string doc) {
+    outputs_.push_back({std::move(name), lcm_type_name<T>(), std::move(default_channel), std::move(doc)});
     return *this;
   }
 
@@ -165,6 +180,7 @@ class ModuleSpec {
   const ServiceSpec* find_service(const std::string& name) const;
   const std::vector<PosterSpec>& posters() const { return posters_; }
   const std::vector<InputSpec>& inputs() const { return inputs_; }
+  const std::vector<OutputSpec>& outputs() const { return outputs_; }
   const std::vector<std::pair<std::string, std::string>>& exceptions() const { return exceptions_; }
   const std::function<void(Context&)>& every_period_codel() const { return every_period_; }
 
@@ -186,6 +202,7 @@ class ModuleSpec {
   std::vector<ServiceSpec> services_;
   std::vector<PosterSpec> posters_;
   std::vector<InputSpec> inputs_;
+  std::vector<OutputSpec> outputs_;
   std::vector<std::pair<std::string, std::string>> exceptions_;
   std::function<void(Context&)> every_period_;
   std::shared_ptr<void> state_;

@@ -139,6 +139,37 @@ TEST(Runtime, MessagesThatAreNotRequestsAreCountedAndIgnored) {
   EXPECT_EQ(rig.call("GetState", hibre::empty_t{}).status, S::Done);
 }
 
+TEST(Runtime, ARequestWithANegativeArrayLengthIsCountedNotFatal) {
+  Rig rig;
+  hibre::request_t req{};
+  req.header.client = "evil";
+  req.service = "GetState";
+  auto bytes = encode(req);  // payload_size = 0 is the last 4 bytes
+  for (size_t i = bytes.size() - 4; i < bytes.size(); ++i) bytes[i] = 0xff;  // -1
+  rig.bus.publish(request_channel("example"), bytes.data(), bytes.size());
+  rig.client.spin(0);
+  EXPECT_EQ(rig.module.status().undecodable, 1);
+  EXPECT_EQ(rig.call("GetState", hibre::empty_t{}).status, S::Done);
+}
+
+TEST(Runtime, AFunctionCanInterruptActivitiesAndSendOnAnOutput) {
+  Rig rig;
+  std::vector<hibre::example_state_t> halted;
+  rig.bus.subscribe("HIBRE_EXAMPLE/halted", [&](const Message& m) {
+    hibre::example_state_t s{};
+    if (decode(m.data, m.size, s)) halted.push_back(s);
+  });
+  const int64_t id = rig.client.send("example", "MoveTo", move(5, 1));
+  rig.wait(id, false);
+  rig.periods(4);
+  EXPECT_EQ(rig.call("Halt", hibre::empty_t{}).status, S::Done);
+  Reply r = rig.wait(id);
+  EXPECT_EQ(r.status, S::Interrupted);
+  EXPECT_NE(r.message.find("Halt"), std::string::npos);
+  ASSERT_EQ(halted.size(), 1u);
+  EXPECT_NEAR(halted[0].position, 0.04, 1e-12);
+}
+
 TEST(Runtime, DuplicateRequestsAreAnsweredNotExecutedTwice) {
   Rig rig;
   // The same request (same client and id) three times, as a resend would.
