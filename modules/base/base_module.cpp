@@ -33,7 +33,6 @@ constexpr const char* kDefaultRobot = "hibre2bis";
 // at the start of every codel, so that SetParameter takes effect at once.
 struct State {
   Driver driver{load_robot(kDefaultRobot), 0.1};
-  rt::Bus* motors_bus = nullptr;
   std::string robot = kDefaultRobot;  // the parameters the driver was configured with
   double watchdog_s = 0.1;
   double max_wheel_speed = -1, max_wheel_accel = -1, max_pan_rate = -1;
@@ -126,14 +125,12 @@ void every_period(rt::Context& ctx) {
   sync(ctx);
   read_inputs(ctx);
   const PeriodOutput out = st.driver.period(ctx.now_utime(), ctx.period_s());
-  if (st.motors_bus) {
-    hibre::hw_motors_t m{};
-    m.utime = ctx.now_utime();
-    m.q_ri = out.motors.q_ri;
-    m.q_le = out.motors.q_le;
-    m.q_pan = out.motors.q_pl;
-    st.motors_bus->publish(ctx.params().string("motors_channel"), m);
-  }
+  hibre::hw_motors_t m{};
+  m.utime = ctx.now_utime();
+  m.q_ri = out.motors.q_ri;
+  m.q_le = out.motors.q_le;
+  m.q_pan = out.motors.q_pl;
+  ctx.send("motors", m);
   hibre::odometry_t o{};
   fill(ctx, o);
   o.watchdog_tripped = out.watchdog_tripped;
@@ -195,17 +192,13 @@ rt::Validator limit_validator(std::shared_ptr<State> st, double Limits::*field) 
 
 }  // namespace
 
-void attach_motors_bus(rt::ModuleSpec& spec, rt::Bus& bus) {
-  std::static_pointer_cast<State>(spec.state_object())->motors_bus = &bus;
-}
-
 rt::ModuleSpec make_spec() {
   auto st = std::make_shared<State>();
   rt::ModuleSpec spec("base",
                       "the wheel and pan driver: limits (speed, acceleration keeping the curvature, "
                       "pan rate and angle), a watchdog on the command's reception time, odometry "
                       "from the encoders (eq. 13, exact arcs); every period it sends hibre.hw_motors_t "
-                      "on the channel of parameter motors_channel (HIBRE_HW/motors)");
+                      "on its output `motors` (HIBRE_HW/motors)");
   spec.state(st);
   spec.period(0.01)
       .parameter("robot", rt::ParamType::String, kDefaultRobot,
@@ -229,12 +222,8 @@ rt::ModuleSpec make_spec() {
                  limit_validator(st, &Limits::wheel_accel_max))
       .parameter("max_pan_rate", rt::ParamType::Number, 0.0, "pan rate limit (rad/s); 0: the robot's",
                  limit_validator(st, &Limits::pan_rate_max))
-      .parameter("motors_channel", rt::ParamType::String, kDefaultMotorsChannel,
-                 "channel of the motor commands (hibre.hw_motors_t)",
-                 [](const nlohmann::json& v) -> std::optional<std::string> {
-                   if (v.get<std::string>().empty()) return "must not be empty";
-                   return std::nullopt;
-                 })
+      .output<hibre::hw_motors_t>("motors", kDefaultMotorsChannel,
+                                  "the limited joint velocities, to the hardware, every period")
       .exception(kDisabled, "the base is disabled (SetVelocity refused, or ended by Disable)")
       .exception(kLimit, "the requested velocity is beyond the current limits")
       .exception(kStopped, "SetVelocity ended early by Stop")

@@ -6,7 +6,7 @@
 //
 //   inputs   command   hibre.wheel_command_t  HIBRE/servo/command
 //            encoders  hibre.hw_encoders_t    HIBRE_HW/encoders
-//   output   hibre.hw_motors_t on HIBRE_HW/motors (parameter motors_channel), every period
+//   output   motors    hibre.hw_motors_t      HIBRE_HW/motors, every period
 //   poster   odometry  hibre.odometry_t       HIBRE/base/odometry, every period
 //   period   10 ms
 #include <string>
@@ -27,12 +27,6 @@ inline const char* const kLimit = "limit";        // SetVelocity beyond the limi
 inline const char* const kStopped = "stopped";    // SetVelocity ended early by Stop
 
 rt::ModuleSpec make_spec();
-
-// The bus the motor commands go out on: the runtime publishes only posters
-// (HIBRE/<module>/<name>) and hw_motors_t goes to the hardware's own channel.
-// Until it is attached, nothing goes to the motors. The bus must outlive the
-// module's task.
-void attach_motors_bus(rt::ModuleSpec& spec, rt::Bus& bus);
 
 // The geometry of a robot parameter: a preset name ([a-z0-9_]+, in
 // modules/robot/presets) or a path to a YAML file. Throws with a message

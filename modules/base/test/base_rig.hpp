@@ -22,15 +22,9 @@
 
 namespace hibre::base::testing {
 
-inline rt::ModuleSpec attached_spec(rt::Bus& bus) {
-  rt::ModuleSpec spec = make_spec();
-  attach_motors_bus(spec, bus);
-  return spec;
-}
-
 struct BaseRig {
   rt::Bus bus{"memq://"};
-  rt::ModuleSpec spec = attached_spec(bus);
+  rt::ModuleSpec spec = make_spec();
   rt::Module module{spec, bus, rt::ModuleOptions{}};
   rt::Client client{bus, "test"};
   robot::Geometry geometry = robot::load_preset("hibre2bis");
