@@ -52,9 +52,23 @@ int MissionRun::run(const std::atomic<int>& signals) {
   console_.line("mission '" + mission_.name + "' (" + mission_.file + "), " +
                 (config_.plan.lockstep ? "sim (lockstep)" : "wall") + " clock, world " +
                 config_.world_file + "; output in " + config_.out_dir);
-  if (start_modules() && wait_until_ready()) {
-    start_mission();
-    run_mission();
+  try {
+    if (start_modules() && wait_until_ready()) {
+      start_mission();
+      run_mission();
+    }
+  } catch (const std::exception& e) {
+    // A broken invariant of the supervisor itself: still stop the robot and
+    // the processes, and say what happened in the summary.
+    console_.line(std::string("INTERNAL ERROR: ") + e.what());
+    if (outcome_.empty()) {
+      outcome_ = "supervisor_error";
+      message_ = e.what();
+      mission_wall_end_ = wall_s();
+      sim_end_ = sim_now_s();
+      measuring_ = false;
+      stop_robot(outcome_);
+    }
   }
   console_.end_progress();
   finish_stop_requests();
@@ -166,7 +180,8 @@ void MissionRun::step_lockstep() {
 
 void MissionRun::act(double now) {
   for (const auto& e : link_.take_events()) handle(e);
-  if (seq_.started() && !seq_.finished()) apply(seq_.advance(now));
+  // Under the wall clock, time has moved on while the events were handled.
+  if (seq_.started() && !seq_.finished()) apply(seq_.advance(gate_ ? now : seq_now()));
   const Figures& f = meter_.figures();
   if (measuring_ && !collision_reported_ && f.first_collision_utime) {
     collision_reported_ = true;

@@ -147,7 +147,7 @@ void MissionRun::on_silence(const Silence& s) {
     std::snprintf(buf, sizeof buf, "%s did not publish its status within %.1f s of its start",
                   s.module.c_str(), s.silent_s);
   } else {
-    std::snprintf(buf, sizeof buf, "%s published no status for %.2f s: declared dead",
+    std::snprintf(buf, sizeof buf, "%s published no status for %.3f s: declared dead",
                   s.module.c_str(), s.silent_s);
   }
   // Its process may still run (hung): kill it, so that the launcher reports
