@@ -16,3 +16,11 @@ hibre_process_test(process.runtime_cli runtime/test_example_processes.py)
 hibre_process_test(process.lockstep runtime/test_lockstep_processes.py)
 hibre_process_test(process.supervisor_drive_square supervisor/test_drive_square.py)
 hibre_process_test(process.supervisor_failures supervisor/test_supervisor_failures.py)
+
+# The visual-servoing missions (supervisor/missions/fig*.yaml, goto4.yaml):
+# outcomes and figures from summary.json and the run's log.
+hibre_process_test(process.vs.fig02 vs/test_fig02.py)
+hibre_process_test(process.vs.fig03 vs/test_fig03.py)
+hibre_process_test(process.vs.fig04 vs/test_fig04.py)
+hibre_process_test(process.vs.fig05 vs/test_fig05.py)
+hibre_process_test(process.vs.goto4 vs/test_goto4.py)

@@ -22,7 +22,7 @@ void require_positive_field(double v, const std::string& field, bool allow_zero 
 
 GainSchedule schedule_from(const hibre::gain_schedule_t& g, const std::string& field) {
   try {
-    if (g.kind == "constant") return GainSchedule::constant(g.lambda);
+    if (g.kind == "constant") return GainSchedule::constant(g.value);
     if (g.kind == "linear") return GainSchedule::linear(g.lambda_zero, g.lambda_far, g.x_far);
     if (g.kind == "exponential") return GainSchedule::exponential(g.beta, g.gamma, g.delta);
   } catch (const std::invalid_argument& e) {

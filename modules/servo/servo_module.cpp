@@ -148,7 +148,7 @@ class GotoObject : public rt::Activity<hibre::goto_object_t, hibre::goto_result_
     }
     poster_.depth_used.assign(static_cast<size_t>(n), 0.0);
     poster_.e.assign(static_cast<size_t>(2 * n), 0.0);
-    poster_.lambda.assign(static_cast<size_t>(2 * n), 0.0);
+    poster_.lambdas.assign(static_cast<size_t>(2 * n), 0.0);
   }
 
   // Why the features cannot drive the robot now, or "".
@@ -220,7 +220,7 @@ class GotoObject : public rt::Activity<hibre::goto_object_t, hibre::goto_result_
     }
     for (int i = 0; i < 2 * n; ++i) {
       poster_.e[static_cast<size_t>(i)] = out.error(i);
-      poster_.lambda[static_cast<size_t>(i)] = out.lambda(i);
+      poster_.lambdas[static_cast<size_t>(i)] = out.lambda(i);
     }
     poster_.error_max_px = error_max_px(out.error, camera_);
     poster_.inverse_condition = out.inverse_condition;

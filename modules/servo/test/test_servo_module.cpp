@@ -116,7 +116,7 @@ hibre::gain_schedule_t exponential(double beta, double gamma, double delta) {
 hibre::gain_schedule_t constant(double lambda) {
   hibre::gain_schedule_t g{};
   g.kind = "constant";
-  g.lambda = lambda;
+  g.value = lambda;
   return g;
 }
 
@@ -200,7 +200,7 @@ TEST(ServoModule, AppliesEq7EveryPeriodAndPublishesTheCommand) {
       const double e = (start_pixels()[static_cast<size_t>(i / 2)](i % 2) - goal_pixels()[static_cast<size_t>(i / 2)](i % 2)) / 600;
       EXPECT_NEAR(s.e[static_cast<size_t>(i)], e, 1e-12);
       const double lambda = i % 2 == 0 ? 1.5 * std::exp(-10 * std::abs(e)) + 0.2 : 0.6 * std::exp(-8 * std::abs(e)) + 0.1;
-      EXPECT_NEAR(s.lambda[static_cast<size_t>(i)], lambda, 1e-12);
+      EXPECT_NEAR(s.lambdas[static_cast<size_t>(i)], lambda, 1e-12);
     }
     EXPECT_NEAR(s.error_max_px, 92, 1e-9);  // point 0: 352 - 260 in u
     EXPECT_EQ(s.depth, "desired");
@@ -229,7 +229,7 @@ TEST(ServoModule, ScalarGainAndPseudoInverseMatchEq4) {
   EXPECT_NEAR(rig.commands.back().q_pan, want(2), 1e-8);
   EXPECT_EQ(rig.states.back().gain, "constant(lambda=0.4)");
   EXPECT_EQ(rig.states.back().scalar_argument, "error_max");
-  for (double l : rig.states.back().lambda) EXPECT_EQ(l, 0.4);
+  for (double l : rig.states.back().lambdas) EXPECT_EQ(l, 0.4);
 }
 
 TEST(ServoModule, ConvertsPixelsWithItsIntrinsics) {

@@ -1,0 +1,23 @@
+# fig03-linear and fig03-exp: the empty room with the robot 6.2 m from the
+# target, 1 m to its right, turned 0.25 rad toward it (the target 65 px
+# left of the image centre).
+name: vs_fig03
+robot:
+  preset: hibre2bis
+  start: {x: -2.5, y: -1.0, theta: 0.2500, pan: 0.0}
+appearance: {floor_gray: 60, background_gray: 150}
+walls:
+  - {from: [-4, -3], to: [4, -3], thickness: 0.1, height: 2.5, gray: 200}
+  - {from: [4, -3], to: [4, 3], thickness: 0.1, height: 2.5, gray: 200}
+  - {from: [4, 3], to: [-4, 3], thickness: 0.1, height: 2.5, gray: 200}
+  - {from: [-4, 3], to: [-4, -3], thickness: 0.1, height: 2.5, gray: 200}
+targets:
+  # On the wall x = 4 (its face at x = 3.95), facing the robot (-x), its
+  # centre at the camera's height (1.05 m): the goal view 1 m in front of it
+  # is reachable by a camera that only translates and pans horizontally.
+  - centre: [3.94, 0.0, 1.05]
+    yaw: 3.141592653589793
+    width: 0.4
+    height: 0.4
+    gray: 240
+    dots: {spacing: 0.2, radius: 0.025, gray: 20}

@@ -1,0 +1,50 @@
+# fig03-exp (paper, Fig. 3b): the task of fig03-linear with the exponential
+# schedule of eq. 5, lambda(x) = 0.6 exp(-20 x) + 0.1 (0.7 at the goal, like
+# the linear one; 0.1 for a large error): it reaches the goal with smaller
+# motions at the start, and more slowly.
+description: "Fig. 3b: exponential gain schedule (eq. 5, scalar); reaches the goal."
+world: vs_fig03
+clock: sim
+timeout_s: 120
+seed: 1
+
+modules:
+  - name: sim               # the robot's hardware and the world (camera at 10 frames/s)
+    binary: hibre-sim
+  - name: base              # wheel and pan driver: speed and acceleration limits, watchdog
+    binary: hibre-base
+  - name: tracker           # the 4-dot target in the camera frames
+    binary: hibre-tracker
+  - name: servo             # gain-scheduled IBVS (eq. 4-7), commands on HIBRE/servo/command
+    binary: hibre-servo
+
+tasks:
+  - name: track-target
+    module: tracker
+    service: Track          # DONE at the first detection; tracking goes on
+    args: {n_dots: 4, threshold: 0, timeout_s: 2.0}
+    timeout_s: 3
+  - name: go-to-object
+    module: servo
+    service: GotoObject
+    args:
+      # The goal view: the 0.2 m square of dots 1 m ahead, centred
+      # (hibre-sim's intrinsics: f = 600 px, centre (320, 240)); points
+      # top-left, top-right, bottom-right, bottom-left, as the tracker orders them.
+      s_star_px: [[260, 180], [380, 180], [380, 300], [260, 300]]
+      z_star: 1.0
+      depth: desired
+      solver: svd
+      gain_shape: scalar
+      gain: {kind: exponential, beta: 0.6, gamma: 20.0, delta: 0.1}
+      tolerance_px: 2.0
+      timeout_s: 110
+    timeout_s: 115
+
+on_exception:
+  default: abort
+
+success:
+  outcome: reached
+  max_collisions: 0
+  max_features_out_of_view_frames: 0

@@ -1,0 +1,54 @@
+# fig05 (paper, Fig. 5): the start, s*, z* and L(s*, z*) of fig02, with the
+# paper's new scheme: a diagonal Lambda (eq. 6-7) whose every lambda_i follows
+# eq. 5 on |e_i|: small for a large error (no saturation, no lurch), large
+# near the goal, and larger for the x (u) components than for the y (v) ones,
+# so that the target is brought back toward the image centre horizontally
+# faster than the robot approaches it. The task succeeds and every dot stays
+# in the image in every frame.
+description: "Fig. 5: the task of Fig. 2 under the diagonal Lambda and eq. 5; it succeeds with all features in view."
+world: vs_fig02
+clock: sim
+timeout_s: 120
+seed: 1
+
+modules:
+  - name: sim               # the robot's hardware and the world (camera at 10 frames/s)
+    binary: hibre-sim
+  - name: base              # wheel and pan driver: speed and acceleration limits, watchdog
+    binary: hibre-base
+  - name: tracker           # the 4-dot target in the camera frames
+    binary: hibre-tracker
+  - name: servo             # gain-scheduled IBVS (eq. 4-7), commands on HIBRE/servo/command
+    binary: hibre-servo
+
+tasks:
+  - name: track-target
+    module: tracker
+    service: Track          # DONE at the first detection; tracking goes on
+    args: {n_dots: 4, threshold: 0, timeout_s: 2.0}
+    timeout_s: 3
+  - name: go-to-object
+    module: servo
+    service: GotoObject
+    args:
+      # The goal view: the 0.2 m square of dots 1 m ahead, centred
+      # (hibre-sim's intrinsics: f = 600 px, centre (320, 240)); points
+      # top-left, top-right, bottom-right, bottom-left, as the tracker orders them.
+      s_star_px: [[260, 180], [380, 180], [380, 300], [260, 300]]
+      z_star: 1.0
+      depth: desired
+      solver: svd
+      gain_shape: diagonal
+      gain_u: {kind: exponential, beta: 2.0, gamma: 10.0, delta: 0.05}
+      gain_v: {kind: exponential, beta: 0.5, gamma: 10.0, delta: 0.1}
+      tolerance_px: 2.0
+      timeout_s: 110
+    timeout_s: 115
+
+on_exception:
+  default: abort
+
+success:
+  outcome: reached
+  max_collisions: 0
+  max_features_out_of_view_frames: 0
