@@ -41,7 +41,8 @@ MissionRun::MissionRun(RunConfig config)
   console_.log_to((fs::path(config_.out_dir) / "supervisor.log").string());
   if (auto desired = desired_points(mission_)) meter_.set_desired_points(*desired);
   if (config_.plan.lockstep)
-    gate_.emplace(without(config_.plan.lockstep_members, kSupervisorName), config_.dead_after_s);
+    follower_.emplace(without(config_.plan.lockstep_members, kSupervisorName),
+                      config_.dead_after_s);
   subscribe();
 }
 
@@ -104,7 +105,10 @@ bool MissionRun::wait_until_ready() {
       return false;
     }
     bool ready = liveness_.all_ready();
-    if (gate_) ready = ready && gate_->latest().has_value();
+    // Every member has acknowledged the newest tick: it has seen it, so the
+    // first request reaches it after that tick, as every later one does.
+    if (follower_)
+      ready = ready && follower_->latest().has_value() && follower_->waiting_for().empty();
     if (ready) return true;
     std::string waiting;
     for (const auto& n : liveness_.not_ready()) waiting += (waiting.empty() ? "" : ", ") + n;
@@ -118,16 +122,12 @@ bool MissionRun::wait_until_ready() {
 
 void MissionRun::start_mission() {
   double now = wall_s();
-  if (gate_) {
-    // The first tick, once every module has acknowledged it.
-    std::optional<Tick> t;
-    while (!(t = gate_->take_ready(wall_s()))) {
-      pump(2);
-      service();
-      if (!outcome_.empty()) return;
-    }
-    acted_ = t;
-    now = static_cast<double>(t->utime) * 1e-6;
+  if (follower_) {
+    // The newest tick: the clock source waits for the supervisor's
+    // acknowledgement of it (the first tick, or one the others have passed).
+    acted_ = follower_->take_new();
+    tick_replies_.clear();
+    now = static_cast<double>(acted_->utime) * 1e-6;
   }
   phase_ = Phase::running;
   mission_wall_start_ = wall_s();
@@ -138,7 +138,7 @@ void MissionRun::start_mission() {
   std::snprintf(buf, sizeof buf, "every module is up after %.2f s; the mission starts", wall_s());
   console_.line(buf);
   apply(seq_.start(now));
-  if (gate_) {
+  if (follower_) {
     wait_for_delivery();
     publish_ack(acted_->tick);
   }
@@ -151,37 +151,41 @@ void MissionRun::run_mission() {
       handle(mission::AbortMission{"interrupted by a signal (SIGINT or SIGTERM)"});
       break;
     }
-    if (gate_) {
+    if (follower_) {
       pump(2);
       service();
       step_lockstep();
     } else {
       pump(5);
       service();
-      act(wall_s());
+      act(link_.take_events(), wall_s());
     }
     show_progress();
   }
 }
 
 void MissionRun::step_lockstep() {
-  if (auto t = gate_->take_ready(wall_s())) {
+  if (auto t = follower_->take_new()) {
     acted_ = t;
-    for (const auto& m : gate_->take_stragglers())
-      console_.line(m + " has not acknowledged tick " + std::to_string(t->tick) + " within " +
-                    std::to_string(config_.dead_after_s) +
-                    " s: not waited for until it acknowledges again");
-    act(static_cast<double>(t->utime) * 1e-6);
+    std::vector<mission::Event> replies;
+    replies.swap(tick_replies_);
+    act(replies, static_cast<double>(t->utime) * 1e-6);
     wait_for_delivery();
     publish_ack(t->tick);
   }
-  if (gate_->take_reack() && acted_) publish_ack(acted_->tick);
+  if (follower_->take_reack() && acted_) publish_ack(acted_->tick);
+  for (const auto& m : follower_->take_late(wall_s())) {
+    char buf[160];
+    std::snprintf(buf, sizeof buf, "%s has not acknowledged tick %lld within %.2f s: the clock waits for it",
+                  m.c_str(), static_cast<long long>(follower_->latest()->tick), config_.dead_after_s);
+    console_.line(buf);
+  }
 }
 
-void MissionRun::act(double now) {
-  for (const auto& e : link_.take_events()) handle(e);
+void MissionRun::act(const std::vector<mission::Event>& replies, double now) {
+  for (const auto& e : replies) handle(e);
   // Under the wall clock, time has moved on while the events were handled.
-  if (seq_.started() && !seq_.finished()) apply(seq_.advance(gate_ ? now : seq_now()));
+  if (seq_.started() && !seq_.finished()) apply(seq_.advance(follower_ ? now : seq_now()));
   const Figures& f = meter_.figures();
   if (measuring_ && !collision_reported_ && f.first_collision_utime) {
     collision_reported_ = true;
@@ -238,7 +242,7 @@ void MissionRun::finish_stop_requests() {
   while (!all_answered() && wall_s() < *stop_requests_deadline_) {
     pump(2);
     service();
-    if (gate_) step_lockstep();
+    if (follower_) step_lockstep();
   }
   for (int64_t id : stop_requests_) {
     auto r = link_.reply(id);
@@ -271,7 +275,7 @@ void MissionRun::stop_processes() {
            wall_s() < until) {
       pump(2);
       service();
-      if (gate_) step_lockstep();
+      if (follower_) step_lockstep();
       hurry();
     }
   }

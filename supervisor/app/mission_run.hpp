@@ -1,7 +1,7 @@
 #pragma once
 // One run of a mission, the LCM side of the supervisor: starts the modules
 // with the launcher, watches their status posters (Liveness), takes part in
-// the lockstep (LockstepGate), runs the Sequencer over LCM requests
+// the lockstep (LockstepFollower), runs the Sequencer over LCM requests
 // (RequestLink), measures the figures from the ground truth (FigureMeter),
 // records every channel (Recorder), stops the robot and the processes at the
 // end, and writes summary.json. The decisions are in the pure libraries
@@ -28,7 +28,7 @@
 #include "run/figures.hpp"
 #include "run/interface_book.hpp"
 #include "run/liveness.hpp"
-#include "run/lockstep_gate.hpp"
+#include "run/lockstep_follower.hpp"
 #include "run/run_plan.hpp"
 #include "run/summary.hpp"
 
@@ -73,8 +73,7 @@ class MissionRun {
   void start_mission();
   void run_mission();
   void step_lockstep();
-  void step_wall();
-  void act(double now);
+  void act(const std::vector<mission::Event>& replies, double now);
   void wait_for_delivery();
   void stop_robot(const std::string& outcome);
   void finish_stop_requests();
@@ -108,7 +107,8 @@ class MissionRun {
   launcher::Launcher launcher_;
   mission::Sequencer seq_;
   Liveness liveness_;
-  std::optional<LockstepGate> gate_;
+  std::optional<LockstepFollower> follower_;
+  std::vector<mission::Event> tick_replies_;  // the replies that came before the newest tick
   FigureMeter meter_;
   TaskClock task_clock_;
   const std::atomic<int>* signals_ = nullptr;

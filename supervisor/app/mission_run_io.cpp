@@ -76,11 +76,16 @@ void MissionRun::subscribe() {
     if (!measuring_ || msg.size < 16 || read_be64(msg.data) != hibre::image_t::getHash()) return;
     meter_.add_camera_frame(read_be64(msg.data + 8));
   });
-  if (!gate_) return;
+  if (!follower_) return;
   bus_.subscribe(rt::kTickChannel, [this](const rt::Message& msg) {
     hibre::clock_tick_t t{};
     if (!rt::decode(msg.data, msg.size, t)) return;
-    gate_->on_tick({t.tick, t.utime}, wall_s());
+    // The replies that came before the tick are those of the ticks before:
+    // taken here, in the order the messages came, they are the same on
+    // every run (see LockstepFollower).
+    if (follower_->on_tick({t.tick, t.utime}, wall_s())) {
+      for (auto& e : link_.take_events()) tick_replies_.push_back(std::move(e));
+    }
     // The clock source's ticks (resent every 20 ms while it waits) are its
     // sign of life: its status poster pauses while it waits.
     if (liveness_.heard(kSimModule, wall_s()))
@@ -89,7 +94,7 @@ void MissionRun::subscribe() {
   bus_.subscribe(rt::kAckChannel, [this](const rt::Message& msg) {
     hibre::tick_ack_t a{};
     if (!rt::decode(msg.data, msg.size, a) || a.module == kSupervisorName) return;
-    gate_->on_ack(a.tick, a.module);
+    follower_->on_ack(a.tick, a.module);
   });
 }
 
@@ -107,7 +112,7 @@ void MissionRun::on_launcher_event(const launcher::Event& e) {
       if (e.expected) return;
       down_.insert(e.name);
       liveness_.forget(e.name);
-      if (gate_) gate_->leave(e.name);
+      if (follower_) follower_->leave(e.name);
       link_.forget_module(e.name);
       console_.line(e.message + (e.will_restart ? "" : "; not restarted"));
       if (phase_ == Phase::starting) {
@@ -125,7 +130,7 @@ void MissionRun::on_launcher_event(const launcher::Event& e) {
       pids_[e.name].push_back(e.pid);
       down_.erase(e.name);
       liveness_.expect(e.name, wall_s());
-      if (gate_) gate_->join(e.name);
+      if (follower_) follower_->join(e.name);
       console_.line(e.message);
       return;
     case K::gave_up:
@@ -222,12 +227,12 @@ double MissionRun::wall_s() const {
 }
 
 double MissionRun::seq_now() const {
-  if (gate_) return acted_ ? static_cast<double>(acted_->utime) * 1e-6 : 0.0;
+  if (follower_) return acted_ ? static_cast<double>(acted_->utime) * 1e-6 : 0.0;
   return wall_s();
 }
 
 std::optional<double> MissionRun::sim_now_s() const {
-  if (gate_) {
+  if (follower_) {
     if (!acted_) return std::nullopt;
     return static_cast<double>(acted_->utime) * 1e-6;
   }

@@ -1,12 +1,12 @@
 # What a run is made of, as pure code (no LCM, no processes, no clock): the
 # run plan (command lines, restart policies, lockstep members), the modules'
-# interfaces (checks and argument encoding), liveness, the lockstep gate, the
+# interfaces (checks and argument encoding), liveness, the lockstep follower, the
 # figures from the ground truth, the summary, the progress line.
 add_library(hibre_run STATIC
   run_plan.cpp
   interface_book.cpp
   liveness.cpp
-  lockstep_gate.cpp
+  lockstep_follower.cpp
   figures.cpp
   summary.cpp
   progress.cpp

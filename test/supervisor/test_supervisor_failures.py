@@ -208,6 +208,36 @@ class KilledModules(Tmp):
         self.assert_nothing_left(out)
 
 
+class Collisions(Tmp):
+    def test_a_collision_ends_the_run(self):
+        # Straight at the +x wall: the robot starts at x = -2.5 m, facing it.
+        mission = self.write("m.yaml", f"""world: {WORLD}
+timeout_s: 60
+modules:
+  - {{name: sim, binary: hibre-sim}}
+  - {{name: base, binary: hibre-base}}
+tasks:
+  - {{name: ahead, module: base, service: SetVelocity, args: {{v: 0.5, duration_s: 30}}, timeout_s: 35}}
+  - {{name: never, module: base, service: Stop, timeout_s: 1}}
+""")
+        out = self.path("out")
+        code, err = run(mission, "--out", out)
+        self.assertEqual(code, 1, err)
+        s = summary(out)
+        self.assertEqual(s["outcome"], "collision")
+        self.assertEqual(s["collisions"], 1)
+        self.assertEqual(s["min_clearance_m"], 0.0)
+        self.assertEqual([t["outcome"] for t in s["tasks"]], ["collision", "not_run"])
+        # The wall's face is at x = 3.95 m; the robot's front reaches it after
+        # about 6 m at 0.5 m/s (plus the base's acceleration).
+        self.assertAlmostEqual(s["path_length_m"], 6.1, delta=0.3)
+        self.assertAlmostEqual(s["first_collision"]["sim_time_s"], 12.4, delta=0.6)
+        self.assertLess(s["sim_time_s"] - s["first_collision"]["sim_time_s"], 0.02,
+                        "the run ends at the tick of the collision")
+        self.assertIn("stopping the robot: base.Stop", err)
+        self.assert_nothing_left(out)
+
+
 class Signals(Tmp):
     def test_ctrl_c_aborts_stops_the_robot_and_leaves_a_complete_log(self):
         out = self.path("out")

@@ -2,7 +2,7 @@ hibre_gtest(hibre_run_test
   run_plan_test.cpp
   interface_book_test.cpp
   liveness_test.cpp
-  lockstep_gate_test.cpp
+  lockstep_follower_test.cpp
   figures_test.cpp
   summary_test.cpp
   progress_test.cpp)
