@@ -29,8 +29,16 @@ double us_since(Clock::time_point t0) {
   return std::chrono::duration<double, std::micro>(Clock::now() - t0).count();
 }
 
-// Raw LCM: a thread echoes every ping as a pong, on its own LCM instance.
-std::vector<double> raw_ping_pong(int n, size_t bytes) {
+// Both round trips, interleaved (one raw ping-pong, then one request, and so
+// on) so that both see the same load on a shared machine:
+//  - raw LCM: a thread echoes every ping as a pong, on its own LCM instance;
+//  - the runtime: Echo, a function of the example module running in a thread.
+struct RoundTrips {
+  std::vector<double> raw, request;
+  size_t bytes = 0;  // size of the request message; the pings are as large
+};
+
+RoundTrips round_trips(int n) {
   std::atomic<bool> stop{false};
   std::thread echo([&] {
     Bus bus;
@@ -39,25 +47,6 @@ std::vector<double> raw_ping_pong(int n, size_t bytes) {
     });
     while (!stop) bus.handle(20);
   });
-  Bus bus;
-  bool got = false;
-  bus.subscribe("BENCH/pong", [&](const hibre::rt::Message&) { got = true; });
-  std::vector<uint8_t> payload(bytes, 7);
-  std::vector<double> rtt;
-  for (int i = -200; i < n; ++i) {  // the first 200 warm up (and wait for the echo thread)
-    got = false;
-    const auto t0 = Clock::now();
-    bus.publish("BENCH/ping", payload.data(), payload.size());
-    while (!got && us_since(t0) < 200000) bus.handle(1);
-    if (i >= 0 && got) rtt.push_back(us_since(t0));
-  }
-  stop = true;
-  echo.join();
-  return rtt;
-}
-
-// The runtime: Echo, a function of the example module running in a thread.
-std::vector<double> request_round_trip(int n, size_t* request_bytes) {
   auto spec = hibre::example::make_spec();
   std::unique_ptr<hibre::rt::Module> module;
   std::atomic<bool> ready{false};
@@ -68,26 +57,37 @@ std::vector<double> request_round_trip(int n, size_t* request_bytes) {
     module->run();
   });
   while (!ready) std::this_thread::sleep_for(std::chrono::milliseconds(1));
+
   Bus bus;
   hibre::rt::Client client(bus, "bench-client");
-  hibre::text_t in{};
+  hibre::text_t in;
   in.text = "ping";
   const auto payload = hibre::rt::encode(in);
-  std::vector<double> rtt;
-  for (int i = -200; i < n; ++i) {
-    const auto t0 = Clock::now();
-    auto r = client.call("bench", "Echo", payload, 1.0);
-    if (i >= 0 && r.status == hibre::rt::Reply::Status::Done) rtt.push_back(us_since(t0));
-  }
-  hibre::request_t req{};
-  req.header.client = "bench-client";
+  hibre::request_t req;
+  req.header.client = client.name();
   req.service = "Echo";
   req.payload = payload;
   req.payload_size = static_cast<int32_t>(payload.size());
-  *request_bytes = static_cast<size_t>(req.getEncodedSize());
+  RoundTrips out;
+  out.bytes = static_cast<size_t>(req.getEncodedSize());
+  bool got = false;
+  bus.subscribe("BENCH/pong", [&](const hibre::rt::Message&) { got = true; });
+  std::vector<uint8_t> ping(out.bytes, 7);
+  for (int i = -200; i < n; ++i) {  // the first 200 of each warm up
+    got = false;
+    auto t0 = Clock::now();
+    bus.publish("BENCH/ping", ping.data(), ping.size());
+    while (!got && us_since(t0) < 200000) bus.handle(1);
+    if (i >= 0 && got) out.raw.push_back(us_since(t0));
+    t0 = Clock::now();
+    auto r = client.call("bench", "Echo", payload, 1.0);
+    if (i >= 0 && r.status == hibre::rt::Reply::Status::Done) out.request.push_back(us_since(t0));
+  }
   module->request_stop();
+  stop = true;
   server.join();
-  return rtt;
+  echo.join();
+  return out;
 }
 
 double lockstep_ticks_per_s(int modules, int ticks) {
@@ -134,12 +134,11 @@ int main(int argc, char** argv) {
   app.add_option("--ticks", ticks, "lockstep ticks to time")->capture_default_str();
   CLI11_PARSE(app, argc, argv);
 
-  size_t request_bytes = 0;
-  std::fprintf(stderr, "request round trips...\n");
-  auto req = request_round_trip(n, &request_bytes);
-  std::fprintf(stderr, "raw LCM ping-pong (%zu-byte messages, as large as a request)...\n",
-               request_bytes);
-  auto raw = raw_ping_pong(n, request_bytes);
+  std::fprintf(stderr, "raw LCM ping-pongs and function requests, interleaved...\n");
+  const RoundTrips rt = round_trips(n);
+  const auto& raw = rt.raw;
+  const auto& req = rt.request;
+  std::fprintf(stderr, "(%zu-byte messages both ways)\n", rt.bytes);
   std::fprintf(stderr, "lockstep with 6 idle modules...\n");
   const double tps = lockstep_ticks_per_s(6, ticks);
 
