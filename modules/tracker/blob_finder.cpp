@@ -83,15 +83,19 @@ void BlobFinder::measure(const GrayView& frame, const PixelRect& window, const C
   b.dark = c.dark;
   b.box = {c.box.u_min + window.u_min, c.box.v_min + window.v_min, c.box.u_max + window.u_min,
            c.box.v_max + window.v_min};
-  b.touches_image_border = b.box.u_min == 0 || b.box.v_min == 0 || b.box.u_max == frame.width - 1 ||
-                           b.box.v_max == frame.height - 1;
   const PixelRect want{b.box.u_min - kMargin, b.box.v_min - kMargin, b.box.u_max + kMargin,
                        b.box.v_max + kMargin};
   const PixelRect m = clip(want, frame.width, frame.height);
   const PixelRect in = {std::max(m.u_min, window.u_min), std::max(m.v_min, window.v_min),
                         std::min(m.u_max, window.u_max), std::min(m.v_max, window.v_max)};
-  b.touches_window_border = in.u_min != want.u_min || in.v_min != want.v_min ||
-                            in.u_max != want.u_max || in.v_max != want.v_max;
+  auto differ = [](const PixelRect& a, const PixelRect& b2) {
+    return a.u_min != b2.u_min || a.v_min != b2.v_min || a.u_max != b2.u_max || a.v_max != b2.v_max;
+  };
+  // Cut by the image's edge (the blob or its measuring margin): the dot is
+  // partly out, or too near the edge to be measured whole. Cut by the window
+  // only: it may be larger than the window shows.
+  b.touches_image_border = differ(want, m);
+  b.touches_window_border = differ(m, in);
 
   // Shape: count over the area of the ellipse with the same second moments
   // (4 pi sqrt(det C)); the 1/12 is the spread of a pixel itself.

@@ -25,8 +25,8 @@ struct Blob {
   double bright = 0;               // mean gray of the bright part of the ring around the box
   double dark = 0;                 // darkest gray in the blob
   double enclosure = 0;            // fraction of that ring that is bright (not darker than threshold)
-  bool touches_image_border = false;
-  bool touches_window_border = false;  // the blob, or its measuring margin, reaches the window's edge
+  bool touches_image_border = false;   // the blob, or its measuring margin, reaches the image's edge
+  bool touches_window_border = false;  // ... reaches the window's edge (inside the image)
   double radius() const;           // equivalent radius sqrt(pixel_count / pi)
 };
 

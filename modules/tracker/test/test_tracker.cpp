@@ -130,6 +130,46 @@ TEST(Tracker, LosesTheTargetLeavingTheImageAndRedetectsIt) {
   for (size_t k = 0; k < 4; ++k) EXPECT_TRUE(r.out.back().points[k].valid);
 }
 
+// A small, far target swept out of the image faster than its dot spacing per
+// frame (the fig02 mission: the camera turning at ~1 rad/s at 10 frames/s):
+// tracked while inside, then lost as out_of_image, not as a merge of
+// neighbours (dots predicted past the edge give back the blob they took).
+TEST(Tracker, ReportsAFastExitAsOutOfImage) {
+  const render::Scene s = render::typical_room();
+  // 6 m from the plate the dots are 20 px apart; the yaw (to the left)
+  // accelerates up to 0.06 rad (36 px) per frame: the target leaves on the
+  // right. Several starting angles, so that the exit falls at every phase of
+  // the frame grid.
+  for (int phase = 0; phase < 24; ++phase) {
+    SCOPED_TRACE("phase " + std::to_string(phase));
+    const double yaw0 = 0.2 + 0.0025 * phase;
+    const Trajectory r = run(s, 14, [yaw0](double t) {
+      const double k = t / kDt;
+      return render::camera_looking({7.995 - 6.0, 3.0, 1.0}, yaw0 + 0.003 * k * k);
+    });
+    expect_valid_points_accurate(r);
+    int lost_at = -1;
+    for (size_t i = 0; i < r.out.size() && lost_at < 0; ++i) {
+      if (r.out[i].lost_this_frame) lost_at = static_cast<int>(i);
+    }
+    ASSERT_GT(lost_at, 2);
+    const TrackerOutput& o = r.out[static_cast<size_t>(lost_at)];
+    for (size_t i = 0; i < static_cast<size_t>(lost_at); ++i)
+      EXPECT_EQ(r.out[i].state, TrackerState::tracking) << "frame " << i << ": " << r.out[i].reason;
+    EXPECT_NE(o.reason.find("out_of_image"), std::string::npos) << o.reason;
+    for (const TrackedPoint& p : o.points) EXPECT_NE(p.status, PointStatus::merged);
+    // Lost when a dot truly reached the edge (within a dot's size of it, or
+    // beyond), and not before.
+    auto max_u = [&r](int frame) {
+      double m = -1e9;
+      for (const auto& t : r.frames[static_cast<size_t>(frame)].truth) m = std::max(m, t ? t->x() : 1e9);
+      return m;
+    };
+    EXPECT_GT(max_u(lost_at), 639 - 4.0);
+    EXPECT_LT(max_u(lost_at - 1), 639 - 2.0);
+  }
+}
+
 TEST(Tracker, LosesTheTargetBehindACylinderAndRedetectsIt) {
   render::Scene s = render::typical_room();
   s.cylinders.clear();
