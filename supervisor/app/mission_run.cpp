@@ -33,7 +33,8 @@ MissionRun::MissionRun(RunConfig config)
       mission_(*config_.mission),
       console_(config_.show_progress, config_.tty),
       bus_(""),
-      recorder_(std::make_unique<Recorder>((fs::path(config_.out_dir) / "run.lcmlog").string())),
+      recorder_(std::make_unique<Recorder>((fs::path(config_.out_dir) / "run.lcmlog").string(),
+                                           bus_.url())),
       client_(bus_, kSupervisorName),
       link_(client_, *config_.book),
       seq_(mission_),
@@ -288,6 +289,7 @@ void MissionRun::stop_processes() {
   // The modules' last status posters and replies, published as they ended.
   const double until = wall_s() + 0.1;
   while (wall_s() < until) pump(5);
+  recorder_->drain();
   recorder_->close();
   if (recorder_->failed()) console_.line("WARNING: writing the log failed at least once (disk full?)");
 }

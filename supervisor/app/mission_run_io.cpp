@@ -1,6 +1,7 @@
 // MissionRun's inputs: the bus (status posters, ticks, acknowledgements,
 // the ground truth, camera frames), the launcher's events and the liveness
 // rules; and the sequencer's actions as they are carried out.
+#include <poll.h>
 #include <signal.h>
 
 #include <cstring>
@@ -52,7 +53,6 @@ TruthSample to_sample(const hibre::ground_truth_t& t) {
 }  // namespace
 
 void MissionRun::subscribe() {
-  recorder_->attach(bus_);
   for (const auto& m : config_.plan.modules) {
     const std::string name = m.name;
     bus_.subscribe(rt::status_channel(name), [this, name](const rt::Message& msg) {
@@ -98,7 +98,14 @@ void MissionRun::subscribe() {
   });
 }
 
-void MissionRun::pump(int timeout_ms) { client_.spin(timeout_ms); }
+// Waits for a message on the bus or for the recorder, at most timeout_ms,
+// then serves both and resends what is due.
+void MissionRun::pump(int timeout_ms) {
+  pollfd fds[2] = {{bus_.fileno(), POLLIN, 0}, {recorder_->fileno(), POLLIN, 0}};
+  ::poll(fds, 2, timeout_ms);
+  recorder_->drain();
+  client_.spin(0);
+}
 
 void MissionRun::service() {
   for (const auto& e : launcher_.poll()) on_launcher_event(e);

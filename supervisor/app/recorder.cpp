@@ -1,36 +1,47 @@
 #include "app/recorder.hpp"
 
+#include <poll.h>
+
 #include <cstdio>
 #include <stdexcept>
 
 namespace hibre::supervisor {
 
-Recorder::Recorder(const std::string& path)
-    : path_(path), log_(std::make_unique<lcm::LogFile>(path, "w")) {
+Recorder::Recorder(const std::string& path, const std::string& lcm_url)
+    : path_(path), lcm_(lcm_url), log_(std::make_unique<lcm::LogFile>(path, "w")) {
   if (!log_->good()) throw std::runtime_error("cannot create the log file " + path);
+  if (!lcm_.good()) throw std::runtime_error("the recorder cannot open LCM at " + lcm_url);
+  lcm_.subscribe(".*", &Recorder::on_message, this)->setQueueCapacity(kQueueCapacity);
 }
 
 Recorder::~Recorder() { close(); }
 
-void Recorder::attach(rt::Bus& bus) {
-  bus.subscribe(".*", [this](const rt::Message& m) { record(m); });
+int Recorder::drain() {
+  int n = 0;
+  pollfd p{lcm_.getFileno(), POLLIN, 0};
+  while (::poll(&p, 1, 0) > 0 && (p.revents & POLLIN)) {
+    if (lcm_.handle() != 0) break;
+    ++n;
+    p.revents = 0;
+  }
+  return n;
 }
 
-void Recorder::record(const rt::Message& m) {
+void Recorder::on_message(const lcm::ReceiveBuffer* rbuf, const std::string& channel) {
   if (!log_) return;
   lcm::LogEvent e;
   e.eventnum = events_;
-  e.timestamp = m.recv_utime;
-  e.channel = m.channel;
-  e.datalen = static_cast<int32_t>(m.size);
-  e.data = const_cast<uint8_t*>(m.data);  // LCM's API is not const; it only reads
+  e.timestamp = rbuf->recv_utime;
+  e.channel = channel;
+  e.datalen = static_cast<int32_t>(rbuf->data_size);
+  e.data = rbuf->data;
   if (log_->writeEvent(&e) != 0) {
     failed_ = true;
     return;
   }
   ++events_;
-  bytes_ += static_cast<int64_t>(m.size);
-  ++channels_[m.channel];
+  bytes_ += static_cast<int64_t>(rbuf->data_size);
+  ++channels_[channel];
   if (++unflushed_ >= kFlushEvery) flush();
 }
 

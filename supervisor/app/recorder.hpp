@@ -1,9 +1,14 @@
 #pragma once
 // Records every message of the run into an LCM log file (LCM's own format,
 // as lcm-logger writes it: readable by lcm-logplayer, lcm-spy and Python's
-// lcm.EventLog). It subscribes to every channel on the supervisor's bus, so
+// lcm.EventLog).
+//
+// It has an LCM instance of its own, subscribed to every channel, so that
 // it also records the supervisor's own requests and acknowledgements (LCM
-// delivers a process's messages to itself).
+// delivers multicast to every socket, the sender's own included), and so
+// that its subscription can queue many messages: LCM drops a message when
+// every subscription to its channel already has its queue full (30 messages
+// by default), and a recorder must not lose any when its loop is late.
 //
 // The file is flushed often (every kFlushEvery events and on flush()), so
 // that a crash loses at most the last few, and is closed by close() or the
@@ -15,7 +20,6 @@
 
 #include <lcm/lcm-cpp.hpp>
 
-#include "bus.hpp"
 
 namespace hibre::supervisor {
 
@@ -23,15 +27,18 @@ class Recorder {
  public:
   static constexpr int64_t kFlushEvery = 256;
 
-  // Creates (truncates) `path`; throws std::runtime_error when it cannot.
-  explicit Recorder(const std::string& path);
+  static constexpr int kQueueCapacity = 100000;  // messages waiting for drain()
+
+  // Creates (truncates) `path` and subscribes on `lcm_url`; throws
+  // std::runtime_error when either fails.
+  Recorder(const std::string& path, const std::string& lcm_url);
   ~Recorder();
   Recorder(const Recorder&) = delete;
   Recorder& operator=(const Recorder&) = delete;
 
-  // Subscribes to every channel of `bus`; the bus must outlive the recording.
-  void attach(rt::Bus& bus);
-  void record(const rt::Message& m);
+  // Records what has come, without waiting; returns the number of messages.
+  int drain();
+  int fileno() { return lcm_.getFileno(); }
   void flush();
   void close();  // idempotent; nothing is recorded afterwards
 
@@ -42,7 +49,10 @@ class Recorder {
   bool failed() const { return failed_; }  // a write failed (disk full...)
 
  private:
+  void on_message(const lcm::ReceiveBuffer* rbuf, const std::string& channel);
+
   std::string path_;
+  lcm::LCM lcm_;
   std::unique_ptr<lcm::LogFile> log_;
   int64_t events_ = 0;
   int64_t bytes_ = 0;

@@ -114,18 +114,32 @@ class DriveSquare(unittest.TestCase):
             want = {REPLY_ACCEPTED, REPLY_DONE} if service == "SetVelocity" else {REPLY_DONE}
             self.assertEqual(replies[key], want, (key, service))
 
-    def test_lcm_logplayer_plays_the_log_back(self):
+    def test_lcm_logplayer_plays_every_event_back(self):
+        # lcm-logplayer publishes into LCM's own log-file provider: what it
+        # read from the log is written out again, every event, exactly.
+        replayed = os.path.join(self.tmp.name, "replayed.lcmlog")
+        player = subprocess.run(["lcm-logplayer", "-s", "50", "-l", f"file://{replayed}?mode=w",
+                                 os.path.join(self.out, "run.lcmlog")],
+                                capture_output=True, text=True, timeout=120)
+        self.assertEqual(player.returncode, 0, player.stderr)
+        again = lcmlog.read_events(replayed)
+        os.remove(replayed)
+        self.assertEqual(len(again), len(self.events))
+        self.assertTrue(all(a.channel == b.channel and a.data == b.data
+                            for a, b in zip(again, self.events)))
+
+    def test_lcm_logplayer_plays_the_log_back_over_udp(self):
         # Played into this test's own namespace (the run had its own), the
-        # odometry poster comes out again, decoded by hibre-cli watch.
-        # watch writes to a file: a pipe read only at the end would fill up,
-        # block it, and its socket would drop what comes next.
-        n = len(self.by_channel["HIBRE/base/odometry"])
+        # status posters come out again, decoded by hibre-cli watch. (A few
+        # hundred messages: hibre-cli watch's LCM queue holds 30.)
+        channel = "HIBRE/sick/status"
+        n = len(self.by_channel[channel])
         with tempfile.TemporaryFile("w+") as out:
-            watch = subprocess.Popen([os.path.join(BIN, "hibre-cli"), "watch", "HIBRE/base/odometry",
+            watch = subprocess.Popen([os.path.join(BIN, "hibre-cli"), "watch", channel,
                                       "-n", str(n), "--timeout", "60"],
                                      stdout=out, stderr=subprocess.PIPE, text=True)
             self.assertIn("listening", watch.stderr.readline())
-            player = subprocess.run(["lcm-logplayer", "-s", "2", "-e", "HIBRE/base/.*",
+            player = subprocess.run(["lcm-logplayer", "-e", channel,
                                      os.path.join(self.out, "run.lcmlog")],
                                     capture_output=True, text=True, timeout=60)
             self.assertEqual(player.returncode, 0, player.stderr)
@@ -134,9 +148,9 @@ class DriveSquare(unittest.TestCase):
             out.seek(0)
             lines = [json.loads(l) for l in out.read().splitlines()]
         self.assertEqual(len(lines), n)
-        self.assertEqual({l["type"] for l in lines}, {"hibre.odometry_t"})
-        logged = [lcmlog.poster_sequence(e.data) for e in self.by_channel["HIBRE/base/odometry"]]
-        self.assertEqual([l["value"]["header"]["sequence"] for l in lines], logged)
+        self.assertEqual({l["type"] for l in lines}, {"hibre.module_status_t"})
+        self.assertEqual([l["value"]["header"]["sequence"] for l in lines], list(range(1, n + 1)))
+        self.assertEqual({l["value"]["module"] for l in lines}, {"sick"})
 
     def test_python_lcm_reads_the_log_when_installed(self):
         try:
