@@ -181,7 +181,7 @@ PointStatus TargetTracker::classify(const Blob& b) const {
 // one-to-one assignment of dots to the candidate blobs of their windows with
 // the least sum of squared distances to the predictions undoes that: a common
 // shift costs less when every dot takes its own blob.
-void TargetTracker::resolve_shared_blobs(std::array<Measured, 4>& m) const {
+void TargetTracker::resolve_shared_blobs(const GrayView& frame, std::array<Measured, 4>& m) const {
   bool shared = false;
   for (size_t i = 0; i < 4; ++i) {
     for (size_t j = i + 1; j < 4; ++j) {
@@ -190,8 +190,19 @@ void TargetTracker::resolve_shared_blobs(std::array<Measured, 4>& m) const {
     }
   }
   if (!shared) return;
+  // With no one-to-one assignment, a dot predicted beyond the image's edge has
+  // left it and the blob it took is a neighbour's: give that blob back.
+  auto release_outside = [&] {
+    for (size_t k = 0; k < 4; ++k) {
+      const Eigen::Vector2d p = dots_[k].filter.position();
+      if (p.x() < 0 || p.y() < 0 || p.x() > frame.width - 1 || p.y() > frame.height - 1) {
+        m[k].blob = Blob{};
+        m[k].status = PointStatus::out_of_image;
+      }
+    }
+  };
   for (const Measured& x : m) {
-    if (x.candidates.empty()) return;  // a dot with nothing to take: it is lost anyway
+    if (x.candidates.empty()) return release_outside();  // a dot with nothing to take: it is lost anyway
   }
   std::array<size_t, 4> pick{}, best{};
   double best_cost = -1;
@@ -215,7 +226,7 @@ void TargetTracker::resolve_shared_blobs(std::array<Measured, 4>& m) const {
       }
     }
   }
-  if (best_cost < 0) return;
+  if (best_cost < 0) return release_outside();
   for (size_t k = 0; k < 4; ++k) {
     m[k].blob = m[k].candidates[best[k]];
     m[k].status = classify(m[k].blob);
@@ -228,7 +239,7 @@ void TargetTracker::track(const GrayView& frame, double dt, TrackerOutput& out) 
     dots_[k].filter.predict(dt, cfg_.acceleration_psd);
     m[k] = measure_dot(frame, dots_[k]);
   }
-  resolve_shared_blobs(m);
+  resolve_shared_blobs(frame, m);
   // A dot's blob that covers the predicted position of another dot which found
   // no blob of its own (the two have become one blob), or two dots on one blob
   // or on touching blobs: merged. A neighbour's blob over a dot's prediction is

@@ -46,7 +46,7 @@ class TargetTracker {
 
   Measured measure_dot(const GrayView& frame, const Dot& dot);
   PointStatus classify(const Blob& b) const;
-  void resolve_shared_blobs(std::array<Measured, 4>& m) const;
+  void resolve_shared_blobs(const GrayView& frame, std::array<Measured, 4>& m) const;
   void track(const GrayView& frame, double dt, TrackerOutput& out);
   void detect(const GrayView& frame, TrackerOutput& out);
   void fill_point(TrackedPoint& p, const Eigen::Vector2d& pixel) const;

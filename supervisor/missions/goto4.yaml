@@ -54,3 +54,6 @@ success:
   outcome: reached
   max_collisions: 0
   max_features_out_of_view_frames: 0
+  # The true dots (simulator) against s* at the end: within the tolerance (2 px
+  # per component, so up to 2.8 px per point) and the tracker's error.
+  max_final_feature_error_px: 3.0

@@ -38,6 +38,7 @@ class Fig03(unittest.TestCase):
             self.assertTrue(s["success"], s)
             self.assertEqual(r["rc"], 0)
             self.assertEqual(s["features_out_of_view_frames"], 0)
+            self.assertLess(s["final_feature_error_px"], 3.0)
             self.assertLess(r["final_error_px"], 2.5, name)
             for t in r["frames"]:
                 self.assertTrue(all_in_image(t, margin=8), f"{name}: frame at {t.utime}")

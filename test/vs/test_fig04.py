@@ -37,6 +37,7 @@ class Fig04(unittest.TestCase):
             self.assertIsNotNone(summary, log)
             self.assertEqual(summary["outcome"], "reached", log)
             self.assertTrue(summary["success"], summary)
+            self.assertLess(summary["final_feature_error_px"], 3.0)
             self.assertEqual(rc, 0, log)
             run = Run(out)
             start, end = run.servo_span()
@@ -61,7 +62,7 @@ class Fig04(unittest.TestCase):
             self.assertGreater(max(scalar_offsets), 1.5 * max(offsets))
             report("fig04", {"scalar_max_cog_offset_px": round(max(scalar_offsets), 1),
                              "scalar_mean_cog_offset_px": round(sum(scalar_offsets) / len(scalar_offsets), 1)})
-            report("fig04", {"outcome": summary["outcome"], "sim_time_s": summary["sim_time_s"],
+            report("fig04", {"outcome": summary["outcome"], "final_feature_error_px": summary["final_feature_error_px"], "sim_time_s": summary["sim_time_s"],
                              "frames": len(frames), "max_cog_offset_px": round(max(offsets), 1),
                              "mean_cog_offset_px": round(sum(offsets) / len(offsets), 1),
                              "final_error_px_truth": round(final_error, 2),

@@ -16,6 +16,7 @@ class Fig05(unittest.TestCase):
             self.assertIsNotNone(summary, log)
             self.assertEqual(summary["outcome"], "reached", log)
             self.assertTrue(summary["success"], summary)
+            self.assertLess(summary["final_feature_error_px"], 3.0)
             self.assertEqual(rc, 0, log)
             self.assertEqual(summary["features_out_of_view_frames"], 0)
             self.assertEqual(summary["collisions"], 0)
@@ -32,7 +33,7 @@ class Fig05(unittest.TestCase):
             final_error = feature_error_px(run.truth_at[max(u for u in run.truth_at if u <= end)])
             self.assertLess(final_error, 2.5)
             self.assertEqual(run.servo[-1].state, "done")
-            report("fig05", {"outcome": summary["outcome"], "sim_time_s": summary["sim_time_s"],
+            report("fig05", {"outcome": summary["outcome"], "final_feature_error_px": summary["final_feature_error_px"], "sim_time_s": summary["sim_time_s"],
                              "wall_time_s": summary["wall_time_s"],
                              "go_to_object_s": [t["sim_time_s"] for t in summary["tasks"] if t["name"] == "go-to-object"],
                              "frames": len(frames), "initial_error_px": round(feature_error_px(frames[0]), 1),

@@ -22,6 +22,7 @@ class Goto4(unittest.TestCase):
             self.assertIsNotNone(summary, log)
             self.assertEqual(summary["outcome"], "reached", log)
             self.assertTrue(summary["success"], summary)
+            self.assertLess(summary["final_feature_error_px"], 3.0)
             self.assertEqual(rc, 0, log)
             self.assertEqual(summary["features_out_of_view_frames"], 0)
             run = Run(out)
@@ -51,7 +52,7 @@ class Goto4(unittest.TestCase):
                 self.assertTrue(all_in_image(t, margin=8))
             final_error = feature_error_px(run.truth_at[max(u for u in run.truth_at if u <= end)])
             self.assertLess(final_error, 2.5)
-            report("goto4", {"outcome": summary["outcome"], "sim_time_s": summary["sim_time_s"],
+            report("goto4", {"outcome": summary["outcome"], "final_feature_error_px": summary["final_feature_error_px"], "sim_time_s": summary["sim_time_s"],
                              "wall_time_s": summary["wall_time_s"],
                              "max_wheel_speed_rad_s": round(max_wheel, 3), "max_pan_rate_rad_s": round(max_pan, 3),
                              "max_wheel_accel_rad_s2": round(max_accel, 3), "max_v_m_s": round(max_v, 3),

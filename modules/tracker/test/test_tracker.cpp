@@ -170,6 +170,31 @@ TEST(Tracker, ReportsAFastExitAsOutOfImage) {
   }
 }
 
+// The fig02 mission's exit, frame by frame (camera headings of its run, 10
+// frames/s): the target 6.2 m away with 0.025 m dots 19 px apart, turning
+// out through the right edge. The dots predicted past the edge find their
+// neighbours' blobs in their (still large) windows: that is an exit, not a
+// merge, and the dots still inside keep their own blobs.
+TEST(Tracker, ReportsTheExitOfASmallFarTargetAsOutOfImage) {
+  render::Scene s = render::typical_room();
+  s.cylinders.clear();  // one stands in the line of sight
+  for (auto& dot : s.plates.at(0).dots) dot.radius = 0.025;
+  const double headings[] = {0.0, 0.033, 0.109, 0.166, 0.213};
+  TargetTracker tracker(test::default_config());
+  TrackerOutput o;
+  size_t i = 0;
+  for (; i < 5; ++i) {
+    const test::TruthFrame f = test::render_frame(s, render::camera_looking({7.995 - 6.19, 4.8, 1.0}, headings[i]));
+    o = tracker.process(test::view(f.image), 0.1 * static_cast<double>(i));
+    if (o.lost_this_frame) break;
+    ASSERT_EQ(o.state, TrackerState::tracking) << "frame " << i << ": " << o.reason;
+    for (size_t k = 0; k < 4; ++k) EXPECT_LT((o.points[k].pixel - *f.truth[k]).norm(), 0.5) << i << " " << k;
+  }
+  ASSERT_EQ(i, 4u);  // lost in the last frame, when the right dots are past the edge
+  EXPECT_NE(o.reason.find("out_of_image"), std::string::npos) << o.reason;
+  for (const TrackedPoint& p : o.points) EXPECT_NE(p.status, PointStatus::merged);
+}
+
 TEST(Tracker, LosesTheTargetBehindACylinderAndRedetectsIt) {
   render::Scene s = render::typical_room();
   s.cylinders.clear();
