@@ -322,7 +322,9 @@ tasks:
         got = [(t["name"], t["outcome"], t["attempts"], t.get("exception")) for t in s["tasks"]]
         self.assertEqual(got, [("out", "done", 1, None), ("too-long", "skipped", 2, "timeout"),
                                ("far", "skipped", 1, "too_far"), ("back", "done", 1, None)])
-        self.assertGreater(s["wall_time_s"], 0.3 + 0.8 + 0.3)  # real time: two moves, two timeouts
+        # Real time: two moves of 0.3 s (30 periods of 10 ms, give or take
+        # one) and two timeouts of 0.4 s.
+        self.assertGreater(s["wall_time_s"], 0.28 + 0.8 + 0.28)
         self.assertLess(time.time() - t0, 20)
         events = lcmlog.read_events(os.path.join(out, "run.lcmlog"))
         services = [lcmlog.request_header(e.data)[2] for e in events
