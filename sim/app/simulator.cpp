@@ -59,6 +59,12 @@ Simulator::Simulator(world::World w, SimConfig config)
     throw std::invalid_argument("world '" + world_.name + "': the robot's start pose collides");
 }
 
+bool Simulator::set_command(const robot::WheelCommand& q) {
+  if (!std::isfinite(q.q_ri) || !std::isfinite(q.q_le) || !std::isfinite(q.q_pl)) return false;
+  command_ = q;
+  return true;
+}
+
 Simulator::Due Simulator::step() {
   const double dt = config_.dt;
   previous_ = state_;

@@ -58,8 +58,9 @@ class Simulator {
  public:
   Simulator(world::World world, SimConfig config);
 
-  // The command the motors apply from now on (held until the next one).
-  void set_command(const robot::WheelCommand& q) { command_ = q; }
+  // The command the motors apply from now on (held until the next one). A
+  // command that is not finite is refused (false): the motors keep the last.
+  bool set_command(const robot::WheelCommand& q);
   const robot::WheelCommand& command() const { return command_; }
 
   // Advances by dt. Returns which sensors produced a new reading in this step.

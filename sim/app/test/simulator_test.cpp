@@ -99,6 +99,17 @@ TEST(Simulator, SameSeedSameRun) {
   EXPECT_EQ(a.laser_scan().ranges, b.laser_scan().ranges);
 }
 
+TEST(Simulator, ANonFiniteCommandIsRefusedAndTheLastOneKept) {
+  SimConfig c;
+  c.camera_rate_hz = 0;
+  Simulator s(room(), c);
+  EXPECT_TRUE(s.set_command({1.0, 1.0, 0.0}));
+  EXPECT_FALSE(s.set_command({std::nan(""), 1.0, 0.0}));
+  EXPECT_FALSE(s.set_command({1.0, 1.0, INFINITY}));
+  EXPECT_EQ(s.command().q_ri, 1.0);
+  EXPECT_NO_THROW(s.step());
+}
+
 TEST(Simulator, BadConfigIsRefusedWithTheFieldName) {
   SimConfig c;
   c.dt = -1;
