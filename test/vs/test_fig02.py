@@ -39,6 +39,7 @@ class Fig02(unittest.TestCase):
             self.assertGreater(last_u, first_u + 100)
             final = run.servo[-1]
             self.assertEqual(final.state, "failed")
+            self.assertIn("out_of_image", final.message)  # lost because it left the image
             self.assertEqual(list(final.command), [0.0, 0.0, 0.0])
             report("fig02", {"outcome": summary["outcome"], "sim_time_s": summary["sim_time_s"],
                              "servo_frames": len(frames), "first_max_u_px": round(first_u, 1),
