@@ -31,12 +31,10 @@ void add_bench(CLI::App& app, int& result) {
   auto* sub = app.add_subcommand("bench", "run a benchmark: prints a table; --json FILE writes "
                                           "its figures (value, unit, anchor, ratio)");
   auto name = std::make_shared<std::string>();
-  auto rest = std::make_shared<std::vector<std::string>>();
-  sub->add_option("NAME", *name, "benchmark name (none: list them)");
-  sub->add_option("ARGS", *rest, "passed to the benchmark, e.g. --json FILE");
-  sub->allow_extras();
-  sub->prefix_command();
-  sub->callback([&result, name, rest, sub] {
+  sub->add_option("NAME", *name, "benchmark name (none: list them); what follows goes to it, "
+                                 "e.g. --json FILE");
+  sub->prefix_command();  // everything after NAME is the benchmark's
+  sub->callback([&result, name, sub] {
     const auto names = available();
     if (name->empty()) {
       std::printf("benchmarks:");
@@ -55,7 +53,6 @@ void add_bench(CLI::App& app, int& result) {
     const std::string exe = bin_dir() + "/hibre-bench-" + *name;
     const std::string netns = std::string(HIBRE_SOURCE_DIR) + "/tools/netns-run";
     std::vector<std::string> args{netns, exe};
-    for (const auto& r : *rest) args.push_back(r);
     for (const auto& r : sub->remaining()) args.push_back(r);
     std::vector<char*> argv;
     for (auto& s : args) argv.push_back(s.data());
