@@ -4,7 +4,8 @@
 # from the target, 1 m to its right, turned toward it (sim/worlds/vs_fig03.yaml).
 # fig03-exp runs the same task with eq. 5 (same gain at the goal): both reach
 # the goal, and the linear schedule, with a larger gain for the initial error
-# (~0.5 vs ~0.2), moves more at the start and converges sooner, as the paper says.
+# (0.33 against 0.12 at |e|_max = 0.18, 110 px), moves more at the start
+# (2.6 times the path in the first 5 s) and converges sooner, as the paper says.
 description: "Fig. 3a: linear gain schedule (scalar); reaches the goal, moving more at the start than eq. 5."
 world: vs_fig03
 clock: sim
