@@ -192,7 +192,7 @@ int main(int argc, char** argv) {
     sub->add_option("--world", a.world, "another world: a name in sim/worlds/ or a file");
     sub->add_flag("--realtime", a.realtime, "run on the wall clock (real time) instead of lockstep");
     sub->add_option("--seed", a.seed, "the simulator's seed (default: the mission's)")
-        ->check(CLI::NonNegativeNumber);
+        ->check(CLI::Range(int64_t{0}, int64_t{4294967295}));
   };
   CLI::App* run_cmd = app.add_subcommand(
       "run", "run a mission: exit 0 when it succeeded, 1 when it failed, 2 on bad input");
