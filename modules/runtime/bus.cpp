@@ -44,10 +44,11 @@ void Bus::publish(const std::string& channel, const void* data, size_t size) {
   lcm_.publish(channel, data, static_cast<unsigned int>(size));
 }
 
-void Bus::subscribe(const std::string& channel, Handler handler) {
+void Bus::subscribe(const std::string& channel, Handler handler, int queue_capacity) {
   auto sub = std::make_unique<Subscription>();
   sub->handler = std::move(handler);
-  lcm_.subscribe(channel, &Subscription::on_message, sub.get());
+  lcm::Subscription* s = lcm_.subscribe(channel, &Subscription::on_message, sub.get());
+  if (s && queue_capacity > 0) s->setQueueCapacity(queue_capacity);
   subscriptions_.push_back(std::move(sub));
 }
 

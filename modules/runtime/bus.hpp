@@ -46,7 +46,10 @@ class Bus {
   }
 
   // channel is an exact channel name or an LCM regular expression.
-  void subscribe(const std::string& channel, Handler handler);
+  // queue_capacity: messages LCM keeps for this subscription between two
+  // handle() calls before it drops (LCM's default is 30; a recorder or
+  // `hibre watch` of a burst needs more).
+  void subscribe(const std::string& channel, Handler handler, int queue_capacity = 0);
 
   // Dispatches received messages for at most timeout_ms (0: only what is
   // already there). Returns the number of messages handled (0 on timeout).

@@ -33,7 +33,7 @@ int run(const Args& a) {
     std::printf("%s\n", a.pretty ? line.dump(2).c_str() : line.dump().c_str());
     std::fflush(stdout);
     ++seen;
-  });
+  }, 10000);  // a burst (e.g. a lockstep run) must not be dropped while we print
   // Subscribed from here on: say so, so that a script can wait for it.
   std::fprintf(stderr, "hibre watch: listening on %s\n", a.channel.c_str());
   const int64_t start = rt::wall_utime();
