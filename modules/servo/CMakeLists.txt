@@ -34,11 +34,6 @@ function(hibre_servo_visp_targets)
   target_include_directories(hibre_servo_bench SYSTEM PRIVATE ${VISP_INCLUDE_DIRS})
   hibre_warnings(hibre_servo_bench)
 
-  # Temporary runner until bench/ grows hibre-bench-servo (which will call bench_servo).
-  add_executable(hibre_servo_bench_run bench_main.cpp)
-  target_link_libraries(hibre_servo_bench_run PRIVATE hibre_servo_bench)
-  hibre_warnings(hibre_servo_bench_run)
-
   hibre_gtest(hibre_servo_test
     test/visp_oracle.cpp
     test/test_checks.cpp

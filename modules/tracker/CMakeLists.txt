@@ -16,11 +16,6 @@ target_link_libraries(hibre_tracker_bench PUBLIC hibre_tracker_core hibre_bench_
                       PRIVATE hibre_sim_render ${VISP_LIBRARIES})
 hibre_warnings(hibre_tracker_bench)
 
-# Temporary: runs the render and tracker benchmarks until `./hibre bench`
-# gets them.
-add_executable(hibre_tmp_bench_render_tracker bench_main.cpp)
-target_link_libraries(hibre_tmp_bench_render_tracker PRIVATE hibre_tracker_bench hibre_sim_render_bench)
-hibre_warnings(hibre_tmp_bench_render_tracker)
 
 hibre_gtest(hibre_tracker_test
   test/test_kalman.cpp test/test_blob_finder.cpp test/test_detector.cpp test/test_tracker.cpp

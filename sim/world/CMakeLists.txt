@@ -27,10 +27,6 @@ target_compile_definitions(hibre_sim_world_bench PRIVATE
   HIBRE_WORLDS_DIR="${PROJECT_SOURCE_DIR}/sim/worlds")
 hibre_warnings(hibre_sim_world_bench)
 
-# Temporary: runs bench_laser alone until `./hibre bench sim` does.
-add_executable(hibre-bench-world-laser bench_main.cpp)
-target_link_libraries(hibre-bench-world-laser PRIVATE hibre_sim_world_bench)
-hibre_warnings(hibre-bench-world-laser)
 
 hibre_gtest(hibre_sim_world_test
   test/shapes_test.cpp

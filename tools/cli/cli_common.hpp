@@ -36,6 +36,5 @@ void add_watch(CLI::App& app, int& result);
 void add_publish(CLI::App& app, int& result);
 void add_clock(CLI::App& app, int& result);
 void add_bench(CLI::App& app, int& result);
-void add_demo(CLI::App& app, int& result);
 
 }  // namespace hibre::cli

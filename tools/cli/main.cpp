@@ -14,7 +14,6 @@ int main(int argc, char** argv) {
   hibre::cli::add_publish(app, result);
   hibre::cli::add_clock(app, result);
   hibre::cli::add_bench(app, result);
-  hibre::cli::add_demo(app, result);
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
