@@ -11,6 +11,13 @@ set(CMAKE_CXX_EXTENSIONS OFF)
 set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
 set(CMAKE_RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/bin)
 
+# ccache, when the machine has it, makes rebuilds of a fresh clone cheap.
+find_program(HIBRE_CCACHE ccache)
+if(HIBRE_CCACHE AND NOT CMAKE_CXX_COMPILER_LAUNCHER)
+  set(CMAKE_C_COMPILER_LAUNCHER ${HIBRE_CCACHE})
+  set(CMAKE_CXX_COMPILER_LAUNCHER ${HIBRE_CCACHE})
+endif()
+
 option(HIBRE_WERROR "Treat warnings in hibre's own code as errors" ON)
 option(HIBRE_SANITIZE "Build with address and undefined-behaviour sanitizers" OFF)
 if(HIBRE_SANITIZE)
