@@ -20,7 +20,16 @@ static std::string resolve_url(const std::string& url) {
 
 struct Bus::Subscription {
   Handler handler;
+  size_t max_size = kMaxMessageSize;
+  int64_t* oversize_dropped = nullptr;
   void on_message(const lcm::ReceiveBuffer* rbuf, const std::string& channel) {
+    // Before the handler, so that no handler decodes or copies it.
+    if (rbuf->data_size > max_size) {
+      if ((*oversize_dropped)++ == 0)
+        std::fprintf(stderr, "hibre: dropped a message of %u bytes on %s (at most %zu)\n",
+                     rbuf->data_size, channel.c_str(), max_size);
+      return;
+    }
     // An exception must not cross LCM's C callback: it would abort the process.
     try {
       handler(Message{channel, static_cast<const uint8_t*>(rbuf->data), rbuf->data_size,
@@ -44,9 +53,12 @@ void Bus::publish(const std::string& channel, const void* data, size_t size) {
   lcm_.publish(channel, data, static_cast<unsigned int>(size));
 }
 
-void Bus::subscribe(const std::string& channel, Handler handler, int queue_capacity) {
+void Bus::subscribe(const std::string& channel, Handler handler, int queue_capacity,
+                    size_t max_size) {
   auto sub = std::make_unique<Subscription>();
   sub->handler = std::move(handler);
+  sub->max_size = max_size;
+  sub->oversize_dropped = &oversize_dropped_;
   lcm::Subscription* s = lcm_.subscribe(channel, &Subscription::on_message, sub.get());
   if (s && queue_capacity > 0) s->setQueueCapacity(queue_capacity);
   subscriptions_.push_back(std::move(sub));

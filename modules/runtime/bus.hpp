@@ -11,6 +11,8 @@
 
 #include <lcm/lcm-cpp.hpp>
 
+#include "message_guard.hpp"
+
 namespace hibre::rt {
 
 // A received message. `data` is valid during the callback only.
@@ -49,7 +51,14 @@ class Bus {
   // queue_capacity: messages LCM keeps for this subscription between two
   // handle() calls before it drops (LCM's default is 30; a recorder or
   // `hibre watch` of a burst needs more).
-  void subscribe(const std::string& channel, Handler handler, int queue_capacity = 0);
+  // max_size: longer messages are dropped before the handler sees them (and
+  // counted in oversize_dropped()); the default is the largest message any
+  // hibre type may be. rt::decode applies each type's own, smaller limit.
+  void subscribe(const std::string& channel, Handler handler, int queue_capacity = 0,
+                 size_t max_size = kMaxMessageSize);
+
+  // Messages dropped so far because they exceeded their subscription's max_size.
+  int64_t oversize_dropped() const { return oversize_dropped_; }
 
   // Dispatches received messages for at most timeout_ms (0: only what is
   // already there). Returns the number of messages handled (0 on timeout).
@@ -62,6 +71,7 @@ class Bus {
   std::string url_;
   lcm::LCM lcm_;
   std::vector<std::unique_ptr<Subscription>> subscriptions_;
+  int64_t oversize_dropped_ = 0;
 };
 
 // Wall-clock microseconds (CLOCK_REALTIME), as LCM stamps messages.
@@ -76,13 +86,18 @@ std::vector<uint8_t> encode(const T& msg) {
 }
 
 // Decodes bytes into an lcm-gen type; false when the fingerprint is not T's or
-// the data is truncated or malformed.
-// lcm-gen's decoders resize arrays from the length fields they read, so a
-// negative or huge length throws (std::length_error, std::bad_alloc): caught
-// here, so that no message can bring a module down.
+// the data is truncated, malformed or longer than T's size limit. Every
+// decode of an lcm-gen type in hibre comes here.
+// lcm-gen's decoders resize arrays to the length fields they read before they
+// check that the bytes are there: one 44-byte request_t claiming a 2 GB
+// payload would allocate and zero 2 GB. The guard checks every length against
+// the bytes first, without allocating (see message_guard.hpp), so no message
+// can stall or bring down a module. The catch is for bad_alloc under real
+// memory pressure only: after the guard, lcm-gen's decoder cannot throw
+// length_error.
 template <class T>
 bool decode(const uint8_t* data, size_t size, T& msg) {
-  if (size < 8 || size > static_cast<size_t>(INT32_MAX)) return false;
+  if (!guard_of<T>().accepts(data, size)) return false;  // its limit is far below INT32_MAX
   try {
     return msg.decode(data, 0, static_cast<int>(size)) == static_cast<int>(size);
   } catch (const std::exception&) {

@@ -6,6 +6,7 @@ add_library(hibre_lcm_schema STATIC
   src/decoder.cpp
   src/encoder.cpp
   src/fingerprint.cpp
+  src/guard.cpp
   src/json_text.cpp
   src/parser.cpp
   src/registry.cpp

@@ -1,6 +1,7 @@
 // hibre-bench-lcmschema [--json FILE]: how fast the schema codec turns
 // camera-sized LCM messages into JSON and back (what `hibre watch` and
-// `hibre call` do), against lcm-gen's C++ for the same messages.
+// `hibre call` do), against lcm-gen's C++ for the same messages; and what the
+// length guard in front of lcm-gen's decoder costs beside that decode.
 #include <chrono>
 #include <cstdio>
 #include <cstring>
@@ -10,12 +11,14 @@
 #include <sstream>
 #include <string>
 
+#include <hibre/image_t.hpp>
 #include <hibre/request_t.hpp>
 #include <schemabench/depth_t.hpp>
 #include <schemabench/image_t.hpp>
 
 #include "hibre/lcmschema/decoder.hpp"
 #include "hibre/lcmschema/encoder.hpp"
+#include "hibre/lcmschema/guard.hpp"
 #include "hibre/lcmschema/json_text.hpp"
 #include "report.hpp"
 
@@ -35,6 +38,14 @@ double median_ms(const std::function<void()>& work, int runs) {
     samples.push_back(std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count());
   }
   return hibre::bench::median(samples);
+}
+
+// Median time of one call in microseconds, timed over `calls` calls (work
+// too short for one clock reading: a guard check takes nanoseconds).
+double per_call_us(const std::function<void()>& work, int calls, int runs) {
+  return 1000 * median_ms([&] {
+    for (int i = 0; i < calls; ++i) work();
+  }, runs) / calls;
 }
 
 template <class T>
@@ -151,6 +162,36 @@ int main(int argc, char** argv) {
         hibre::lcmschema::encode(request_type, request_json);
       }, 2000),
       "us", 1000 * median_ms([&] { cpp_encode(request); }, 2000), "lcm-gen C++ encode", "");
+  // The guard in front of every lcm-gen decode in hibre (hibre::rt::decode),
+  // on what modules decode most: camera frames (10 Hz) and requests.
+  hibre::image_t frame{};
+  frame.width = 640;
+  frame.height = 480;
+  frame.size = 640 * 480;
+  frame.data.assign(640 * 480, 90);
+  const Bytes frame_bytes = cpp_encode(frame);
+  const hibre::lcmschema::Guard frame_guard(registry.get("hibre.image_t"));
+  const hibre::lcmschema::Guard request_guard(request_type);
+  volatile bool accepted = true;
+  hibre::image_t frame_cpp;
+  add("guard a 640x480 gray image_t (lengths only)", per_call_us([&] {
+        accepted = accepted && frame_guard.accepts(frame_bytes.data(), frame_bytes.size());
+      }, 1000, 50),
+      "us", per_call_us([&] {
+        frame_cpp.decode(frame_bytes.data(), 0, static_cast<int>(frame_bytes.size()));
+      }, 20, 50),
+      "lcm-gen C++ decode", "ratio <= 0.05");
+  add("guard a request_t (lengths only)", per_call_us([&] {
+        accepted = accepted && request_guard.accepts(request_bytes.data(), request_bytes.size());
+      }, 10000, 50),
+      "us", per_call_us([&] {
+        request_cpp.decode(request_bytes.data(), 0, static_cast<int>(request_bytes.size()));
+      }, 10000, 50),
+      "lcm-gen C++ decode", "ratio <= 0.5");
+  if (!accepted) {
+    std::fprintf(stderr, "the guard refused a valid message\n");
+    return 1;
+  }
   add("build the registry (parse + link all types)", median_ms([&] {
         hibre::lcmschema::Registry::hibre();
       }, 50),

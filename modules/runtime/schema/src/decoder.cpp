@@ -1,14 +1,13 @@
 #include "hibre/lcmschema/decoder.hpp"
 
 #include <charconv>
-#include <cinttypes>
 #include <cmath>
-#include <cstdio>
 #include <string_view>
 
 #include "base64.hpp"
 #include "hibre/lcmschema/error.hpp"
 #include "text_util.hpp"
+#include "layout.hpp"
 #include "path.hpp"
 #include "wire.hpp"
 
@@ -19,16 +18,10 @@ namespace {
 using detail::Path;
 using nlohmann::json;
 
-constexpr int kMaxDepth = 100;  // as in the encoder: only recursive types nest this deep
-// Elements that take no bytes (empty structs, empty rows) cost memory but no
-// input, so a hostile size could ask for billions: cap them per message.
-constexpr int64_t kMaxEmptyElements = int64_t{1} << 16;
-
-std::string hex(int64_t v) {
-  char buf[24];
-  std::snprintf(buf, sizeof buf, "0x%016" PRIx64, static_cast<uint64_t>(v));
-  return buf;
-}
+using detail::element_min_size;
+using detail::hex;
+using detail::kMaxDepth;
+using detail::kMaxEmptyElements;
 
 json non_finite(double x) {
   if (std::isnan(x)) return "nan";
@@ -133,18 +126,6 @@ class Decoder {
       members.emplace(m.name, std::move(v));
     }
     return obj;
-  }
-
-  // Fewest bytes one element at dimension `d` of `m` takes (0 when it may be empty).
-  static int64_t element_min_size(const Member& m, size_t d) {
-    int64_t each = m.kind == Kind::Struct   ? m.struct_type->min_encoded_size
-                   : m.kind == Kind::String ? 5
-                                            : wire_size(m.kind);
-    for (size_t k = d; k < m.dims.size() && each > 0; ++k) {
-      if (m.dims[k].variable) return 0;
-      each = each > INT64_MAX / m.dims[k].fixed_size ? INT64_MAX : each * m.dims[k].fixed_size;
-    }
-    return each;
   }
 
   void check_count(int64_t count, int64_t each, const Path& p) {

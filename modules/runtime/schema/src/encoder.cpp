@@ -6,8 +6,9 @@
 #include "base64.hpp"
 #include "hibre/lcmschema/decoder.hpp"
 #include "hibre/lcmschema/error.hpp"
-#include "text_util.hpp"
+#include "layout.hpp"
 #include "path.hpp"
+#include "text_util.hpp"
 #include "wire.hpp"
 
 namespace hibre::lcmschema {
@@ -17,9 +18,7 @@ namespace {
 using detail::Path;
 using nlohmann::json;
 
-// Deeper nesting only comes from recursive types; it would otherwise exhaust
-// the stack on hostile input.
-constexpr int kMaxDepth = 100;
+using detail::kMaxDepth;  // deeper nesting only comes from recursive types
 
 std::pair<int64_t, int64_t> integer_range(Kind kind) {
   switch (kind) {

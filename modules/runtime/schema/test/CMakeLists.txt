@@ -54,6 +54,7 @@ hibre_gtest(hibre_lcm_schema_test
   fuzz_test.cpp
   json_text_test.cpp
   fixtures.cpp
+  mutate.cpp
   random_value.cpp
   test_registry.cpp
   ${type_table})
@@ -65,3 +66,30 @@ target_compile_definitions(hibre_lcm_schema_test PRIVATE
   HIBRE_SCHEMA_TEST_LCM_DIR="${CMAKE_CURRENT_SOURCE_DIR}/lcm"
   HIBRE_SCHEMA_TEST_GEN_DIRS="${hibre_gen}:${test_gen}")
 target_link_libraries(hibre_lcm_schema_test PRIVATE hibre_lcm_schema hibre_lcmtypes)
+
+# The guard in front of lcm-gen's decoder, against lcm-gen's decoder itself:
+# its own binary, because it replaces operator new to count what lcm-gen
+# allocates (alloc_counter.cpp).
+hibre_gtest(hibre_lcm_guard_test
+  guard_test.cpp
+  guard_sweep_test.cpp
+  alloc_counter.cpp
+  fixtures.cpp
+  mutate.cpp
+  random_value.cpp
+  test_registry.cpp
+  ${type_table})
+add_dependencies(hibre_lcm_guard_test hibre_lcm_schema_test_gen hibre_lcmtypes_gen)
+target_include_directories(hibre_lcm_guard_test SYSTEM PRIVATE ${test_gen})
+target_include_directories(hibre_lcm_guard_test PRIVATE ${CMAKE_CURRENT_BINARY_DIR}
+                                                        ${CMAKE_CURRENT_SOURCE_DIR})
+target_compile_definitions(hibre_lcm_guard_test PRIVATE
+  HIBRE_SCHEMA_TEST_LCM_DIR="${CMAKE_CURRENT_SOURCE_DIR}/lcm")
+target_link_libraries(hibre_lcm_guard_test PRIVATE hibre_lcm_schema hibre_lcmtypes)
+
+# hibre-lcm-hostile: hostile-length messages of any hibre type, for the
+# process test of issue 9 (test/runtime/test_hostile_lengths.py).
+add_executable(hibre-lcm-hostile hostile_main.cpp random_value.cpp)
+target_include_directories(hibre-lcm-hostile PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(hibre-lcm-hostile PRIVATE hibre_lcm_schema)
+hibre_warnings(hibre-lcm-hostile)
