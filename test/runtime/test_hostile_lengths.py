@@ -125,8 +125,8 @@ class NoPacketStallsAModule(unittest.TestCase):
             cases = self.cases_of(inp["type"].split(".")[-1])
             self.send_counted(module, inp["channel"], cases, True)
             sent += len(cases)
-        for channel, type_name in extra_uncounted:
-            self.send_counted(module, channel, self.cases_of(type_name), False)
+        for other, type_name in extra_uncounted:
+            self.send_counted(module, other, self.cases_of(type_name), False)
         # A well-formed request larger than any request may be (64 KiB).
         big = {"header": {"client": "hibre-test", "request_id": 7}, "service": "Abort",
                "payload": base64.b64encode(bytes(70000)).decode()}
