@@ -1,2 +1,7 @@
 hibre_gtest(runtime_test runtime_test.cpp lockstep_test.cpp parameters_test.cpp)
 target_link_libraries(runtime_test PRIVATE hibre_runtime hibre_example)
+
+# The decode guard on the runtime's path (message_guard.hpp), with lcm-gen's
+# allocations counted (the schema tests' counting operator new).
+hibre_gtest(runtime_guard_test message_guard_test.cpp)
+target_link_libraries(runtime_guard_test PRIVATE hibre_runtime hibre_alloc_counter)

@@ -70,10 +70,14 @@ target_link_libraries(hibre_lcm_schema_test PRIVATE hibre_lcm_schema hibre_lcmty
 # The guard in front of lcm-gen's decoder, against lcm-gen's decoder itself:
 # its own binary, because it replaces operator new to count what lcm-gen
 # allocates (alloc_counter.cpp).
+# Counts what operator new hands out (it replaces it in the binaries that link it).
+add_library(hibre_alloc_counter STATIC alloc_counter.cpp)
+target_include_directories(hibre_alloc_counter PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+hibre_warnings(hibre_alloc_counter)
+
 hibre_gtest(hibre_lcm_guard_test
   guard_test.cpp
   guard_sweep_test.cpp
-  alloc_counter.cpp
   fixtures.cpp
   mutate.cpp
   random_value.cpp
@@ -85,7 +89,7 @@ target_include_directories(hibre_lcm_guard_test PRIVATE ${CMAKE_CURRENT_BINARY_D
                                                         ${CMAKE_CURRENT_SOURCE_DIR})
 target_compile_definitions(hibre_lcm_guard_test PRIVATE
   HIBRE_SCHEMA_TEST_LCM_DIR="${CMAKE_CURRENT_SOURCE_DIR}/lcm")
-target_link_libraries(hibre_lcm_guard_test PRIVATE hibre_lcm_schema hibre_lcmtypes)
+target_link_libraries(hibre_lcm_guard_test PRIVATE hibre_lcm_schema hibre_lcmtypes hibre_alloc_counter)
 
 # hibre-lcm-hostile: hostile-length messages of any hibre type, for the
 # process test of issue 9 (test/runtime/test_hostile_lengths.py).
