@@ -173,21 +173,22 @@ int main(int argc, char** argv) {
   const hibre::lcmschema::Guard frame_guard(registry.get("hibre.image_t"));
   const hibre::lcmschema::Guard request_guard(request_type);
   volatile bool accepted = true;
-  hibre::image_t frame_cpp;
   add("guard a 640x480 gray image_t (lengths only)", per_call_us([&] {
         accepted = accepted && frame_guard.accepts(frame_bytes.data(), frame_bytes.size());
       }, 1000, 50),
       "us", per_call_us([&] {
-        frame_cpp.decode(frame_bytes.data(), 0, static_cast<int>(frame_bytes.size()));
+        hibre::image_t fresh;  // as a module decodes: into a new message
+        fresh.decode(frame_bytes.data(), 0, static_cast<int>(frame_bytes.size()));
       }, 20, 50),
-      "lcm-gen C++ decode", "ratio <= 0.05");
+      "lcm-gen decode, new msg", "ratio <= 0.05");
   add("guard a request_t (lengths only)", per_call_us([&] {
         accepted = accepted && request_guard.accepts(request_bytes.data(), request_bytes.size());
       }, 10000, 50),
       "us", per_call_us([&] {
-        request_cpp.decode(request_bytes.data(), 0, static_cast<int>(request_bytes.size()));
+        hibre::request_t fresh;
+        fresh.decode(request_bytes.data(), 0, static_cast<int>(request_bytes.size()));
       }, 10000, 50),
-      "lcm-gen C++ decode", "ratio <= 0.5");
+      "lcm-gen decode, new msg", "<= 0.1 us");
   if (!accepted) {
     std::fprintf(stderr, "the guard refused a valid message\n");
     return 1;
