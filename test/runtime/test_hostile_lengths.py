@@ -15,6 +15,7 @@ import json
 import os
 import struct
 import subprocess
+import tempfile
 import time
 import unittest
 
@@ -181,6 +182,43 @@ class NoPacketStallsAModule(unittest.TestCase):
         self.assertEqual(inputs["tracker"], ["image"])
         self.assertEqual(inputs["servo"], ["features", "odometry"])
         self.assertEqual(inputs["example"], ["upstream"])
+
+
+class FigureFiveUnderAttack(unittest.TestCase):
+    """The issue's own scenario: three such packets to the base during fig05
+    on this (the test's private) network got the base declared dead and the
+    mission ended module_failed. Now the mission succeeds and the base counts
+    them."""
+
+    def test_three_packets_during_fig05(self):
+        tmp = tempfile.TemporaryDirectory(prefix="hibre-hostile-fig05-")
+        self.addCleanup(tmp.cleanup)
+        out = os.path.join(tmp.name, "run")
+        mission = os.path.join(SOURCE, "supervisor", "missions", "fig05.yaml")
+        run = subprocess.Popen([os.path.join(BIN, "hibre-supervisor"), "run", mission, "--host-network",
+                                "--no-progress", "--out", out],
+                               stdout=subprocess.PIPE, stderr=subprocess.STDOUT, text=True)
+        raw = RawPublisher()
+        try:
+            packet = dos_request(hostile_cases("request_t")[0][1][:8])
+            first = statuses("base", 1)[0]  # the base is up
+            for _ in range(3):
+                raw.publish("HIBRE/base/request", packet)
+            deadline = time.monotonic() + 30
+            while (seen := statuses("base", 1)[0]["undecodable"]) < first["undecodable"] + 3 \
+                    and time.monotonic() < deadline:
+                pass
+            self.assertEqual(seen, first["undecodable"] + 3)
+            output, _ = run.communicate(timeout=240)
+        finally:
+            raw.close()
+            if run.poll() is None:
+                run.kill()
+                run.communicate()
+        self.assertEqual(run.returncode, 0, output[-3000:])
+        with open(os.path.join(out, "summary.json")) as f:
+            summary = json.load(f)
+        self.assertTrue(summary["success"], summary["outcome"])
 
 
 if __name__ == "__main__":

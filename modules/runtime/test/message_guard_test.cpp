@@ -8,38 +8,17 @@
 #include <hibre/request_t.hpp>
 
 #include "alloc_counter.hpp"
+#include "hostile_packets.hpp"
 #include "message_guard.hpp"
 #include "module.hpp"
 
 namespace hibre::rt {
 namespace {
 
-using Bytes = std::vector<uint8_t>;
 using lcmschema::test::AllocationScope;
-
-void put_int32(Bytes& b, size_t at, uint32_t v) {
-  for (int i = 0; i < 4; ++i) b[at + static_cast<size_t>(i)] = static_cast<uint8_t>(v >> (24 - 8 * i));
-}
-
-// Issue 9's packet: 44 bytes, payload_size 0x7fffffff.
-Bytes dos_request() {
-  hibre::request_t r{};
-  r.header.client = "hibre-cli";
-  r.header.request_id = 1;
-  r.service = "Abort";
-  Bytes b = encode(r);
-  put_int32(b, b.size() - 4, 0x7fffffff);
-  return b;
-}
-
-Bytes dos_image() {
-  hibre::image_t image{};
-  image.width = 640;
-  image.height = 480;
-  Bytes b = encode(image);
-  put_int32(b, b.size() - 4, 0x7fffffff);  // size, just before the (absent) pixels
-  return b;
-}
+using lcmschema::test::Bytes;
+using lcmschema::test::dos_image;
+using lcmschema::test::dos_request;
 
 TEST(MessageGuard, TheDenialOfServicePacketsCostNothing) {
   const Bytes request = dos_request(), image = dos_image();

@@ -44,7 +44,20 @@ add_custom_command(
   COMMENT "lcm schema test: table of generated types"
   VERBATIM)
 
-hibre_gtest(hibre_lcm_schema_test
+# What both test binaries need: lcm-gen's C++ of every type, the type table,
+# the test types' sources.
+function(hibre_schema_test name)
+  hibre_gtest(${name} ${ARGN} fixtures.cpp mutate.cpp random_value.cpp test_registry.cpp ${type_table})
+  add_dependencies(${name} hibre_lcm_schema_test_gen hibre_lcmtypes_gen)
+  target_include_directories(${name} SYSTEM PRIVATE ${test_gen})
+  target_include_directories(${name} PRIVATE ${CMAKE_CURRENT_BINARY_DIR} ${CMAKE_CURRENT_SOURCE_DIR})
+  target_compile_definitions(${name} PRIVATE
+    HIBRE_SCHEMA_TEST_LCM_DIR="${CMAKE_CURRENT_SOURCE_DIR}/lcm"
+    HIBRE_SCHEMA_TEST_GEN_DIRS="${hibre_gen}:${test_gen}")
+  target_link_libraries(${name} PRIVATE hibre_lcm_schema hibre_lcmtypes)
+endfunction()
+
+hibre_schema_test(hibre_lcm_schema_test
   parser_test.cpp
   fingerprint_test.cpp
   registry_test.cpp
@@ -52,44 +65,18 @@ hibre_gtest(hibre_lcm_schema_test
   decode_test.cpp
   roundtrip_test.cpp
   fuzz_test.cpp
-  json_text_test.cpp
-  fixtures.cpp
-  mutate.cpp
-  random_value.cpp
-  test_registry.cpp
-  ${type_table})
-add_dependencies(hibre_lcm_schema_test hibre_lcm_schema_test_gen hibre_lcmtypes_gen)
-target_include_directories(hibre_lcm_schema_test SYSTEM PRIVATE ${test_gen})
-target_include_directories(hibre_lcm_schema_test PRIVATE ${CMAKE_CURRENT_BINARY_DIR}
-                                                         ${CMAKE_CURRENT_SOURCE_DIR})
-target_compile_definitions(hibre_lcm_schema_test PRIVATE
-  HIBRE_SCHEMA_TEST_LCM_DIR="${CMAKE_CURRENT_SOURCE_DIR}/lcm"
-  HIBRE_SCHEMA_TEST_GEN_DIRS="${hibre_gen}:${test_gen}")
-target_link_libraries(hibre_lcm_schema_test PRIVATE hibre_lcm_schema hibre_lcmtypes)
+  json_text_test.cpp)
 
-# The guard in front of lcm-gen's decoder, against lcm-gen's decoder itself:
-# its own binary, because it replaces operator new to count what lcm-gen
-# allocates (alloc_counter.cpp).
 # Counts what operator new hands out (it replaces it in the binaries that link it).
 add_library(hibre_alloc_counter STATIC alloc_counter.cpp)
 target_include_directories(hibre_alloc_counter PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 hibre_warnings(hibre_alloc_counter)
 
-hibre_gtest(hibre_lcm_guard_test
-  guard_test.cpp
-  guard_sweep_test.cpp
-  fixtures.cpp
-  mutate.cpp
-  random_value.cpp
-  test_registry.cpp
-  ${type_table})
-add_dependencies(hibre_lcm_guard_test hibre_lcm_schema_test_gen hibre_lcmtypes_gen)
-target_include_directories(hibre_lcm_guard_test SYSTEM PRIVATE ${test_gen})
-target_include_directories(hibre_lcm_guard_test PRIVATE ${CMAKE_CURRENT_BINARY_DIR}
-                                                        ${CMAKE_CURRENT_SOURCE_DIR})
-target_compile_definitions(hibre_lcm_guard_test PRIVATE
-  HIBRE_SCHEMA_TEST_LCM_DIR="${CMAKE_CURRENT_SOURCE_DIR}/lcm")
-target_link_libraries(hibre_lcm_guard_test PRIVATE hibre_lcm_schema hibre_lcmtypes hibre_alloc_counter)
+# The guard in front of lcm-gen's decoder, against lcm-gen's decoder itself:
+# its own binary, because it replaces operator new to count what lcm-gen
+# allocates (hibre_alloc_counter).
+hibre_schema_test(hibre_lcm_guard_test guard_test.cpp guard_sweep_test.cpp)
+target_link_libraries(hibre_lcm_guard_test PRIVATE hibre_alloc_counter)
 
 # hibre-lcm-hostile: hostile-length messages of any hibre type, for the
 # process test of issue 9 (test/runtime/test_hostile_lengths.py).

@@ -8,6 +8,7 @@
 
 #include "fixtures.hpp"
 #include "guard_cases.hpp"
+#include "hostile_packets.hpp"
 #include "test_registry.hpp"
 
 namespace hibre::lcmschema {
@@ -19,30 +20,15 @@ using test::put_be;
 
 const StructType& type(const char* name) { return test::test_registry().get(name); }
 
-// The 44-byte packet of issue 9: a request whose payload_size says 2 GB.
-Bytes dos_request() {
-  hibre::request_t r{};
-  r.header.client = "hibre-cli";
-  r.header.request_id = 1;
-  r.service = "Abort";
-  Bytes b = cpp_encode(r);
-  put_be(b, b.size() - 4, 4, 0x7fffffff);
-  return b;
-}
-
 TEST(LcmGuard, TheDenialOfServicePacketsAreRefused) {
-  Bytes request = dos_request();
+  Bytes request = test::dos_request();
   EXPECT_EQ(request.size(), 44u);
   const Guard guard(type("hibre.request_t"));
   EXPECT_FALSE(guard.accepts(request.data(), request.size()));
   EXPECT_EQ(guard.explain(request.data(), request.size()),
             "hibre.request_t.payload: 2147483647 elements of at least 1 bytes at byte 44, 0 bytes left");
 
-  hibre::image_t image{};
-  image.width = 640;
-  image.height = 480;
-  Bytes frame = cpp_encode(image);
-  put_be(frame, frame.size() - 4, 4, 0x7fffffff);  // size, the last member before the pixels
+  Bytes frame = test::dos_image();
   const Guard images(type("hibre.image_t"));
   EXPECT_FALSE(images.accepts(frame.data(), frame.size()));
   EXPECT_NE(images.explain(frame.data(), frame.size()).find("hibre.image_t.data: 2147483647 elements"), std::string::npos);
