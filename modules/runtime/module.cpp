@@ -40,6 +40,8 @@ void Module::install_signal_handlers() {
   std::signal(SIGTERM, hibre_module_on_signal);
 }
 
+bool Module::stop_signalled() { return g_signalled; }
+
 Module::Module(ModuleSpec& spec, Bus& bus, ModuleOptions options)
     : spec_(spec),
       bus_(bus),

@@ -53,6 +53,8 @@ class Module {
   void request_stop() { stop_ = true; }
   // Makes SIGINT and SIGTERM stop every Module::run() of the process cleanly.
   static void install_signal_handlers();
+  // Whether one of those signals came (for loops of their own: clock_source.hpp).
+  static bool stop_signalled();
 
   // Runs the periodic task once at module time utime (tests and lockstep).
   void run_period(int64_t utime);

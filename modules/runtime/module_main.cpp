@@ -3,6 +3,7 @@
 #include <cstdio>
 #include <exception>
 #include <iostream>
+#include <optional>
 
 #include <CLI/CLI.hpp>
 
@@ -39,10 +40,12 @@ void apply_parameters(Parameters& params, const std::vector<std::string>& assign
   }
 }
 
-int module_main(ModuleSpec& spec, int argc, char** argv) {
+int module_main(ModuleSpec& spec, int argc, char** argv) { return module_main(spec, argc, argv, {}); }
+
+int module_main(ModuleSpec& spec, int argc, char** argv, const MainExtension& extension) {
   CLI::App app{spec.doc(), "hibre-" + spec.name()};
   std::string name = spec.name();
-  std::string clock = "wall";
+  std::string clock = extension.default_clock;
   std::string url;
   std::string params_json;
   std::vector<std::string> params;
@@ -57,6 +60,7 @@ int module_main(ModuleSpec& spec, int argc, char** argv) {
   app.add_option("--remap", remaps, "read an input from another channel: NAME=CHANNEL");
   app.add_flag("--interface", print_interface, "print the module's interface as JSON and exit");
   app.footer("\n" + spec.interface_text(spec.name()));
+  if (extension.add_options) extension.add_options(app);
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
@@ -68,6 +72,7 @@ int module_main(ModuleSpec& spec, int argc, char** argv) {
   }
   try {
     apply_parameters(spec.params(), params, params_json);
+    if (extension.prepare) extension.prepare(spec);
     ModuleOptions options;
     options.name = name;
     options.clock = clock == "sim" ? ClockMode::Sim : ClockMode::Wall;
@@ -77,12 +82,14 @@ int module_main(ModuleSpec& spec, int argc, char** argv) {
       options.remap[r.substr(0, eq)] = r.substr(eq + 1);
     }
     Bus bus(url);
-    Module module(spec, bus, options);
+    std::optional<Module> module;  // an extension's run makes its own
+    if (!extension.run) module.emplace(spec, bus, options);
     Module::install_signal_handlers();
     std::fprintf(stderr, "hibre-%s: running as '%s' (%s clock, period %.3g s) on %s\n",
                  spec.name().c_str(), name.c_str(), clock.c_str(), spec.period_s(),
                  bus.url().c_str());
-    module.run();
+    if (extension.run) return extension.run(spec, bus, options);
+    module->run();
     return 0;
   } catch (const std::exception& e) {
     std::fprintf(stderr, "hibre-%s: %s\n", spec.name().c_str(), e.what());

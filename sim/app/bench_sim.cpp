@@ -15,10 +15,10 @@ double real_time_factor(const std::string& world_file, double seconds, double ca
   c.camera_rate_hz = camera_hz;
   c.stop_on_collision = true;
   Simulator s(world::load_world(world_file), c);
-  s.set_command({1.0, 0.8, 0.0});
   const auto t0 = std::chrono::steady_clock::now();
   const int steps = static_cast<int>(seconds / c.dt);
   for (int i = 0; i < steps; ++i) {
+    s.set_command({1.0, 0.8, 0.0});  // every step, as a driver does (the motors time out)
     s.step();
     (void)s.truth();  // the sim computes it every step for the truth channel
   }

@@ -1,20 +1,60 @@
 #include "sim_module.hpp"
 
+#include <cstdio>
+
 #include <hibre/empty_t.hpp>
 #include <hibre/ground_truth_t.hpp>
+#include <hibre/hw_encoders_t.hpp>
+#include <hibre/hw_motors_t.hpp>
 
 #include "context.hpp"
 #include "truth_message.hpp"
+#include "world/world_file.hpp"
 
 namespace hibre::sim {
+
+namespace {
+
+// The task: one step of the world. The latest motor command is hardware data
+// (no poster header): the motors get it at the step after it came, as they
+// did when the simulator read its channel itself.
+void step_world(rt::Context& ctx) {
+  SimState& st = ctx.state<SimState>();
+  Simulator& sim = *st.sim;
+  if (const auto* slot = ctx.input_slot("motors"); slot && slot->count != st.commands_seen) {
+    st.commands_seen = slot->count;
+    const auto* m = ctx.input<hibre::hw_motors_t>("motors");
+    sim.set_command({m->q_ri, m->q_le, m->q_pan});  // not finite: refused, the motors keep the last
+  }
+  const auto due = sim.step();
+  const int64_t t = sim.utime();
+  ctx.send("encoders", to_message(sim.encoders()));
+  if (due.laser) {
+    to_message(sim.laser_scan(), static_cast<float>(sim.config().laser.max_range), t, st.laser);
+    ctx.send("laser", st.laser);
+  }
+  if (due.camera) {
+    to_message(sim.frame(), t, st.image);
+    ctx.send("camera", st.image);
+  }
+  ctx.send("truth", to_message(sim.truth()));
+  if (sim.collided() && !st.reported_collision) {
+    st.reported_collision = true;
+    std::fprintf(stderr, "hibre-sim: COLLISION at t=%.3f s with %s\n", static_cast<double>(t) * 1e-6,
+                 sim.truth().collided_with.c_str());
+  }
+}
+
+}  // namespace
 
 rt::ModuleSpec make_sim_spec() {
   using rt::ParamType;
   namespace v = rt::validators;
   rt::ModuleSpec spec("sim", "the simulator: the robot's hardware and its world");
   spec.state(std::make_shared<SimState>());
+  // The period is the step (parameter dt), set once the parameters are known.
   spec.period(0.005)
-      .parameter("dt", ParamType::Number, 0.005, "simulated seconds per step (lockstep tick)",
+      .parameter("dt", ParamType::Number, 0.005, "simulated seconds per step (the task's period, a lockstep tick)",
                  v::in_range(1e-4, 0.1))
       .parameter("laser_rate_hz", ParamType::Number, 40.0, "laser sweeps per second",
                  v::in_range(0.1, 1000))
@@ -31,11 +71,26 @@ rt::ModuleSpec make_sim_spec() {
       .parameter("image_blur", ParamType::Number, 0.0, "Gaussian blur sigma (px)", v::in_range(0, 20))
       .parameter("slip_std", ParamType::Number, 0.0, "wheel slip: ground speed factor ~ N(1, std)",
                  v::in_range(0, 0.5))
-      .parameter("seed", ParamType::Integer, 1, "seed of slip, laser and image noise")
+      // The generators take 32-bit seeds: a negative or larger seed would wrap.
+      .parameter("seed", ParamType::Integer, 1, "seed of slip, laser and image noise (0 to 2^32 - 1)",
+                 v::in_range(0, 4294967295.0))
       .parameter("stop_on_collision", ParamType::Boolean, true,
                  "a collision freezes the robot (the run has failed)")
       .parameter("motor_timeout_s", ParamType::Number, 0.5,
-                 "the motors' own safety: no command for this long stops them", v::positive());
+                 "the motors' own safety: no command for this long stops them", v::positive())
+      .parameter("motor_accel_window_s", ParamType::Number, 0.01,
+                 "the motors follow a speed step of wheel_accel_max times this at once, and ramp "
+                 "beyond (a driver's period; sim/app/motors.hpp)",
+                 v::in_range(1e-4, 1));
+  spec.input<hibre::hw_motors_t>("motors", kMotorsChannel,
+                                 "the motor command (joint velocities), applied within the robot's "
+                                 "speed, acceleration and pan rate limits");
+  spec.output<hibre::hw_encoders_t>("encoders", kEncodersChannel, "joint angles and speeds, every step");
+  spec.output<hibre::hw_laser_t>("laser", kLaserChannel, "laser sweeps, at laser_rate_hz");
+  spec.output<hibre::image_t>("camera", kCameraChannel, "camera frames, at camera_rate_hz");
+  spec.output<hibre::ground_truth_t>("truth", kTruthChannel,
+                                     "the ground truth, every step (evaluation only: no module reads it)");
+  spec.every_period(step_world);
   spec.function<hibre::empty_t, hibre::ground_truth_t>(
       "GetTruth", "the ground truth now (for evaluation and tests, never for modules)",
       [](rt::Context& ctx, const hibre::empty_t&, hibre::ground_truth_t& out) {
@@ -67,7 +122,15 @@ SimConfig config_from_parameters(const rt::Parameters& p) {
   c.seed = static_cast<uint32_t>(p.integer("seed"));
   c.render.noise_seed = static_cast<uint64_t>(p.integer("seed")) * 1000003ULL;
   c.stop_on_collision = p.boolean("stop_on_collision");
+  c.motor_timeout_s = p.number("motor_timeout_s");
+  c.motor_accel_window_s = p.number("motor_accel_window_s");
   return c;
+}
+
+void prepare_simulator(rt::ModuleSpec& spec, const std::string& world_file) {
+  auto& st = *std::static_pointer_cast<SimState>(spec.state_object());
+  st.sim = std::make_unique<Simulator>(world::load_world(world_file), config_from_parameters(spec.params()));
+  spec.period(st.sim->config().dt);
 }
 
 }  // namespace hibre::sim

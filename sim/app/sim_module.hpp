@@ -1,9 +1,16 @@
 #pragma once
-// The simulator process: plays the robot's hardware (motors in, encoders,
-// laser sweeps and camera frames out, on HIBRE_HW/*), publishes the ground
-// truth on HIBRE_SIM/truth (for evaluation only), and is the lockstep clock
-// source in `sim` mode. It is also a module ("sim") with parameters, services
-// and a status poster, so that `hibre status`, `list` and `call` reach it.
+// The simulator as a module ("sim"), like the others: its declaration
+// (parameters, services, the hardware's input and outputs) in make_sim_spec(),
+// its task a codel that steps the world by one period. It plays the robot's
+// hardware (motors in, encoders, laser sweeps and camera frames out, on
+// HIBRE_HW/*), publishes the ground truth on HIBRE_SIM/truth (for evaluation
+// only), and runs as the clock source (rt::run_clock_source): in lockstep its
+// steps are the ticks. `hibre status`, `list` and `call` reach it.
+#include <memory>
+
+#include <hibre/hw_laser_t.hpp>
+#include <hibre/image_t.hpp>
+
 #include "simulator.hpp"
 #include "spec.hpp"
 
@@ -17,15 +24,30 @@ inline const char* const kTruthChannel = "HIBRE_SIM/truth";
 
 // What the sim's codels share.
 struct SimState {
-  Simulator* sim = nullptr;
-  bool stop_requested = false;
+  std::unique_ptr<Simulator> sim;  // made once the world and the parameters are known
+  bool stop_requested = false;     // the Stop service
+  int64_t commands_seen = 0;       // motor commands already given to the simulator
+  bool reported_collision = false;
+  // Reused from step to step: a camera frame is 300 kB.
+  hibre::hw_laser_t laser{};
+  hibre::image_t image{};
 };
 
-// The module's declaration: parameters (rates, camera intrinsics, noise,
-// slip, seed, ...), services GetTruth and Stop.
+// The module's declaration: parameters (step, rates, camera intrinsics,
+// noise, slip, seed, the motors' timeout), services GetTruth and Stop, the
+// motors' input and the hardware's and the truth's outputs, and the codel
+// that steps the world.
 rt::ModuleSpec make_sim_spec();
 
 // The simulator's configuration from the spec's parameters.
 SimConfig config_from_parameters(const rt::Parameters& p);
+
+// Builds the simulator of `world` with the spec's parameters and sets the
+// spec's period to its step. Throws robot::FileError or std::invalid_argument.
+void prepare_simulator(rt::ModuleSpec& spec, const std::string& world_file);
+
+// The process: rt::module_main with the simulator's own options (--world,
+// --duration, --modules), run as the clock source.
+int sim_main(rt::ModuleSpec& spec, int argc, char** argv);
 
 }  // namespace hibre::sim

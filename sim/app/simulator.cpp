@@ -30,14 +30,23 @@ void validate(const SimConfig& c) {
     throw std::invalid_argument("sim config: 'camera_rate_hz' must be >= 0");
   if (!(c.slip_std >= 0) || !std::isfinite(c.slip_std))
     throw std::invalid_argument("sim config: 'slip_std' must be >= 0");
+  positive(c.motor_timeout_s, "motor_timeout_s");
+  positive(c.motor_accel_window_s, "motor_accel_window_s");
   world::validate(c.laser);
   render::validate(c.camera);
   render::validate(c.render);
 }
 
+namespace {
+const SimConfig& validated(const SimConfig& c) {
+  validate(c);
+  return c;
+}
+}  // namespace
+
 Simulator::Simulator(world::World w, SimConfig config)
     : world_(std::move(w)),
-      config_(config),
+      config_(validated(config)),
       map_(world::build_obstacle_map(world_)),
       scene_(world::to_scene(world_)),
       laser_([&] {
@@ -45,8 +54,8 @@ Simulator::Simulator(world::World w, SimConfig config)
         lc.seed = config.seed;
         return lc;
       }()),
-      slip_(1.0, config.slip_std, config.seed + 1) {
-  validate(config_);
+      slip_(1.0, config.slip_std, config.seed + 1),
+      motors_(motor_limits(world_.robot.geometry, config.motor_accel_window_s, config.motor_timeout_s)) {
   state_.x = world_.robot.start.x;
   state_.y = world_.robot.start.y;
   state_.theta = world_.robot.start.theta;
@@ -59,19 +68,15 @@ Simulator::Simulator(world::World w, SimConfig config)
     throw std::invalid_argument("world '" + world_.name + "': the robot's start pose collides");
 }
 
-bool Simulator::set_command(const robot::WheelCommand& q) {
-  if (!std::isfinite(q.q_ri) || !std::isfinite(q.q_le) || !std::isfinite(q.q_pl)) return false;
-  command_ = q;
-  return true;
-}
+bool Simulator::set_command(const robot::WheelCommand& q) { return motors_.command(q, utime_); }
 
 Simulator::Due Simulator::step() {
   const double dt = config_.dt;
   previous_ = state_;
   if (!(collided_ && config_.stop_on_collision)) {
     const world::Slip slip = config_.slip_std > 0 ? slip_.draw() : world::Slip{};
-    state_ = world::integrate(world_.robot.geometry, state_, command_, dt, slip);
-    applied_ = command_;
+    applied_ = motors_.step(utime_, dt);
+    state_ = world::integrate(world_.robot.geometry, state_, applied_, dt, slip);
     if (auto hit = world::first_collision(map_, world_.robot.geometry.footprint, state_.pose())) {
       if (!collided_) collided_with_ = describe(*hit);
       collided_ = true;

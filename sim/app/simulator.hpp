@@ -1,14 +1,16 @@
 #pragma once
 // Simulator: the robot's hardware and its world, as a pure core (no LCM, no
-// clock). It holds the true state, integrates it from the motor command over
-// each step, detects collisions, and produces what the hardware would: encoder
-// readings every step, laser sweeps and camera frames at their rates, and the
-// ground truth (for evaluation only).
+// clock). It holds the true state, integrates it over each step from what the
+// motors do with their command (motors.hpp: the robot's physical limits and
+// the motors' own timeout), detects collisions, and produces what the
+// hardware would: encoder readings every step, laser sweeps and camera frames
+// at their rates, and the ground truth (for evaluation only).
 #include <cstdint>
 #include <optional>
 #include <string>
 #include <vector>
 
+#include "motors.hpp"
 #include "render/image8.hpp"
 #include "render/render.hpp"
 #include "render/scene.hpp"
@@ -29,6 +31,8 @@ struct SimConfig {
   double slip_std = 0;            // wheel slip: ground speed factor ~ N(1, slip_std)
   uint32_t seed = 1;              // slip and laser noise
   bool stop_on_collision = true;  // a collision freezes the robot (the run has failed)
+  double motor_timeout_s = 0.5;   // no command for this long: the motors stop (motors.hpp)
+  double motor_accel_window_s = 0.01;  // the motors' acceleration budget (motors.hpp)
 };
 // Throws std::invalid_argument naming the bad field.
 void validate(const SimConfig& c);
@@ -58,10 +62,14 @@ class Simulator {
  public:
   Simulator(world::World world, SimConfig config);
 
-  // The command the motors apply from now on (held until the next one). A
-  // command that is not finite is refused (false): the motors keep the last.
+  // The command the motors get now. They follow it within the robot's limits
+  // while it is fresh (a driver sends one every period); without a new one for
+  // config.motor_timeout_s they stop. A command that is not finite is refused
+  // (false): the motors keep the last, and its age.
   bool set_command(const robot::WheelCommand& q);
-  const robot::WheelCommand& command() const { return command_; }
+  const robot::WheelCommand& command() const { return motors_.commanded(); }
+  // What the wheels and the pan really did over the last step.
+  const robot::WheelCommand& applied() const { return applied_; }
 
   // Advances by dt. Returns which sensors produced a new reading in this step.
   struct Due {
@@ -95,7 +103,7 @@ class Simulator {
   world::SlipModel slip_;
   world::State state_;
   world::State previous_;
-  robot::WheelCommand command_;
+  Motors motors_;
   robot::WheelCommand applied_;  // what the wheels really did over the last step
   world::LaserScan scan_;
   render::Image8 frame_;

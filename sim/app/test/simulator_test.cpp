@@ -16,11 +16,16 @@ TEST(Simulator, DrivesStraightAndCountsWheelTurns) {
   Simulator s(room(), c);
   const double x0 = s.state().x;
   const double r = s.world().robot.geometry.wheel_radius;
-  s.set_command({1.0, 1.0, 0.0});
-  for (int i = 0; i < 200; ++i) s.step();  // 1 s
-  EXPECT_NEAR(s.state().x - x0, r * 1.0, 1e-9);
-  EXPECT_NEAR(s.encoders().right_wheel_angle, 1.0, 1e-9);
-  EXPECT_NEAR(s.encoders().left_wheel_angle, 1.0, 1e-9);
+  double turned = 0;  // what the wheels really did (they ramp up to 1 rad/s in 0.1 s)
+  for (int i = 0; i < 200; ++i) {  // 1 s, a command every step as a driver sends them
+    s.set_command({1.0, 1.0, 0.0});
+    s.step();
+    turned += s.applied().q_ri * c.dt;
+  }
+  EXPECT_GT(turned, 0.9);
+  EXPECT_NEAR(s.state().x - x0, r * turned, 1e-9);
+  EXPECT_NEAR(s.encoders().right_wheel_angle, turned, 1e-9);
+  EXPECT_NEAR(s.encoders().left_wheel_angle, turned, 1e-9);
   EXPECT_NEAR(s.truth().v, r, 1e-9);
   EXPECT_EQ(s.utime(), 1000000);
 }
@@ -47,9 +52,8 @@ TEST(Simulator, ACollisionIsReportedAndFreezesTheRobot) {
   SimConfig c;
   c.camera_rate_hz = 0;
   Simulator s(room(), c);
-  s.set_command({5.0, 5.0, 0.0});
   int steps = 0;
-  while (!s.collided() && steps < 20000) s.step(), ++steps;
+  while (!s.collided() && steps < 20000) s.set_command({5.0, 5.0, 0.0}), s.step(), ++steps;
   ASSERT_TRUE(s.collided());
   EXPECT_NE(s.truth().collided_with.find("polygon"), std::string::npos);  // a wall
   const double x = s.state().x;
