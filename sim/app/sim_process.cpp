@@ -76,6 +76,8 @@ int sim_main(rt::ModuleSpec& spec, int argc, char** argv) {
   ext.prepare = [o](rt::ModuleSpec& s) {
     if (o->world.empty()) throw std::runtime_error("--world is required: a world file (sim/worlds/*.yaml)");
     prepare_simulator(s, o->world);
+    const auto& st = *std::static_pointer_cast<SimState>(s.state_object());
+    for (const auto& w : st.sim->world().warnings) std::fprintf(stderr, "hibre-sim: warning: %s\n", w.c_str());
   };
   ext.run = [o](rt::ModuleSpec& s, rt::Bus& bus, const rt::ModuleOptions& mo) { return run(*o, s, bus, mo); };
   return rt::module_main(spec, argc, argv, ext);

@@ -88,6 +88,9 @@ struct World {
   RobotSetup robot;
   std::optional<BarnSource> barn;
   std::optional<Goal> goal;
+  // What the loader found doubtful but not wrong ("file:line: what"), for
+  // whoever loads the world to print: e.g. a start the walls do not enclose.
+  std::vector<std::string> warnings;
 };
 
 // The obstacle shapes of a world: circles in world.circles order, then polygons:

@@ -3,6 +3,8 @@
 #include <algorithm>
 #include <cmath>
 #include <filesystem>
+#include <optional>
+#include <system_error>
 
 #include "robot/geometry_yaml.hpp"
 #include "robot/strict_yaml.hpp"
@@ -177,6 +179,46 @@ void read_list(StrictMap& top, const std::string& key, F read_one) {
   for (std::size_t i = 0; i < list.size(); ++i) read_one(StrictMap(list[i], top.file(), item(key, i)));
 }
 
+// A world file is a few kB; thousands of obstacles belong in a grids file
+// (barn:). The limit keeps a wrong file (a log, a 100 MB dump) from being
+// parsed for minutes before it is refused.
+constexpr std::uintmax_t kMaxFileBytes = 1u << 20;
+
+// Refuses, before parsing, a file too large to be a world.
+void check_size(const std::string& path) {
+  std::error_code ec;
+  const std::uintmax_t size = fs::file_size(path, ec);
+  if (ec) return;  // missing or unreadable: load_yaml_file says which
+  if (size > kMaxFileBytes) {
+    throw FileError(path, 0, "is " + std::to_string(size / 1000000) + " MB: a world file may have at most " +
+                                 std::to_string(kMaxFileBytes >> 20) +
+                                 " MB (many obstacles belong in a grids file, see 'barn')");
+  }
+}
+
+// Refuses a file that is not a mapping at all, saying so in words.
+void check_top(const YAML::Node& top, const std::string& path) {
+  if (top.IsNull() || !top.IsDefined()) {
+    throw FileError(path, 1, "is empty: a world file needs at least 'robot:' (see sim/worlds/*.yaml)");
+  }
+  if (!top.IsMap()) {
+    throw FileError(path, robot::line_of(top),
+                    "must be a mapping of the world's keys (robot:, walls:, targets:, ...)");
+  }
+}
+
+// A heading (rad) along which a ray from `from` hits nothing, if there is
+// one: the walls do not enclose that point. 0.5 degree steps see a 0.8 m
+// door from 90 m away.
+std::optional<double> open_heading(const ObstacleMap& map, const Vec2& from) {
+  constexpr int kRays = 720;
+  for (int i = 0; i < kRays; ++i) {
+    const double a = 2 * M_PI * i / kRays;
+    if (map.raycast(from, Vec2(std::cos(a), std::sin(a)), 1e6) == kNoHit) return a;
+  }
+  return std::nullopt;
+}
+
 std::string obstacle_name(const World& w, const ObstacleRef& ref) {
   if (ref.kind == ObstacleRef::Kind::circle) {
     const Circle& c = w.circles[ref.index].circle;
@@ -189,7 +231,10 @@ std::string obstacle_name(const World& w, const ObstacleRef& ref) {
 }  // namespace
 
 World load_world(const std::string& path) {
-  StrictMap top(robot::load_yaml_file(path), path, "");
+  check_size(path);
+  const YAML::Node root = robot::load_yaml_file(path);
+  check_top(root, path);
+  StrictMap top(root, path, "");
   World w;
   w.file = path;
   w.name = top.text("name", fs::path(path).stem().string());
@@ -220,6 +265,17 @@ World load_world(const std::string& path) {
     StrictMap robot_map = top.map("robot");
     throw FileError(path, robot_map.key_line("start"),
                     "'robot.start' puts the robot's footprint in collision with " + obstacle_name(w, *hit));
+  }
+  // A start outside the walls (a wrong coordinate, most often) lets the robot
+  // leave the world. A room with a door is open too, and legitimate: a
+  // warning. Worlds without walls (BARN's cylinders) are open by design.
+  if (!w.walls.empty()) {
+    if (const auto heading = open_heading(map, Vec2(w.robot.start.x, w.robot.start.y))) {
+      const FileError warning(path, top.map("robot").key_line("start"),  // formatted as errors are
+                              "'robot.start' is not enclosed by the walls: nothing stops the robot heading " +
+                                  std::to_string(*heading) + " rad (is it outside the room, or the room open?)");
+      w.warnings.push_back(warning.what());
+    }
   }
   return w;
 }

@@ -118,5 +118,86 @@ TEST(WorldFile, ErrorsNameFileLineAndProblem) {
   expect_error("syntax", kRobot + "circles: [\n", 5, "YAML syntax error");
 }
 
+// Issue 9, defect 7: whatever is wrong with a world, the loader says so, with
+// the file and the line, before anything starts.
+TEST(WorldFile, BadWorldsAreRefusedBeforeAnythingStarts) {
+  expect_error("nan_start", "robot:\n  preset: hibre2bis\n  start: {x: .nan, y: 0}\n", 3, "must be finite");
+  expect_error("inf_theta", "robot:\n  preset: hibre2bis\n  start: {x: 0, y: 0, theta: -.inf}\n", 3,
+               "must be finite");
+  expect_error("nan_wall", kRobot + "walls:\n  - {from: [.nan, 1], to: [2, 1]}\n", 5, "must be finite");
+  expect_error("inf_yaw", kRobot + "targets:\n  - {centre: [3, 0, 1], yaw: .inf}\n", 5, "must be finite");
+  expect_error("nan_goal", kRobot + "goal: {position: [1, .NaN]}\n", 4, "must be finite");
+  expect_error("nan_gray", kRobot + "circles:\n  - {centre: [1, 1], radius: 0.2, gray: .nan}\n", 5,
+               "must be an integer");
+  expect_error("inside_wall", kRobot + "walls:\n  - {from: [-1, 0], to: [1, 0], thickness: 0.2}\n", 3,
+               "in collision with walls[0]");
+  expect_error("missing_preset", "robot:\n  start: {x: 0, y: 0}\n  preset: nobody\n", 3, "no usable robot preset");
+  expect_error("zero_target", kRobot + "targets:\n  - {centre: [3, 0, 1], yaw: 0, width: 0}\n", 5,
+               "'targets[0].width' must be > 0");
+  expect_error("zero_dots", kRobot + "targets:\n  - {centre: [3, 0, 1], yaw: 0, dots: {spacing: 0}}\n", 5,
+               "'targets[0].dots.spacing' must be > 0");
+  expect_error("zero_dot_radius", kRobot + "targets:\n  - {centre: [3, 0, 1], yaw: 0, dots: {radius: 0}}\n", 5,
+               "must be > 0");
+  expect_error("point_wall", kRobot + "walls:\n  - {from: [2, 1], to: [2, 1]}\n", 5, "'walls[0].to' must differ");
+  expect_error("thin_wall", kRobot + "walls:\n  - {from: [2, 1], to: [3, 1], thickness: 0}\n", 5, "must be > 0");
+  expect_error("flat_wall", kRobot + "walls:\n  - {from: [2, 1], to: [3, 1], height: -1}\n", 5, "must be > 0");
+  expect_error("flat_polygon", kRobot + "polygons:\n  - {vertices: [[2, 0], [3, 0], [4, 0]]}\n", 5, "simple polygon");
+  expect_error("zero_circle", kRobot + "circles:\n  - {centre: [1, 1], radius: 0}\n", 5, "must be > 0");
+  expect_error("zero_goal", kRobot + "goal: {position: [1, 1], radius: 0}\n", 4, "must be > 0");
+}
+
+TEST(WorldFile, AnEmptyFileIsRefused) {
+  expect_error("empty", "", 1, "is empty");
+  expect_error("blank", "\n   \n", 1, "is empty");
+  expect_error("only_comments", "# a world, some day\n", 1, "is empty");
+  expect_error("scalar", "hello\n", 1, "must be a mapping");
+  expect_error("list", "- robot\n", 1, "must be a mapping");
+}
+
+TEST(WorldFile, AHugeFileIsRefusedUnread) {
+  // 100 MB of a valid-looking world: refused from its size, not parsed.
+  const std::string path = ::testing::TempDir() + "/huge.yaml";
+  {
+    std::ofstream f(path);
+    f << kRobot << "circles:\n";
+    const std::string line = "  - {centre: [100, 100], radius: 0.1}\n";
+    for (std::size_t n = 0; n * line.size() < 100u << 20; ++n) f << line;
+  }
+  try {
+    load_world(path);
+    FAIL() << "no error";
+  } catch (const robot::FileError& e) {
+    EXPECT_EQ(e.file(), path);
+    EXPECT_NE(std::string(e.what()).find("MB"), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find("at most"), std::string::npos) << e.what();
+  }
+  std::filesystem::remove(path);
+}
+
+TEST(WorldFile, ARobotOutsideItsWallsIsAWarning) {
+  const std::string room = "walls:\n"  // lines 4-8: a closed 4 m x 4 m room around the origin
+                           "  - {from: [-2, -2], to: [2, -2]}\n"
+                           "  - {from: [2, -2], to: [2, 2]}\n"
+                           "  - {from: [2, 2], to: [-2, 2]}\n"
+                           "  - {from: [-2, 2], to: [-2, -2]}\n";
+  const World inside = load_world(write("inside.yaml", kRobot + room));
+  EXPECT_TRUE(inside.warnings.empty()) << inside.warnings.front();
+  const std::string outside_robot = "robot:\n  preset: hibre2bis\n  start: {x: 20, y: 0}\n";
+  const std::string path = write("outside.yaml", outside_robot + room);
+  const World outside = load_world(path);
+  ASSERT_EQ(outside.warnings.size(), 1u);
+  EXPECT_EQ(outside.warnings[0].rfind(path + ":3: ", 0), 0u) << outside.warnings[0];
+  EXPECT_NE(outside.warnings[0].find("not enclosed"), std::string::npos) << outside.warnings[0];
+  // A room with a door is open too; a world of obstacles without walls (BARN) is not a room.
+  std::string door = room;
+  door.replace(door.find("[2, -2], to: [2, 2]"), 19, "[2, -2], to: [2, 1]");
+  EXPECT_EQ(load_world(write("door.yaml", kRobot + door)).warnings.size(), 1u);
+  EXPECT_TRUE(load_world(kWorlds + "/barn_0.yaml").warnings.empty());
+  for (const auto& entry : std::filesystem::directory_iterator(kWorlds)) {
+    if (entry.path().extension() != ".yaml") continue;
+    EXPECT_TRUE(load_world(entry.path().string()).warnings.empty()) << entry.path();
+  }
+}
+
 }  // namespace
 }  // namespace hibre::world
