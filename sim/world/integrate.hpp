@@ -39,8 +39,8 @@ class SlipModel {
 // Advances the state by dt (s) with constant joint velocities. Exact for
 // constant wheel speeds: the base moves along a circular arc (a straight line
 // when both ground speeds are equal). The pan stops at its limits, as a joint
-// at its mechanical stop would. The wheel speeds are not limited here: the
-// base driver enforces the limits, the simulator plays what the motors get.
+// at its mechanical stop would. The joint velocities are not limited here:
+// they are what the motors did, within their limits (sim/app/motors.hpp).
 // Throws std::invalid_argument for a negative or non-finite dt or command.
 State integrate(const robot::Geometry& g, const State& s, const robot::WheelCommand& q, double dt,
                 const Slip& slip = {});
