@@ -32,6 +32,17 @@ std::string resolve(const std::string& path, const std::string& world_file) {
   return p.is_absolute() ? path : (fs::path(world_file).parent_path() / p).lexically_normal().string();
 }
 
+// Far-away geometry is a typo (1e30 for 1.3): beyond this the obstacle grid
+// and the laser's 8 m would make no sense, and doubles lose the millimetres.
+constexpr double kMaxExtent = 10000;  // m from the origin
+
+void check_extent(const StrictMap& m, const std::string& key, const Vec2& p) {
+  if (std::abs(p.x()) > kMaxExtent || std::abs(p.y()) > kMaxExtent) {
+    m.fail(key, "is more than " + std::to_string(static_cast<int>(kMaxExtent)) +
+                    " m from the origin: a world must fit within 10 km");
+  }
+}
+
 void check_boundary_visible(StrictMap& m, uint8_t g, const Appearance& a) {
   if (std::abs(int(g) - int(a.floor_gray)) < kMinBoundaryContrast) {
     m.fail("gray", "is " + std::to_string(g) + ", too close to floor_gray " + std::to_string(a.floor_gray) +
@@ -61,6 +72,8 @@ RobotSetup read_robot(StrictMap m, const std::string& file) {
   r.start.y = start.number("y");
   r.start.theta = start.number("theta", 0);
   r.start_pan = start.number("pan", 0);
+  check_extent(start, "x", Vec2(r.start.x, 0));
+  check_extent(start, "y", Vec2(0, r.start.y));
   if (r.start_pan < r.geometry.pan_min || r.start_pan > r.geometry.pan_max) {
     start.fail("pan", "is outside the robot's pan limits");
   }
@@ -73,6 +86,8 @@ Wall read_wall(StrictMap m, const Appearance& a) {
   Wall w;
   w.from = m.vec2("from");
   w.to = m.vec2("to");
+  check_extent(m, "from", w.from);
+  check_extent(m, "to", w.to);
   if ((w.to - w.from).norm() < 1e-9) m.fail("to", "must differ from 'from'");
   w.thickness = m.positive("thickness", w.thickness);
   w.height = m.positive("height", w.height);
@@ -85,6 +100,7 @@ Wall read_wall(StrictMap m, const Appearance& a) {
 PolygonObstacle read_polygon(StrictMap m, const Appearance& a) {
   PolygonObstacle p;
   p.vertices = m.points("vertices");
+  for (const Vec2& v : p.vertices) check_extent(m, "vertices", v);
   if (p.vertices.size() < 3) m.fail("vertices", "needs at least 3 vertices");
   if (!is_simple(p.vertices)) m.fail("vertices", "must form a simple polygon (no crossing or repeated edges)");
   if (std::abs(signed_area(p.vertices)) < 1e-12) m.fail("vertices", "enclose no area");
@@ -100,6 +116,8 @@ CircleObstacle read_circle(StrictMap m) {
   CircleObstacle c;
   c.circle.centre = m.vec2("centre");
   c.circle.radius = m.positive("radius");
+  check_extent(m, "centre", c.circle.centre);
+  check_extent(m, "radius", Vec2(c.circle.radius, 0));
   c.height = m.positive("height", c.height);
   c.gray = gray(m, "gray", c.gray);
   m.finish();
@@ -133,6 +151,7 @@ void read_barn(StrictMap m, const std::string& file, World& w) {
 Target read_target(StrictMap m) {
   Target t;
   t.centre = m.vec3("centre");
+  check_extent(m, "centre", t.centre.head<2>());
   t.yaw = m.number("yaw");
   t.width = m.positive("width", t.width);
   t.height = m.positive("height", t.height);
@@ -255,6 +274,7 @@ World load_world(const std::string& path) {
   if (top.has("goal")) {
     StrictMap g = top.map("goal");
     w.goal = Goal{g.vec2("position"), g.positive("radius", 1.0)};
+    check_extent(g, "position", w.goal->position);
     g.finish();
   }
   top.finish();

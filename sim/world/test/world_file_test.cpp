@@ -144,6 +144,14 @@ TEST(WorldFile, BadWorldsAreRefusedBeforeAnythingStarts) {
   expect_error("flat_polygon", kRobot + "polygons:\n  - {vertices: [[2, 0], [3, 0], [4, 0]]}\n", 5, "simple polygon");
   expect_error("zero_circle", kRobot + "circles:\n  - {centre: [1, 1], radius: 0}\n", 5, "must be > 0");
   expect_error("zero_goal", kRobot + "goal: {position: [1, 1], radius: 0}\n", 4, "must be > 0");
+  // Finite, but absurd: a typo for a coordinate.
+  expect_error("far_start", "robot:\n  preset: hibre2bis\n  start: {x: 0, y: 1e30}\n", 3,
+               "'robot.start.y' is more than 10000 m");
+  expect_error("far_wall", kRobot + "walls:\n  - {from: [0, 1], to: [1e300, 1]}\n", 5, "'walls[0].to' is more than");
+  expect_error("far_polygon", kRobot + "polygons:\n  - {vertices: [[2, 0], [3e5, 0], [3, 1]]}\n", 5, "within 10 km");
+  expect_error("huge_circle", kRobot + "circles:\n  - {centre: [1, 1], radius: 1e299}\n", 5, "'circles[0].radius'");
+  expect_error("far_target", kRobot + "targets:\n  - {centre: [-2e4, 0, 1], yaw: 0}\n", 5, "'targets[0].centre'");
+  expect_error("far_goal", kRobot + "goal: {position: [1, 1e5]}\n", 4, "'goal.position'");
 }
 
 TEST(WorldFile, AnEmptyFileIsRefused) {
