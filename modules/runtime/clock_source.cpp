@@ -4,6 +4,7 @@
 #include <chrono>
 #include <cmath>
 #include <cstdio>
+#include <optional>
 
 namespace hibre::rt {
 
@@ -22,8 +23,8 @@ ClockSourceResult run_clock_source(ModuleSpec& spec, Bus& bus, const ModuleOptio
   lo.dt_us = step_us;
   lo.ack_timeout_s = options.ack_timeout_s;
   lo.startup_timeout_s = options.startup_timeout_s;
-  // Constructed in real time too (it only subscribes to acks): one code path.
-  LockstepClock clock(bus, options.lockstep ? options.modules : std::vector<std::string>{}, lo);
+  std::optional<LockstepClock> clock;
+  if (options.lockstep) clock.emplace(bus, options.modules, lo);
 
   ClockSourceResult result;
   const auto wall_start = std::chrono::steady_clock::now();
@@ -43,8 +44,8 @@ ClockSourceResult run_clock_source(ModuleSpec& spec, Bus& bus, const ModuleOptio
     }
     t += step_us;
     module.run_period(t);
-    if (options.lockstep) {
-      for (const auto& dead : clock.step())
+    if (clock) {
+      for (const auto& dead : clock->step())
         std::fprintf(stderr, "hibre-%s: module '%s' stopped acknowledging ticks: declared dead\n",
                      module.name().c_str(), dead.c_str());
       continue;
