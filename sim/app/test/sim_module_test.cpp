@@ -126,5 +126,18 @@ TEST(SimModule, TheStopServiceEndsTheRun) {
   client.spin(0);
 }
 
+TEST(SimModule, OnTheWallClockTheSameStepsRunInRealTime) {
+  LockstepRig rig;  // the peer is not ticked: nothing waits for it
+  rt::ClockSourceOptions o;
+  o.lockstep = false;
+  o.end_utime = 20000;
+  const auto r = rt::run_clock_source(rig.sim, rig.bus, rt::ModuleOptions{"sim", rt::ClockMode::Wall, {}}, o);
+  rig.bus.handle(0);
+  EXPECT_EQ(r.utime, 20000);
+  ASSERT_EQ(rig.truth.size(), 4u);
+  EXPECT_EQ(rig.truth.back().utime, 20000);
+  EXPECT_EQ(rig.peer_module.status().cycles, 0);
+}
+
 }  // namespace
 }  // namespace hibre::sim
