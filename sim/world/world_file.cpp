@@ -3,6 +3,8 @@
 #include <algorithm>
 #include <cmath>
 #include <filesystem>
+#include <optional>
+#include <system_error>
 
 #include "robot/geometry_yaml.hpp"
 #include "robot/strict_yaml.hpp"
@@ -28,6 +30,17 @@ uint8_t gray(StrictMap& m, const std::string& key, uint8_t fallback) {
 std::string resolve(const std::string& path, const std::string& world_file) {
   const fs::path p(path);
   return p.is_absolute() ? path : (fs::path(world_file).parent_path() / p).lexically_normal().string();
+}
+
+// Far-away geometry is a typo (1e30 for 1.3): beyond this the obstacle grid
+// and the laser's 8 m would make no sense, and doubles lose the millimetres.
+constexpr double kMaxExtent = 10000;  // m from the origin
+
+void check_extent(const StrictMap& m, const std::string& key, const Vec2& p) {
+  if (std::abs(p.x()) > kMaxExtent || std::abs(p.y()) > kMaxExtent) {
+    m.fail(key, "is more than " + std::to_string(static_cast<int>(kMaxExtent)) +
+                    " m from the origin: a world must fit within 10 km");
+  }
 }
 
 void check_boundary_visible(StrictMap& m, uint8_t g, const Appearance& a) {
@@ -59,6 +72,8 @@ RobotSetup read_robot(StrictMap m, const std::string& file) {
   r.start.y = start.number("y");
   r.start.theta = start.number("theta", 0);
   r.start_pan = start.number("pan", 0);
+  check_extent(start, "x", Vec2(r.start.x, 0));
+  check_extent(start, "y", Vec2(0, r.start.y));
   if (r.start_pan < r.geometry.pan_min || r.start_pan > r.geometry.pan_max) {
     start.fail("pan", "is outside the robot's pan limits");
   }
@@ -71,6 +86,8 @@ Wall read_wall(StrictMap m, const Appearance& a) {
   Wall w;
   w.from = m.vec2("from");
   w.to = m.vec2("to");
+  check_extent(m, "from", w.from);
+  check_extent(m, "to", w.to);
   if ((w.to - w.from).norm() < 1e-9) m.fail("to", "must differ from 'from'");
   w.thickness = m.positive("thickness", w.thickness);
   w.height = m.positive("height", w.height);
@@ -83,6 +100,7 @@ Wall read_wall(StrictMap m, const Appearance& a) {
 PolygonObstacle read_polygon(StrictMap m, const Appearance& a) {
   PolygonObstacle p;
   p.vertices = m.points("vertices");
+  for (const Vec2& v : p.vertices) check_extent(m, "vertices", v);
   if (p.vertices.size() < 3) m.fail("vertices", "needs at least 3 vertices");
   if (!is_simple(p.vertices)) m.fail("vertices", "must form a simple polygon (no crossing or repeated edges)");
   if (std::abs(signed_area(p.vertices)) < 1e-12) m.fail("vertices", "enclose no area");
@@ -98,6 +116,8 @@ CircleObstacle read_circle(StrictMap m) {
   CircleObstacle c;
   c.circle.centre = m.vec2("centre");
   c.circle.radius = m.positive("radius");
+  check_extent(m, "centre", c.circle.centre);
+  check_extent(m, "radius", Vec2(c.circle.radius, 0));
   c.height = m.positive("height", c.height);
   c.gray = gray(m, "gray", c.gray);
   m.finish();
@@ -131,6 +151,7 @@ void read_barn(StrictMap m, const std::string& file, World& w) {
 Target read_target(StrictMap m) {
   Target t;
   t.centre = m.vec3("centre");
+  check_extent(m, "centre", t.centre.head<2>());
   t.yaw = m.number("yaw");
   t.width = m.positive("width", t.width);
   t.height = m.positive("height", t.height);
@@ -177,6 +198,46 @@ void read_list(StrictMap& top, const std::string& key, F read_one) {
   for (std::size_t i = 0; i < list.size(); ++i) read_one(StrictMap(list[i], top.file(), item(key, i)));
 }
 
+// A world file is a few kB; thousands of obstacles belong in a grids file
+// (barn:). The limit keeps a wrong file (a log, a 100 MB dump) from being
+// parsed for minutes before it is refused.
+constexpr std::uintmax_t kMaxFileBytes = 1u << 20;
+
+// Refuses, before parsing, a file too large to be a world.
+void check_size(const std::string& path) {
+  std::error_code ec;
+  const std::uintmax_t size = fs::file_size(path, ec);
+  if (ec) return;  // missing or unreadable: load_yaml_file says which
+  if (size > kMaxFileBytes) {
+    throw FileError(path, 0, "is " + std::to_string(size / 1000000) + " MB: a world file may have at most " +
+                                 std::to_string(kMaxFileBytes >> 20) +
+                                 " MB (many obstacles belong in a grids file, see 'barn')");
+  }
+}
+
+// Refuses a file that is not a mapping at all, saying so in words.
+void check_top(const YAML::Node& top, const std::string& path) {
+  if (top.IsNull() || !top.IsDefined()) {
+    throw FileError(path, 1, "is empty: a world file needs at least 'robot:' (see sim/worlds/*.yaml)");
+  }
+  if (!top.IsMap()) {
+    throw FileError(path, robot::line_of(top),
+                    "must be a mapping of the world's keys (robot:, walls:, targets:, ...)");
+  }
+}
+
+// A heading (rad) along which a ray from `from` hits nothing, if there is
+// one: the walls do not enclose that point. 0.5 degree steps see a 0.8 m
+// door from 90 m away.
+std::optional<double> open_heading(const ObstacleMap& map, const Vec2& from) {
+  constexpr int kRays = 720;
+  for (int i = 0; i < kRays; ++i) {
+    const double a = 2 * M_PI * i / kRays;
+    if (map.raycast(from, Vec2(std::cos(a), std::sin(a)), 1e6) == kNoHit) return a;
+  }
+  return std::nullopt;
+}
+
 std::string obstacle_name(const World& w, const ObstacleRef& ref) {
   if (ref.kind == ObstacleRef::Kind::circle) {
     const Circle& c = w.circles[ref.index].circle;
@@ -189,7 +250,10 @@ std::string obstacle_name(const World& w, const ObstacleRef& ref) {
 }  // namespace
 
 World load_world(const std::string& path) {
-  StrictMap top(robot::load_yaml_file(path), path, "");
+  check_size(path);
+  const YAML::Node root = robot::load_yaml_file(path);
+  check_top(root, path);
+  StrictMap top(root, path, "");
   World w;
   w.file = path;
   w.name = top.text("name", fs::path(path).stem().string());
@@ -210,6 +274,7 @@ World load_world(const std::string& path) {
   if (top.has("goal")) {
     StrictMap g = top.map("goal");
     w.goal = Goal{g.vec2("position"), g.positive("radius", 1.0)};
+    check_extent(g, "position", w.goal->position);
     g.finish();
   }
   top.finish();
@@ -220,6 +285,17 @@ World load_world(const std::string& path) {
     StrictMap robot_map = top.map("robot");
     throw FileError(path, robot_map.key_line("start"),
                     "'robot.start' puts the robot's footprint in collision with " + obstacle_name(w, *hit));
+  }
+  // A start outside the walls (a wrong coordinate, most often) lets the robot
+  // leave the world. A room with a door is open too, and legitimate: a
+  // warning. Worlds without walls (BARN's cylinders) are open by design.
+  if (!w.walls.empty()) {
+    if (const auto heading = open_heading(map, Vec2(w.robot.start.x, w.robot.start.y))) {
+      const FileError warning(path, top.map("robot").key_line("start"),  // formatted as errors are
+                              "'robot.start' is not enclosed by the walls: nothing stops the robot heading " +
+                                  std::to_string(*heading) + " rad (is it outside the room, or the room open?)");
+      w.warnings.push_back(warning.what());
+    }
   }
   return w;
 }
