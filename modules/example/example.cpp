@@ -34,13 +34,22 @@ struct State {
 };
 State& line(rt::Context& ctx) { return ctx.state<State>(); }
 
-void fill(rt::Context& ctx, hibre::example_state_t& s) {
+// The handles of what make_spec() declares, given to the codels.
+struct Ports {
+  rt::Param<double> speed_limit;
+  rt::Param<double> max_target;
+  rt::Poster<hibre::example_state_t> state;
+  rt::Output<hibre::example_state_t> halted;
+  rt::Input<hibre::example_state_t> upstream;
+};
+
+void fill(rt::Context& ctx, const Ports& io, hibre::example_state_t& s) {
   s.header.source = ctx.module();
   s.header.utime = ctx.now_utime();
   s.position = line(ctx).point.position;
   s.velocity = line(ctx).point.velocity;
   s.target = line(ctx).target;
-  if (const auto* up = ctx.input<hibre::example_state_t>("upstream")) {
+  if (const auto* up = io.upstream.latest()) {
     s.upstream_position = up->position;
     s.upstream_sequence = up->header.sequence;
   }
@@ -48,14 +57,15 @@ void fill(rt::Context& ctx, hibre::example_state_t& s) {
 
 class MoveTo : public rt::Activity<hibre::example_move_t, hibre::example_state_t> {
  public:
+  explicit MoveTo(std::shared_ptr<const Ports> io) : io_(std::move(io)) {}
   rt::Outcome start(rt::Context& ctx) override {
     if (!std::isfinite(input.target) || !std::isfinite(input.speed))
       return rt::Outcome::Error(rt::exc::kInvalidArgument, "target and speed must be finite");
-    if (!(input.speed > 0) || input.speed > ctx.params().number("speed_limit"))
+    if (!(input.speed > 0) || input.speed > io_->speed_limit.get())
       return rt::Outcome::Error(rt::exc::kInvalidArgument,
                                 "speed must be in (0, speed_limit = " +
-                                    std::to_string(ctx.params().number("speed_limit")) + "]");
-    if (std::abs(input.target) > ctx.params().number("max_target"))
+                                    std::to_string(io_->speed_limit.get()) + "]");
+    if (std::abs(input.target) > io_->max_target.get())
       return rt::Outcome::Error("too_far", "target " + std::to_string(input.target) +
                                                " is beyond max_target");
     line(ctx).target = input.target;
@@ -64,11 +74,14 @@ class MoveTo : public rt::Activity<hibre::example_move_t, hibre::example_state_t
   rt::Step step(rt::Context& ctx) override {
     if (!step_toward(line(ctx).point, input.target, input.speed, ctx.period_s()))
       return rt::Step::Continue();
-    fill(ctx, output);
+    fill(ctx, *io_, output);
     return rt::Step::Done();
   }
   void stop(rt::Context& ctx) override { line(ctx).point.velocity = 0; }
   std::string state() const override { return "moving"; }
+
+ private:
+  std::shared_ptr<const Ports> io_;
 };
 
 class Wait : public rt::Activity<hibre::example_wait_t, hibre::empty_t> {
@@ -94,21 +107,23 @@ class Wait : public rt::Activity<hibre::example_wait_t, hibre::empty_t> {
 rt::ModuleSpec make_spec() {
   rt::ModuleSpec spec("example", "a point moving on a line: the runtime's example module");
   spec.state(std::make_shared<State>());
-  spec.period(0.01)
-      .parameter("speed_limit", rt::ParamType::Number, 2.0, "highest speed MoveTo accepts (m/s)",
-                 rt::validators::in_range(1e-6, 100))
-      .parameter("max_target", rt::ParamType::Number, 100.0, "farthest target MoveTo accepts (m)",
-                 rt::validators::positive())
-      .exception("too_far", "the target is beyond max_target")
-      .poster<hibre::example_state_t>("state", "position, velocity and target, every period")
-      .output<hibre::example_state_t>("halted", "HIBRE_EXAMPLE/halted",
-                                      "the state where Halt stopped the point")
-      .input<hibre::example_state_t>("upstream", "HIBRE/upstream/state",
-                                     "another module's state, copied into ours (for lockstep tests)");
+  spec.period(0.01);
+  auto io = std::make_shared<const Ports>(Ports{
+      spec.param<double>("speed_limit", 2.0, "highest speed MoveTo accepts (m/s)",
+                         rt::validators::in_range(1e-6, 100)),
+      spec.param<double>("max_target", 100.0, "farthest target MoveTo accepts (m)",
+                         rt::validators::positive()),
+      spec.poster<hibre::example_state_t>("state", "position, velocity and target, every period"),
+      spec.output<hibre::example_state_t>("halted", "HIBRE_EXAMPLE/halted",
+                                          "the state where Halt stopped the point"),
+      spec.input<hibre::example_state_t>("upstream", "HIBRE/upstream/state",
+                                         "another module's state, copied into ours (for lockstep tests)"),
+  });
+  spec.exception("too_far", "the target is beyond max_target");
   spec.function<hibre::empty_t, hibre::example_state_t>(
       "GetState", "the current state",
-      [](rt::Context& ctx, const hibre::empty_t&, hibre::example_state_t& out) {
-        fill(ctx, out);
+      [io](rt::Context& ctx, const hibre::empty_t&, hibre::example_state_t& out) {
+        fill(ctx, *io, out);
         return rt::Outcome::Ok();
       });
   spec.function<hibre::text_t, hibre::text_t>(
@@ -128,21 +143,22 @@ rt::ModuleSpec make_spec() {
                                                 });
   spec.function<hibre::empty_t, hibre::example_state_t>(
         "Halt", "stop any motion now; sends the state where it stopped on the `halted` output",
-        [](rt::Context& ctx, const hibre::empty_t&, hibre::example_state_t& out) {
+        [io](rt::Context& ctx, const hibre::empty_t&, hibre::example_state_t& out) {
           line(ctx).point.velocity = 0;
-          fill(ctx, out);
-          ctx.send("halted", out);
+          fill(ctx, *io, out);
+          io->halted.send(out);
           return rt::Outcome::Ok();
         })
       .interrupts({"MoveTo", "Wait"});
-  spec.activity<MoveTo>("MoveTo", "move to a target at a speed; DONE when reached")
+  spec.activity<MoveTo>("MoveTo", "move to a target at a speed; DONE when reached",
+                        [io] { return std::make_unique<MoveTo>(io); })
       .interrupts({"Wait"})
       .raises({"too_far"});
   spec.activity<Wait>("Wait", "wait for a duration (periods of the module's clock)");
-  spec.every_period([](rt::Context& ctx) {
+  spec.every_period([io](rt::Context& ctx) {
     hibre::example_state_t s{};
-    fill(ctx, s);
-    ctx.publish("state", s);
+    fill(ctx, *io, s);
+    io->state.publish(s);
   });
   return spec;
 }

@@ -1,9 +1,10 @@
 # The component runtime: module spec, module engine (requests, activities,
 # posters, status, wall and lockstep clocks), client library and bus.
 add_library(hibre_runtime STATIC
-  bus.cpp parameters.cpp spec.cpp module.cpp module_main.cpp client.cpp lockstep.cpp)
+  bus.cpp parameters.cpp ports.cpp spec.cpp module.cpp module_main.cpp client.cpp lockstep.cpp
+  logging.cpp)
 target_include_directories(hibre_runtime PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(hibre_runtime PUBLIC hibre_lcmtypes nlohmann_json::nlohmann_json
+target_link_libraries(hibre_runtime PUBLIC hibre_lcmtypes nlohmann_json::nlohmann_json spdlog::spdlog
                       PRIVATE CLI11::CLI11)
 hibre_warnings(hibre_runtime)
 
@@ -13,3 +14,9 @@ endif()
 if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/test/CMakeLists.txt)
   add_subdirectory(test)
 endif()
+
+# The test rig for any module (hibre::rt::testing::Rig): unit tests only.
+add_library(hibre_runtime_testing STATIC testing/rig.cpp)
+target_include_directories(hibre_runtime_testing PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(hibre_runtime_testing PUBLIC hibre_runtime GTest::gtest)
+hibre_warnings(hibre_runtime_testing)

@@ -4,11 +4,20 @@
 #include <sys/time.h>
 
 #include <chrono>
-#include <cstdio>
 #include <cstdlib>
 #include <stdexcept>
 
+#include <spdlog/spdlog.h>
+
+#include "logging.hpp"
+
 namespace hibre::rt {
+
+namespace {
+// spdlog's default logger writes to stdout, a program's output (--interface,
+// a CLI's answers): until the process calls init_logging, log on stderr.
+const bool kLogOnStderr = (init_logging("hibre", "info"), true);
+}  // namespace
 
 std::string default_lcm_url() { return "udpm://239.255.76.67:7667?ttl=0&recv_buf_size=8388608"; }
 
@@ -26,7 +35,7 @@ struct Bus::Subscription {
       handler(Message{channel, static_cast<const uint8_t*>(rbuf->data), rbuf->data_size,
                       rbuf->recv_utime});
     } catch (const std::exception& e) {
-      std::fprintf(stderr, "hibre: handler of %s threw: %s\n", channel.c_str(), e.what());
+      spdlog::error("handler of {} threw: {}", channel, e.what());
     }
   }
 };
@@ -71,6 +80,12 @@ int64_t wall_utime() {
   timeval tv;
   gettimeofday(&tv, nullptr);
   return static_cast<int64_t>(tv.tv_sec) * 1000000 + tv.tv_usec;
+}
+
+int64_t monotonic_utime() {
+  return std::chrono::duration_cast<std::chrono::microseconds>(
+             std::chrono::steady_clock::now().time_since_epoch())
+      .count();
 }
 
 }  // namespace hibre::rt

@@ -64,8 +64,13 @@ class Bus {
   std::vector<std::unique_ptr<Subscription>> subscriptions_;
 };
 
-// Wall-clock microseconds (CLOCK_REALTIME), as LCM stamps messages.
+// Wall-clock microseconds (CLOCK_REALTIME), as LCM stamps messages: for
+// stamps only (a message's utime documents wall time).
 int64_t wall_utime();
+// Monotonic microseconds (CLOCK_MONOTONIC, std::chrono::steady_clock), from an
+// arbitrary origin: for periods, deadlines and timeouts, which a step of the
+// wall clock (NTP, a user) must neither burst nor skip.
+int64_t monotonic_utime();
 
 // Encodes any lcm-gen type into bytes.
 template <class T>

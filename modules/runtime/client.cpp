@@ -49,7 +49,7 @@ int64_t Client::send(const std::string& module, const std::string& service,
   p.module = module;
   p.request = encode(req);
   p.backoff_us = kFirstResendUs;
-  p.next_send_utime = wall_utime() + p.backoff_us;
+  p.next_send_utime = monotonic_utime() + p.backoff_us;
   bus_.publish(request_channel(module), p.request.data(), p.request.size());
   pending_.emplace(req.header.request_id, std::move(p));
   return req.header.request_id;
@@ -78,7 +78,7 @@ void Client::on_reply(const Message& m) {
 }
 
 void Client::resend_due() {
-  const int64_t now = wall_utime();
+  const int64_t now = monotonic_utime();
   for (auto& [id, p] : pending_) {
     if (p.reply) continue;  // accepted or answered: no resend
     if (now < p.next_send_utime) continue;
@@ -105,10 +105,10 @@ Reply Client::call(const std::string& module, const std::string& service,
                    std::vector<uint8_t> payload, double timeout_s,
                    const std::function<void(const Reply&)>& on_accepted) {
   const int64_t id = send(module, service, std::move(payload));
-  const int64_t deadline = wall_utime() + static_cast<int64_t>(timeout_s * 1e6);
+  const int64_t deadline = monotonic_utime() + static_cast<int64_t>(timeout_s * 1e6);
   bool accepted_seen = false;
   for (;;) {
-    const int64_t left_us = deadline - wall_utime();
+    const int64_t left_us = deadline - monotonic_utime();
     if (left_us <= 0) break;
     spin(static_cast<int>(std::min<int64_t>(left_us / 1000 + 1, 20)));
     const auto& r = pending_[id].reply;

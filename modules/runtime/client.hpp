@@ -56,7 +56,7 @@ class Client {
     std::string module;
     std::vector<uint8_t> request;  // encoded request_t, resent as is
     std::optional<Reply> reply;
-    int64_t next_send_utime = 0;
+    int64_t next_send_utime = 0;  // monotonic_utime()
     int64_t backoff_us = 0;
   };
   void on_reply(const Message& m);

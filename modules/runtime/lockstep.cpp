@@ -24,7 +24,7 @@ std::vector<std::string> LockstepClock::step() {
   hibre::clock_tick_t t{};
   t.tick = tick_;
   t.utime = now_utime_;
-  const int64_t start = wall_utime();
+  const int64_t start = monotonic_utime();
   int64_t last_send = 0;
   std::vector<std::string> dead;
   for (;;) {
@@ -32,7 +32,7 @@ std::vector<std::string> LockstepClock::step() {
     for (const auto& m : live_)
       if (!acked_.count(m)) all = false;
     if (all) break;
-    const int64_t now = wall_utime();
+    const int64_t now = monotonic_utime();
     if (now - last_send >= options_.resend_ms * 1000) {
       bus_.publish(kTickChannel, t);
       last_send = now;

@@ -5,8 +5,9 @@
 #include <algorithm>
 #include <chrono>
 #include <csignal>
-#include <cstdio>
 #include <exception>
+
+#include <spdlog/spdlog.h>
 
 #include <hibre/abort_t.hpp>
 #include <hibre/clock_tick_t.hpp>
@@ -45,32 +46,59 @@ Module::Module(ModuleSpec& spec, Bus& bus, ModuleOptions options)
       bus_(bus),
       options_(std::move(options)),
       name_(options_.name.empty() ? spec.name() : options_.name),
-      ctx_(name_, bus, spec.params()) {
+      ctx_(name_, spec.params()),
+      status_poster_(std::make_shared<SenderPort>()) {
   spec_.check();
   ctx_.set_period(spec_.period_s());
-  ctx_.set_state(spec_.state_object());
+  ctx_.set_state(spec_.typed_state());
   status_.module = name_;
   status_.pid = static_cast<int32_t>(::getpid());
   status_.clock = options_.clock == ClockMode::Wall ? "wall" : "sim";
   status_.period_s = spec_.period_s();
 
   bus_.subscribe(request_channel(name_), [this](const Message& m) { on_request(m); });
+  // Binds the spec's ports (the handles its codels hold) to this module.
+  auto bind = [&](SenderPort& p, std::string channel) {
+    p.bus = &bus_;
+    p.ctx = &ctx_;
+    p.channel = std::move(channel);
+    p.sequence = 0;
+  };
+  bind(*status_poster_.port(), status_channel(name_));
+  for (const auto& p : spec_.posters()) bind(*p.port, "HIBRE/" + name_ + "/" + p.name);
   for (const auto& out : spec_.outputs()) {
     auto it = options_.remap.find(out.name);
-    ctx_.set_output_channel(out.name, it != options_.remap.end() ? it->second : out.default_channel);
+    bind(*out.port, it != options_.remap.end() ? it->second : out.default_channel);
   }
   for (const auto& in : spec_.inputs()) {
     auto it = options_.remap.find(in.name);
     const std::string channel = it != options_.remap.end() ? it->second : in.default_channel;
-    const InputSpec* ins = &in;
-    bus_.subscribe(channel, [this, ins](const Message& m) { on_input(*ins, m); });
+    in.port->clear();
+    InputPortBase* port = in.port.get();
+    bus_.subscribe(channel, [this, port](const Message& m) { on_input(*port, m); });
   }
   if (options_.clock == ClockMode::Sim) {
     bus_.subscribe(kTickChannel, [this](const Message& m) { on_tick(m); });
   }
 }
 
-Module::~Module() = default;
+Module::~Module() {
+  // The ports outlive the module (the spec and its handles hold them).
+  for (const auto& p : spec_.posters()) p.port->bus = nullptr;
+  for (const auto& o : spec_.outputs()) o.port->bus = nullptr;
+}
+
+void Module::sync_parameters() {
+  const uint64_t v = spec_.params().version();
+  if (v == params_version_seen_) return;
+  params_version_seen_ = v;
+  if (!spec_.on_parameters_codel()) return;
+  try {
+    spec_.on_parameters_codel()(ctx_);
+  } catch (const std::exception& e) {
+    spdlog::error("{}: on_parameters codel threw: {}", name_, e.what());
+  }
+}
 
 void Module::run() {
   publish_status();
@@ -81,40 +109,29 @@ void Module::run() {
 void Module::spin_once(int timeout_ms) {
   if (options_.clock == ClockMode::Sim) {
     bus_.handle(timeout_ms);
-    if (wall_utime() - last_status_wall_ > kStatusWallIntervalUs) publish_status();
+    if (monotonic_utime() - last_status_mono_ > kStatusWallIntervalUs) publish_status();
     return;
   }
-  const int64_t now = wall_utime();
-  if (next_period_utime_ < 0) next_period_utime_ = now;
-  if (now >= next_period_utime_) {
-    run_period(now);
+  // Periods are scheduled on the monotonic clock; the task's time (stamps in
+  // posters) is the wall clock, which they document.
+  const int64_t now = monotonic_utime();
+  if (next_period_mono_ < 0) next_period_mono_ = now;
+  if (now >= next_period_mono_) {
+    run_period(wall_utime());
     const auto period_us = static_cast<int64_t>(spec_.period_s() * 1e6);
-    next_period_utime_ += period_us;
+    next_period_mono_ += period_us;
     // Fell behind by more than a period: skip the missed ones (counted as overruns).
-    if (next_period_utime_ <= wall_utime()) next_period_utime_ = wall_utime() + period_us;
+    if (next_period_mono_ <= monotonic_utime()) next_period_mono_ = monotonic_utime() + period_us;
   }
-  const int64_t wait_us = next_period_utime_ - wall_utime();
+  const int64_t wait_us = next_period_mono_ - monotonic_utime();
   const int wait_ms = static_cast<int>(std::max<int64_t>(0, wait_us) / 1000);
   bus_.handle(std::min(timeout_ms, wait_ms));
 }
 
-void Module::on_input(const InputSpec& in, const Message& m) {
-  int64_t stamp = -1;
-  auto value = in.decode(m.data, m.size, stamp);
-  if (!value) {
+void Module::on_input(InputPortBase& port, const Message& m) {
+  // Lockstep: pending until a tick promotes it (promote_inputs).
+  if (!port.receive(m.data, m.size, options_.clock == ClockMode::Sim, ctx_.now_utime()))
     ++status_.undecodable;  // a message of the wrong type on an input channel
-    return;
-  }
-  if (options_.clock == ClockMode::Sim) {
-    auto& q = pending_inputs_[in.name];
-    q.push_back({std::move(value), stamp});
-    if (q.size() > 256) q.pop_front();
-    return;
-  }
-  auto& slot = ctx_.slot(in.name);
-  slot.value = std::move(value);
-  slot.stamp_utime = ctx_.now_utime();
-  ++slot.count;
 }
 
 // In lockstep, the task of tick T sees exactly the inputs stamped before T:
@@ -123,15 +140,7 @@ void Module::on_input(const InputSpec& in, const Message& m) {
 // stamped T (a peer's output of this very tick) waits for the next tick. So
 // runs are repeatable, at the price of one tick of latency per hop.
 void Module::promote_inputs(int64_t tick_utime) {
-  for (auto& [name, q] : pending_inputs_) {
-    auto& slot = ctx_.slot(name);
-    while (!q.empty() && q.front().stamp < tick_utime) {
-      slot.value = std::move(q.front().value);
-      slot.stamp_utime = q.front().stamp;
-      ++slot.count;
-      q.pop_front();
-    }
-  }
+  for (const auto& in : spec_.inputs()) in.port->promote(tick_utime);
 }
 
 void Module::on_tick(const Message& m) {
@@ -163,10 +172,11 @@ void Module::on_tick(const Message& m) {
 void Module::run_period(int64_t utime) {
   const auto t0 = std::chrono::steady_clock::now();
   ctx_.set_time(utime);
+  sync_parameters();
   try {
     if (spec_.every_period_codel()) spec_.every_period_codel()(ctx_);
   } catch (const std::exception& e) {
-    std::fprintf(stderr, "%s: every-period codel threw: %s\n", name_.c_str(), e.what());
+    spdlog::error("{}: every-period codel threw: {}", name_, e.what());
   }
   for (size_t i = 0; i < running_.size();) {
     Running& r = running_[i];
@@ -242,6 +252,7 @@ void Module::handle_builtin_or_service(const hibre::request_t& req) {
           ++i;
         }
       }
+      sync_parameters();
       try {
         o = svc->run_function(ctx_, req.payload.data(), req.payload.size(), out);
       } catch (const std::exception& e) {
@@ -265,6 +276,7 @@ void Module::start_activity(const hibre::request_t& req, const ServiceSpec& svc)
     return;
   }
   Outcome o;
+  sync_parameters();
   try {
     o = act->start_erased(ctx_);
   } catch (const std::exception& e) {
@@ -295,8 +307,7 @@ void Module::interrupt(Running& r, const std::string& why) {
   try {
     r.activity->stop(ctx_);
   } catch (const std::exception& e) {
-    std::fprintf(stderr, "%s: stop of %s threw: %s\n", name_.c_str(), r.service->name.c_str(),
-                 e.what());
+    spdlog::error("{}: stop of {} threw: {}", name_, r.service->name, e.what());
   }
   reply(r.client, r.request_id, r.service->name, Reply::INTERRUPTED, "", why);
 }
@@ -392,8 +403,8 @@ void Module::reply(const std::string& client, int64_t id, const std::string& ser
 void Module::publish_status() {
   refresh_activities();
   last_status_utime_ = ctx_.now_utime();
-  last_status_wall_ = wall_utime();
-  ctx_.publish("status", status_);
+  last_status_mono_ = monotonic_utime();
+  status_poster_.publish(status_);
 }
 
 void Module::refresh_activities() {

@@ -4,6 +4,7 @@
 // publishes its status poster. The task runs on the wall clock, or in lockstep
 // on ticks from a clock source (sim), with the same module code.
 #include <atomic>
+#include <cstdint>
 #include <deque>
 #include <map>
 #include <memory>
@@ -90,8 +91,10 @@ class Module {
                       std::vector<uint8_t>& out, bool& handled);
   void publish_status();
   void refresh_activities();
-  void on_input(const InputSpec& in, const Message& m);
+  void on_input(InputPortBase& port, const Message& m);
   void promote_inputs(int64_t tick_utime);
+  // Runs the spec's on_parameters codel when the parameters changed since.
+  void sync_parameters();
 
   ModuleSpec& spec_;
   Bus& bus_;
@@ -99,20 +102,17 @@ class Module {
   std::string name_;
   Context ctx_;
   std::vector<Running> running_;
-  // Lockstep: inputs received but not yet visible (see promote_inputs).
-  struct PendingInput {
-    std::shared_ptr<const void> value;
-    int64_t stamp;
-  };
-  std::map<std::string, std::deque<PendingInput>> pending_inputs_;
+  Poster<hibre::module_status_t> status_poster_;
+  uint64_t params_version_seen_ = UINT64_MAX;
   // De-duplication: (client, id) -> the last reply sent for it, bounded.
   std::map<std::pair<std::string, int64_t>, std::vector<uint8_t>> replies_;
   std::deque<std::pair<std::string, int64_t>> reply_order_;
   hibre::module_status_t status_{};
-  int64_t next_period_utime_ = -1;
+  int64_t next_period_utime_ = -1;  // lockstep: module time of the next period
+  int64_t next_period_mono_ = -1;   // wall clock: monotonic_utime() of the next period
   int64_t last_tick_ = -1;
   int64_t last_status_utime_ = 0;
-  int64_t last_status_wall_ = 0;
+  int64_t last_status_mono_ = 0;
   std::atomic<bool> stop_{false};
 };
 

@@ -1,11 +1,11 @@
 #include "module_main.hpp"
 
-#include <cstdio>
 #include <exception>
 #include <iostream>
 
 #include <CLI/CLI.hpp>
 
+#include "logging.hpp"
 #include "module.hpp"
 
 namespace hibre::rt {
@@ -48,6 +48,7 @@ int module_main(ModuleSpec& spec, int argc, char** argv) {
   std::vector<std::string> params;
   std::vector<std::string> remaps;
   bool print_interface = false;
+  std::string log_level = "info";
   app.add_option("--name", name, "instance name (channels HIBRE/<name>/...)");
   app.add_option("--clock", clock, "wall: real time; sim: lockstep on HIBRE/clock/tick")
       ->check(CLI::IsMember({"wall", "sim"}));
@@ -55,6 +56,11 @@ int module_main(ModuleSpec& spec, int argc, char** argv) {
   app.add_option("--param", params, "set a parameter: NAME=JSON (repeatable)");
   app.add_option("--params", params_json, "set parameters from a JSON object");
   app.add_option("--remap", remaps, "read an input from another channel: NAME=CHANNEL");
+  std::vector<std::string> levels;
+  for (const char* const* l = log_level_names(); *l; ++l) levels.emplace_back(*l);
+  app.add_option("--log-level", log_level, "least level logged on stderr")
+      ->check(CLI::IsMember(levels))
+      ->capture_default_str();
   app.add_flag("--interface", print_interface, "print the module's interface as JSON and exit");
   app.footer("\n" + spec.interface_text(spec.name()));
   try {
@@ -66,6 +72,7 @@ int module_main(ModuleSpec& spec, int argc, char** argv) {
     std::cout << spec.interface_json(name).dump(2) << "\n";
     return 0;
   }
+  init_logging(name, log_level);
   try {
     apply_parameters(spec.params(), params, params_json);
     ModuleOptions options;
@@ -79,13 +86,12 @@ int module_main(ModuleSpec& spec, int argc, char** argv) {
     Bus bus(url);
     Module module(spec, bus, options);
     Module::install_signal_handlers();
-    std::fprintf(stderr, "hibre-%s: running as '%s' (%s clock, period %.3g s) on %s\n",
-                 spec.name().c_str(), name.c_str(), clock.c_str(), spec.period_s(),
-                 bus.url().c_str());
+    spdlog::info("hibre-{} running as '{}' ({} clock, period {:.3g} s) on {}", spec.name(), name,
+                 clock, spec.period_s(), bus.url());
     module.run();
     return 0;
   } catch (const std::exception& e) {
-    std::fprintf(stderr, "hibre-%s: %s\n", spec.name().c_str(), e.what());
+    spdlog::error("hibre-{}: {}", spec.name(), e.what());
     return 2;
   }
 }

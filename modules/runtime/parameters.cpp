@@ -1,8 +1,9 @@
 #include "parameters.hpp"
 
 #include <cmath>
-#include <cstdio>
 #include <cstdlib>
+
+#include <spdlog/spdlog.h>
 
 namespace hibre::rt {
 
@@ -64,14 +65,14 @@ static std::optional<std::string> check_type(ParamType t, const nlohmann::json& 
 
 void Parameters::declare(ParamSpec spec) {
   if (specs_.count(spec.name)) {
-    std::fprintf(stderr, "hibre: parameter '%s' declared twice\n", spec.name.c_str());
+    spdlog::critical("parameter '{}' declared twice", spec.name);
     std::abort();
   }
   const std::string name = spec.name;
   nlohmann::json def = spec.default_value;
   specs_.emplace(name, std::move(spec));
   if (auto err = set(name, def)) {
-    std::fprintf(stderr, "hibre: default of parameter %s\n", err->c_str());
+    spdlog::critical("default of parameter {}", *err);
     std::abort();
   }
 }
@@ -86,6 +87,8 @@ std::optional<std::string> Parameters::set(const std::string& name, const nlohma
   if (it->second.validator) {
     if (auto err = it->second.validator(v)) return "'" + name + "': " + *err;
   }
+  auto old = values_.find(name);
+  if (old == values_.end() || old->second != v) ++version_;
   values_[name] = std::move(v);
   return std::nullopt;
 }
@@ -93,7 +96,7 @@ std::optional<std::string> Parameters::set(const std::string& name, const nlohma
 const nlohmann::json& Parameters::get(const std::string& name) const {
   auto it = values_.find(name);
   if (it == values_.end()) {
-    std::fprintf(stderr, "hibre: parameter '%s' read but never declared\n", name.c_str());
+    spdlog::critical("parameter '{}' read but never declared", name);
     std::abort();
   }
   return it->second;

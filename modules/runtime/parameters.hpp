@@ -1,6 +1,7 @@
 #pragma once
 // Module parameters (GenoM attributes): typed, documented, validated. Values
 // are JSON so that they come as they are from mission files and the CLI.
+#include <cstdint>
 #include <functional>
 #include <map>
 #include <optional>
@@ -45,10 +46,14 @@ class Parameters {
   nlohmann::json values() const;     // {name: value}
   nlohmann::json describe() const;   // [{name, type, default, doc}]
   const std::map<std::string, ParamSpec>& specs() const { return specs_; }
+  // Grows at every change of a value: the Module runs the spec's
+  // on_parameters codel when it differs from the one it saw last.
+  uint64_t version() const { return version_; }
 
  private:
   std::map<std::string, ParamSpec> specs_;
   std::map<std::string, nlohmann::json> values_;
+  uint64_t version_ = 0;
 };
 
 }  // namespace hibre::rt

@@ -1,9 +1,10 @@
 #include "spec.hpp"
 
 #include <algorithm>
-#include <cstdio>
 #include <cstdlib>
 #include <sstream>
+
+#include <spdlog/spdlog.h>
 
 namespace hibre::rt {
 
@@ -25,7 +26,7 @@ const Builtin kBuiltins[] = {
 };
 
 [[noreturn]] void spec_bug(const std::string& module, const std::string& what) {
-  std::fprintf(stderr, "hibre: module '%s' spec error: %s\n", module.c_str(), what.c_str());
+  spdlog::critical("module '{}' spec error: {}", module, what);
   std::abort();
 }
 }  // namespace
@@ -42,6 +43,16 @@ ServiceSpec& ModuleSpec::add_service(ServiceSpec s) {
   if (find_service(s.name)) spec_bug(name_, "service '" + s.name + "' declared twice");
   services_.push_back(std::move(s));
   return services_.back();
+}
+
+void ModuleSpec::check_new_port(const std::string& name) const {
+  if (name.empty() || name == "status" || name == "request" || name == "reply")
+    spec_bug(name_, "poster, input or output name '" + name + "' is empty or reserved");
+  auto named = [&](const auto& list) {
+    return std::any_of(list.begin(), list.end(), [&](const auto& x) { return x.name == name; });
+  };
+  if (named(posters_) || named(inputs_) || named(outputs_))
+    spec_bug(name_, "poster, input or output '" + name + "' declared twice");
 }
 
 void ModuleSpec::check() const {
@@ -105,7 +116,7 @@ nlohmann::json ModuleSpec::interface_json(const std::string& module_name) const 
                         exc::kInternal})
     exceptions.push_back({{"name", n}, {"doc", "built in"}});
   return {{"module", module_name},     {"doc", doc_},         {"period_s", period_s_},
-          {"parameters", params_.describe()}, {"services", services}, {"posters", posters},
+          {"parameters", params_->describe()}, {"services", services}, {"posters", posters},
           {"inputs", inputs},          {"outputs", outputs},  {"exceptions", exceptions}};
 }
 
@@ -114,7 +125,7 @@ std::string ModuleSpec::interface_text(const std::string& module_name) const {
   o << "module " << module_name << ": " << doc_ << "\n";
   o << "  task period: " << period_s_ << " s\n";
   o << "\nparameters (set with --param NAME=JSON or the SetParameter service):\n";
-  for (const auto& [n, p] : params_.specs())
+  for (const auto& [n, p] : params_->specs())
     o << "  " << n << " (" << to_string(p.type) << ", default " << p.default_value.dump()
       << "): " << p.doc << "\n";
   o << "\nservices (request on HIBRE/" << module_name << "/request):\n";

@@ -4,6 +4,7 @@
 // output, which services each interrupts, which exceptions each raises),
 // posters, inputs (posters of other modules it reads), exceptions, and the
 // period of its task. `--help` and `--interface` print it.
+#include <any>
 #include <functional>
 #include <memory>
 #include <string>
@@ -16,6 +17,7 @@
 #include "bus.hpp"
 #include "outcome.hpp"
 #include "parameters.hpp"
+#include "ports.hpp"
 
 namespace hibre::rt {
 
@@ -50,6 +52,7 @@ struct PosterSpec {
   std::string name;
   std::string type;
   std::string doc;
+  std::shared_ptr<SenderPort> port;  // bound to HIBRE/<module>/<name> by the Module
 };
 
 // A fixed-channel output (not a poster of HIBRE/<module>/...), e.g. a driver's
@@ -59,6 +62,7 @@ struct OutputSpec {
   std::string type;
   std::string default_channel;
   std::string doc;
+  std::shared_ptr<SenderPort> port;
 };
 
 struct InputSpec {
@@ -66,16 +70,8 @@ struct InputSpec {
   std::string type;
   std::string default_channel;
   std::string doc;
-  // Decodes into a fresh shared value (null on failure) and gives its stamp:
-  // header.utime for a poster with a header, else -1.
-  std::function<std::shared_ptr<const void>(const uint8_t*, size_t, int64_t&)> decode;
+  std::shared_ptr<InputPortBase> port;  // decodes and keeps the latest value
 };
-
-// Qualified LCM type name, "hibre.request_t", of an lcm-gen type.
-template <class T>
-std::string lcm_type_name() {
-  return std::string("hibre.") + T::getTypeName();
-}
 
 class ModuleSpec {
  public:
@@ -85,39 +81,57 @@ class ModuleSpec {
     period_s_ = seconds;
     return *this;
   }
+  // A parameter, untyped: read it with ctx.params() (prefer param<T>).
   ModuleSpec& parameter(std::string name, ParamType type, nlohmann::json default_value,
                         std::string doc, Validator validator = {}) {
-    params_.declare({std::move(name), type, std::move(default_value), std::move(doc),
-                     std::move(validator)});
+    params_->declare({std::move(name), type, std::move(default_value), std::move(doc),
+                      std::move(validator)});
+    return *this;
+  }
+  // A typed parameter: T is bool, double, int, int64_t or std::string.
+  template <class T>
+  Param<T> param(std::string name, T default_value, std::string doc, Validator validator = {}) {
+    params_->declare({name, param_type_of<T>(), default_value, std::move(doc), std::move(validator)});
+    return Param<T>(params_, std::move(name));
+  }
+  // A codel run when parameters changed (and before the first codel): the
+  // module configures its core there, once per change. The runtime checks
+  // before every codel (period, function, activity start).
+  ModuleSpec& on_parameters(std::function<void(Context&)> fn) {
+    on_parameters_ = std::move(fn);
     return *this;
   }
   ModuleSpec& exception(std::string name, std::string doc) {
     exceptions_.push_back({std::move(name), std::move(doc)});
     return *this;
   }
+  // A poster: HIBRE/<module>/<name>, published with Poster<T>::publish.
   template <class T>
-  ModuleSpec& poster(std::string name, std::string doc) {
-    posters_.push_back({std::move(name), lcm_type_name<T>(), std::move(doc)});
-    return *this;
+  Poster<T> poster(std::string name, std::string doc) {
+    check_new_port(name);
+    auto port = std::make_shared<SenderPort>();
+    port->name = name;
+    port->type = lcm_type_name<T>();
+    posters_.push_back({std::move(name), lcm_type_name<T>(), std::move(doc), port});
+    return Poster<T>(port);
   }
+  // An input: another module's poster or hardware data, read with Input<T>.
   template <class T>
-  ModuleSpec& input(std::string name, std::string default_channel, std::string doc) {
-    InputSpec in{std::move(name), lcm_type_name<T>(), std::move(default_channel), std::move(doc),
-                 [](const uint8_t* data, size_t size, int64_t& stamp) -> std::shared_ptr<const void> {
-                   auto msg = std::make_shared<T>();
-                   if (!hibre::rt::decode(data, size, *msg)) return nullptr;
-                   stamp = -1;
-                   if constexpr (has_poster_header<T>::value) stamp = msg->header.utime;
-                   return msg;
-                 }};
-    inputs_.push_back(std::move(in));
-    return *this;
+  Input<T> input(std::string name, std::string default_channel, std::string doc) {
+    check_new_port(name);
+    auto port = std::make_shared<InputPort<T>>(name, lcm_type_name<T>());
+    inputs_.push_back({std::move(name), lcm_type_name<T>(), std::move(default_channel), std::move(doc), port});
+    return Input<T>(port);
   }
-
+  // An output on a fixed channel, sent with Output<T>::send.
   template <class T>
-  ModuleSpec& output(std::string name, std::string default_channel, std::string doc) {
-    outputs_.push_back({std::move(name), lcm_type_name<T>(), std::move(default_channel), std::move(doc)});
-    return *this;
+  Output<T> output(std::string name, std::string default_channel, std::string doc) {
+    check_new_port(name);
+    auto port = std::make_shared<SenderPort>();
+    port->name = name;
+    port->type = lcm_type_name<T>();
+    outputs_.push_back({std::move(name), lcm_type_name<T>(), std::move(default_channel), std::move(doc), port});
+    return Output<T>(port);
   }
 
   // A function: answers at once. fn(ctx, input, output) -> Outcome.
@@ -143,27 +157,32 @@ class ModuleSpec {
     return add_service(std::move(s));
   }
 
-  // An activity: A derives from Activity<In, Out> and is default-constructible.
+  // An activity: A derives from Activity<In, Out>. make builds a fresh
+  // instance per request (give it the handles it needs); without it, A is
+  // default-constructed.
   template <class A>
-  ServiceSpec& activity(std::string name, std::string doc) {
+  ServiceSpec& activity(std::string name, std::string doc,
+                        std::function<std::unique_ptr<A>()> make = [] { return std::make_unique<A>(); }) {
     ServiceSpec s;
     s.name = std::move(name);
     s.doc = std::move(doc);
     s.is_activity = true;
     s.input_type = lcm_type_name<typename A::Input>();
     s.output_type = lcm_type_name<typename A::Output>();
-    s.make_activity = [] { return std::make_unique<A>(); };
+    s.make_activity = [make]() -> std::unique_ptr<ActivityBase> { return make(); };
     return add_service(std::move(s));
   }
 
   // The module's state: one object, made with the spec, that every codel
-  // reaches with ctx.state<S>().
+  // reaches with ctx.state<S>() (checked against S).
   template <class S>
   ModuleSpec& state(std::shared_ptr<S> s) {
-    state_ = std::move(s);
+    state_ = s;
+    typed_state_ = std::move(s);
     return *this;
   }
   const std::shared_ptr<void>& state_object() const { return state_; }
+  const std::any& typed_state() const { return typed_state_; }
 
   // A codel run at every period before the activities (e.g. publish a poster).
   ModuleSpec& every_period(std::function<void(Context&)> fn) {
@@ -174,8 +193,8 @@ class ModuleSpec {
   const std::string& name() const { return name_; }
   const std::string& doc() const { return doc_; }
   double period_s() const { return period_s_; }
-  Parameters& params() { return params_; }
-  const Parameters& params() const { return params_; }
+  Parameters& params() { return *params_; }
+  const Parameters& params() const { return *params_; }
   const std::vector<ServiceSpec>& services() const { return services_; }
   const ServiceSpec* find_service(const std::string& name) const;
   const std::vector<PosterSpec>& posters() const { return posters_; }
@@ -183,6 +202,7 @@ class ModuleSpec {
   const std::vector<OutputSpec>& outputs() const { return outputs_; }
   const std::vector<std::pair<std::string, std::string>>& exceptions() const { return exceptions_; }
   const std::function<void(Context&)>& every_period_codel() const { return every_period_; }
+  const std::function<void(Context&)>& on_parameters_codel() const { return on_parameters_; }
 
   // Checks the declaration (interrupts and raises name declared services and
   // exceptions; the period is positive); aborts on a spec bug.
@@ -194,18 +214,22 @@ class ModuleSpec {
 
  private:
   ServiceSpec& add_service(ServiceSpec s);
+  void check_new_port(const std::string& name) const;  // aborts on a duplicate or reserved name
 
   std::string name_;
   std::string doc_;
   double period_s_ = 0.05;
-  Parameters params_;
+  // Shared with the Param<T> handles, so that they outlive a move of the spec.
+  std::shared_ptr<Parameters> params_ = std::make_shared<Parameters>();
   std::vector<ServiceSpec> services_;
   std::vector<PosterSpec> posters_;
   std::vector<InputSpec> inputs_;
   std::vector<OutputSpec> outputs_;
   std::vector<std::pair<std::string, std::string>> exceptions_;
   std::function<void(Context&)> every_period_;
-  std::shared_ptr<void> state_;
+  std::function<void(Context&)> on_parameters_;
+  std::shared_ptr<void> state_;  // for a program that runs the module's task by hand (hibre-sim)
+  std::any typed_state_;         // the same, as std::shared_ptr<S>
 };
 
 }  // namespace hibre::rt

@@ -16,4 +16,4 @@ hibre_warnings(hibre-sick)
 hibre_gtest(hibre_sick_test
   test/scan_filter_test.cpp
   test/sick_module_test.cpp)
-target_link_libraries(hibre_sick_test PRIVATE hibre_sick)
+target_link_libraries(hibre_sick_test PRIVATE hibre_sick hibre_runtime_testing)

@@ -18,8 +18,8 @@ namespace {
 constexpr double kPeriodS = 0.025;
 constexpr double kMaxRateHz = 1 / kPeriodS;  // one scan per period at most
 
-// The module's state. The filter is configured from the parameters by sync()
-// at the start of every codel.
+// The module's state. The filter is configured from the parameters by
+// configure(), when they change.
 struct State {
   ScanFilter filter{FilterConfig{}};
   std::string config_error;  // a combination of parameters the filter refused (the last one)
@@ -27,25 +27,27 @@ struct State {
   Scan scan;                  // the latest accepted sweep, filtered
   int64_t scan_laser_utime = 0;
   bool scan_pending = false;  // accepted but not published yet
-  int64_t sweeps_seen = 0;    // the input's count already taken
-  int64_t missed = 0;         // sweeps overwritten by a newer one before a period saw them
   int64_t published = 0;
   int64_t periods_since_publication = INT64_MAX / 2;
 };
 State& sick(rt::Context& ctx) { return ctx.state<State>(); }
 
-void sync(rt::Context& ctx) {
+// The handles of what make_spec() declares.
+struct Ports {
+  rt::Param<double> range_min, range_max;
+  rt::Param<int64_t> beams;
+  rt::Param<double> fov, rate_hz;
+  rt::Poster<hibre::scan_t> scan;
+  rt::Input<hibre::hw_laser_t> laser;
+};
+
+void configure(rt::Context& ctx, const Ports& io) {
   State& st = sick(ctx);
-  const auto& p = ctx.params();
   FilterConfig c;
-  c.range_min = p.number("range_min");
-  c.range_max = p.number("range_max");
-  c.beams = static_cast<int>(p.integer("beams"));
-  c.fov = p.number("fov");
-  const FilterConfig& now = st.filter.config();
-  if (c.range_min == now.range_min && c.range_max == now.range_max && c.beams == now.beams &&
-      c.fov == now.fov)
-    return;
+  c.range_min = io.range_min.get();
+  c.range_max = io.range_max.get();
+  c.beams = static_cast<int>(io.beams.get());
+  c.fov = io.fov.get();
   try {
     st.filter.set_config(c);
     st.config_error.clear();
@@ -62,7 +64,7 @@ int64_t periods_per_scan(double rate_hz, double period_s) {
   return std::max<int64_t>(1, static_cast<int64_t>(std::ceil(1 / (rate_hz * period_s) - 1e-9)));
 }
 
-void publish(rt::Context& ctx, State& st) {
+void publish(const Ports& io, State& st) {
   hibre::scan_t s{};
   s.laser_utime = st.scan_laser_utime;
   s.angle_min = st.scan.angle_min;
@@ -72,41 +74,36 @@ void publish(rt::Context& ctx, State& st) {
   s.ranges = st.scan.ranges;
   s.valid = st.scan.valid;
   s.n_invalid = static_cast<int16_t>(st.scan.n_invalid);
-  ctx.publish("scan", s);
+  io.scan.publish(s);
   ++st.published;
   st.scan_pending = false;
   st.periods_since_publication = 0;
 }
 
-void every_period(rt::Context& ctx) {
+void every_period(rt::Context& ctx, const Ports& io) {
   State& st = sick(ctx);
-  sync(ctx);
   ++st.periods_since_publication;
-  const auto* slot = ctx.input_slot("laser");
-  if (slot && slot->count != st.sweeps_seen) {
-    st.missed += slot->count - st.sweeps_seen - 1;
-    st.sweeps_seen = slot->count;
-    if (st.publishing) {
-      const auto* raw = ctx.input<GuardedLaser>("laser");
-      if (!st.filter.filter(raw->angle_min, raw->angle_increment, raw->range_max, raw->n, raw->ranges,
-                            st.scan)) {
-        st.scan_laser_utime = raw->utime;
-        st.scan_pending = true;
-      }
+  // Taken even when not publishing, so that Start does not publish a stale sweep.
+  if (const hibre::hw_laser_t* raw = io.laser.take_new(); raw && st.publishing) {
+    if (!st.filter.filter(raw->angle_min, raw->angle_increment, raw->range_max, raw->n, raw->ranges,
+                          st.scan)) {
+      st.scan_laser_utime = raw->utime;
+      st.scan_pending = true;
     }
   }
   if (st.publishing && st.scan_pending &&
-      st.periods_since_publication >= periods_per_scan(ctx.params().number("rate_hz"), ctx.period_s()))
-    publish(ctx, st);
+      st.periods_since_publication >= periods_per_scan(io.rate_hz.get(), ctx.period_s()))
+    publish(io, st);
 }
 
-nlohmann::json statistics(const State& st, double rate_hz) {
+nlohmann::json statistics(const State& st, const Ports& io) {
+  const double rate_hz = io.rate_hz.get();
   const FilterCounts& c = st.filter.counts();
   return {{"publishing", st.publishing},
           {"rate_hz", rate_hz},
           {"published_rate_hz", 1 / (kPeriodS * static_cast<double>(periods_per_scan(rate_hz, kPeriodS)))},
           {"sweeps", c.sweeps},
-          {"missed", st.missed},
+          {"missed", io.laser.skipped()},
           {"refused", c.refused},
           {"last_refusal", st.filter.last_refusal()},
           {"published", st.published},
@@ -124,29 +121,26 @@ using Empty = hibre::empty_t;
 }  // namespace
 
 rt::ModuleSpec make_spec() {
-  auto st = std::make_shared<State>();
   rt::ModuleSpec spec("sick",
                       "the laser driver: each raw sweep validated (NaN, inf, <= 0, below range_min, "
                       "beyond range_max: flagged invalid with range 0; a sweep of the wrong size or "
                       "angles refused whole), published as the scan poster");
-  spec.state(st);
-  spec.period(kPeriodS)
-      .parameter("range_min", rt::ParamType::Number, 0.05, "readings below are invalid (m)",
-                 rt::validators::in_range(0, 100))
-      .parameter("range_max", rt::ParamType::Number, 0.0,
-                 "readings beyond are invalid (m); 0: the sweep's own range_max",
-                 rt::validators::in_range(0, 1000))
-      .parameter("beams", rt::ParamType::Integer, 361,
-                 "readings a sweep must have (0: any); 361 for 180 degrees at 0.5 degree",
-                 rt::validators::in_range(0, kMaxBeams))
-      .parameter("fov", rt::ParamType::Number, M_PI,
-                 "span a sweep must have, first to last beam (rad; 0: any)",
-                 rt::validators::in_range(0, 2 * M_PI))
-      .parameter("rate_hz", rt::ParamType::Number, kMaxRateHz,
-                 "publish at most this often (Hz; rounded down to 40/k, k whole)",
-                 rt::validators::in_range(1e-3, kMaxRateHz))
-      .poster<hibre::scan_t>("scan", "the latest validated sweep, when a new one came")
-      .input<GuardedLaser>("laser", kDefaultLaserChannel, "raw sweeps (hardware)");
+  spec.state(std::make_shared<State>()).period(kPeriodS);
+  namespace v = rt::validators;
+  auto io = std::make_shared<const Ports>(Ports{
+      spec.param<double>("range_min", 0.05, "readings below are invalid (m)", v::in_range(0, 100)),
+      spec.param<double>("range_max", 0.0, "readings beyond are invalid (m); 0: the sweep's own range_max",
+                         v::in_range(0, 1000)),
+      spec.param<int64_t>("beams", 361, "readings a sweep must have (0: any); 361 for 180 degrees at 0.5 degree",
+                          v::in_range(0, kMaxBeams)),
+      spec.param<double>("fov", M_PI, "span a sweep must have, first to last beam (rad; 0: any)",
+                         v::in_range(0, 2 * M_PI)),
+      spec.param<double>("rate_hz", kMaxRateHz, "publish at most this often (Hz; rounded down to 40/k, k whole)",
+                         v::in_range(1e-3, kMaxRateHz)),
+      spec.poster<hibre::scan_t>("scan", "the latest validated sweep, when a new one came"),
+      spec.input<hibre::hw_laser_t>("laser", kDefaultLaserChannel, "raw sweeps (hardware)"),
+  });
+  spec.on_parameters([io](rt::Context& ctx) { configure(ctx, *io); });
   spec.function<Empty, Empty>("Start", "publish scans (the default)",
                               [](rt::Context& ctx, const Empty&, Empty&) {
                                 State& s = sick(ctx);
@@ -163,23 +157,22 @@ rt::ModuleSpec make_spec() {
                               });
   spec.function<hibre::rate_t, Empty>(
       "SetRate", "publish at most hz scans per second (0 < hz <= 40, rounded down to 40/k)",
-      [](rt::Context& ctx, const hibre::rate_t& in, Empty&) {
+      [io](rt::Context&, const hibre::rate_t& in, Empty&) {
         if (!std::isfinite(in.hz) || !(in.hz > 0) || in.hz > kMaxRateHz)
           return rt::Outcome::Error(rt::exc::kInvalidArgument,
                                     "hz must be finite, > 0 and <= " + std::to_string(kMaxRateHz) +
                                         " (one scan per period), got " + std::to_string(in.hz));
-        if (auto err = ctx.params().set("rate_hz", in.hz))
+        if (auto err = io->rate_hz.set(in.hz))
           return rt::Outcome::Error(rt::exc::kInvalidArgument, *err);
         return rt::Outcome::Ok();
       });
   spec.function<Empty, hibre::text_t>(
       "Statistics", "sweeps seen, missed, refused (and why, the last), published; invalid readings by cause",
-      [](rt::Context& ctx, const Empty&, hibre::text_t& out) {
-        sync(ctx);
-        out.text = statistics(sick(ctx), ctx.params().number("rate_hz")).dump();
+      [io](rt::Context& ctx, const Empty&, hibre::text_t& out) {
+        out.text = statistics(sick(ctx), *io).dump();
         return rt::Outcome::Ok();
       });
-  spec.every_period(every_period);
+  spec.every_period([io](rt::Context& ctx) { every_period(ctx, *io); });
   return spec;
 }
 

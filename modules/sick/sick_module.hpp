@@ -16,20 +16,6 @@ namespace hibre::sick {
 
 inline const char* const kDefaultLaserChannel = "HIBRE_HW/laser";
 
-// hibre.hw_laser_t, decoded without throwing. lcm-gen's decode resizes the
-// ranges to n before it checks the buffer, so a message with n < 0 throws
-// std::length_error from inside the bus callback, which would end the
-// process; this one refuses it like any malformed message.
-struct GuardedLaser : hibre::hw_laser_t {
-  int decode(const void* buf, int offset, int maxlen) {
-    try {
-      return hibre::hw_laser_t::decode(buf, offset, maxlen);
-    } catch (const std::exception&) {
-      return -1;
-    }
-  }
-};
-
 rt::ModuleSpec make_spec();
 
 }  // namespace hibre::sick

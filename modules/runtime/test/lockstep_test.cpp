@@ -74,7 +74,9 @@ namespace {
 
 TEST(Lockstep, AnInputStampedAtTheCurrentTickIsSeenOnlyAtTheNext) {
   Bus bus("memq://");
-  auto spec = example::make_spec();
+  ModuleSpec spec("b", "reads an input");
+  const Input<hibre::example_state_t> upstream =
+      spec.input<hibre::example_state_t>("upstream", "HIBRE/upstream/state", "a peer's state");
   Module m(spec, bus, ModuleOptions{"b", ClockMode::Sim, {{"upstream", "HIBRE/a/state"}}});
   LockstepOptions lo;
   lo.dt_us = 10000;
@@ -85,9 +87,9 @@ TEST(Lockstep, AnInputStampedAtTheCurrentTickIsSeenOnlyAtTheNext) {
   up.position = 7;
   bus.publish("HIBRE/a/state", up);
   bus.handle(0);
-  EXPECT_EQ(m.context().input<hibre::example_state_t>("upstream"), nullptr);
+  EXPECT_EQ(upstream.latest(), nullptr);
   clock.step();  // t = 20 ms: now it is in the past
-  const auto* seen = m.context().input<hibre::example_state_t>("upstream");
+  const auto* seen = upstream.latest();
   ASSERT_NE(seen, nullptr);
   EXPECT_EQ(seen->position, 7);
 }

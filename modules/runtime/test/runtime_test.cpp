@@ -11,12 +11,18 @@
 #include <hibre/set_parameter_t.hpp>
 #include <hibre/text_t.hpp>
 
-#include "rig.hpp"
+#include "example.hpp"
+#include "testing/rig.hpp"
 
 namespace hibre::rt::testing {
 namespace {
 
 using S = Reply::Status;
+
+// The example module uses every feature of the runtime.
+struct ExampleRig : Rig {
+  ExampleRig() : Rig(example::make_spec()) {}
+};
 
 hibre::example_move_t move(double target, double speed) {
   hibre::example_move_t m{};
@@ -26,7 +32,7 @@ hibre::example_move_t move(double target, double speed) {
 }
 
 TEST(Runtime, FunctionAnswersAtOnceWithItsTypedOutput) {
-  Rig rig;
+  ExampleRig rig;
   hibre::text_t in{};
   in.text = "ping";
   Reply r = rig.call("Echo", in);
@@ -37,7 +43,7 @@ TEST(Runtime, FunctionAnswersAtOnceWithItsTypedOutput) {
 }
 
 TEST(Runtime, ActivityIsAcceptedThenRunsOverSeveralPeriodsToDone) {
-  Rig rig;
+  ExampleRig rig;
   const int64_t id = rig.client.send("example", "MoveTo", move(0.1, 1.0));
   EXPECT_EQ(rig.wait(id, false).status, S::Accepted);
   rig.periods(5);  // 1 m/s at 10 ms: 0.05 m so far
@@ -55,7 +61,7 @@ TEST(Runtime, ActivityIsAcceptedThenRunsOverSeveralPeriodsToDone) {
 }
 
 TEST(Runtime, AServiceInterruptsItsOwnRunningInstanceAndTheOnesItDeclares) {
-  Rig rig;
+  ExampleRig rig;
   hibre::example_wait_t w{};
   w.duration_s = 10;
   const int64_t wait_id = rig.client.send("example", "Wait", w);
@@ -73,7 +79,7 @@ TEST(Runtime, AServiceInterruptsItsOwnRunningInstanceAndTheOnesItDeclares) {
 }
 
 TEST(Runtime, AbortReachesTheEndStateAndRepliesInterrupted) {
-  Rig rig;
+  ExampleRig rig;
   const int64_t id = rig.client.send("example", "MoveTo", move(5, 1));
   rig.wait(id, false);
   rig.periods(3);
@@ -95,7 +101,7 @@ TEST(Runtime, AbortReachesTheEndStateAndRepliesInterrupted) {
 }
 
 TEST(Runtime, InvalidInputIsAnErrorBeforeAnythingRuns) {
-  Rig rig;
+  ExampleRig rig;
   Reply r = rig.call("MoveTo", move(1, -2));
   EXPECT_EQ(r.status, S::Error);
   EXPECT_EQ(r.exception, exc::kInvalidArgument);
@@ -109,7 +115,7 @@ TEST(Runtime, InvalidInputIsAnErrorBeforeAnythingRuns) {
 }
 
 TEST(Runtime, UnknownServiceAndWrongPayloadTypeAreErrors) {
-  Rig rig;
+  ExampleRig rig;
   EXPECT_EQ(rig.call("Teleport", hibre::empty_t{}).exception, exc::kUnknownService);
   // The payload of another type (wrong fingerprint).
   hibre::example_wait_t w{};
@@ -124,7 +130,7 @@ TEST(Runtime, UnknownServiceAndWrongPayloadTypeAreErrors) {
 }
 
 TEST(Runtime, MessagesThatAreNotRequestsAreCountedAndIgnored) {
-  Rig rig;
+  ExampleRig rig;
   const std::string channel = request_channel("example");
   const uint8_t garbage[] = {1, 2, 3};
   rig.bus.publish(channel, garbage, sizeof garbage);
@@ -140,7 +146,7 @@ TEST(Runtime, MessagesThatAreNotRequestsAreCountedAndIgnored) {
 }
 
 TEST(Runtime, ARequestWithANegativeArrayLengthIsCountedNotFatal) {
-  Rig rig;
+  ExampleRig rig;
   hibre::request_t req{};
   req.header.client = "evil";
   req.service = "GetState";
@@ -153,7 +159,7 @@ TEST(Runtime, ARequestWithANegativeArrayLengthIsCountedNotFatal) {
 }
 
 TEST(Runtime, AFunctionCanInterruptActivitiesAndSendOnAnOutput) {
-  Rig rig;
+  ExampleRig rig;
   std::vector<hibre::example_state_t> halted;
   rig.bus.subscribe("HIBRE_EXAMPLE/halted", [&](const Message& m) {
     hibre::example_state_t s{};
@@ -171,7 +177,7 @@ TEST(Runtime, AFunctionCanInterruptActivitiesAndSendOnAnOutput) {
 }
 
 TEST(Runtime, DuplicateRequestsAreAnsweredNotExecutedTwice) {
-  Rig rig;
+  ExampleRig rig;
   // The same request (same client and id) three times, as a resend would.
   hibre::request_t req;
   req.header.client = "test";
@@ -200,7 +206,7 @@ TEST(Runtime, DuplicateRequestsAreAnsweredNotExecutedTwice) {
 }
 
 TEST(Runtime, ParametersAreValidatedBySetParameter) {
-  Rig rig;
+  ExampleRig rig;
   hibre::set_parameter_t p{};
   p.name = "speed_limit";
   p.value_json = "-1";
@@ -224,7 +230,7 @@ TEST(Runtime, ParametersAreValidatedBySetParameter) {
 }
 
 TEST(Runtime, InterfaceDescribesServicesPostersAndExceptions) {
-  Rig rig;
+  ExampleRig rig;
   Reply r = rig.call("Interface", hibre::empty_t{});
   hibre::text_t t;
   ASSERT_TRUE(decode(r.payload.data(), r.payload.size(), t));
@@ -243,7 +249,7 @@ TEST(Runtime, InterfaceDescribesServicesPostersAndExceptions) {
 }
 
 TEST(Runtime, PostersCarryHeaderSequenceStampAndSource) {
-  Rig rig;
+  ExampleRig rig;
   std::vector<hibre::example_state_t> seen;
   rig.bus.subscribe("HIBRE/example/state", [&](const Message& m) {
     hibre::example_state_t s;
@@ -259,7 +265,7 @@ TEST(Runtime, PostersCarryHeaderSequenceStampAndSource) {
 }
 
 TEST(Runtime, ShutdownInterruptsRunningActivities) {
-  Rig rig;
+  ExampleRig rig;
   const int64_t id = rig.client.send("example", "MoveTo", move(5, 1));
   rig.wait(id, false);
   rig.module.shutdown("test over");

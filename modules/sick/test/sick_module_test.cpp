@@ -12,9 +12,8 @@
 #include <hibre/set_parameter_t.hpp>
 #include <hibre/text_t.hpp>
 
-#include "client.hpp"
-#include "module.hpp"
 #include "sick/sick_module.hpp"
+#include "testing/rig.hpp"
 
 namespace hibre::sick {
 namespace {
@@ -22,21 +21,11 @@ namespace {
 using S = rt::Reply::Status;
 using Empty = hibre::empty_t;
 
-struct SickRig {
-  rt::Bus bus{"memq://"};
-  rt::ModuleSpec spec = make_spec();
-  rt::Module module{spec, bus, rt::ModuleOptions{}};
-  rt::Client client{bus, "test"};
-  int64_t utime = 0;
-  std::vector<hibre::scan_t> scans;
+struct SickRig : rt::testing::Rig {
+  SickRig() : Rig(make_spec()) {}
+  rt::testing::Record<hibre::scan_t> recorded = record_poster<hibre::scan_t>("scan");
+  std::vector<hibre::scan_t>& scans = *recorded;
 
-  SickRig() {
-    bus.subscribe("HIBRE/sick/scan", [this](const rt::Message& m) {
-      hibre::scan_t s{};
-      ASSERT_TRUE(rt::decode(m.data, m.size, s));
-      scans.push_back(s);
-    });
-  }
   static hibre::hw_laser_t sweep(float range = 2.0f, int beams = 361) {
     hibre::hw_laser_t l{};
     l.angle_min = static_cast<float>(-M_PI / 2);
@@ -48,15 +37,7 @@ struct SickRig {
   }
   void send(hibre::hw_laser_t l) {
     l.utime = utime;
-    bus.publish(kDefaultLaserChannel, l);
-    client.spin(0);
-  }
-  void periods(int n) {
-    for (int i = 0; i < n; ++i) {
-      utime += 25000;
-      module.run_period(utime);
-      client.spin(0);
-    }
+    feed("laser", l);
   }
   // A sweep before each period, as a 40 Hz laser gives.
   void periods_with_sweeps(int n) {
@@ -65,22 +46,8 @@ struct SickRig {
       periods(1);
     }
   }
-  template <class In>
-  rt::Reply call(const std::string& service, const In& in) {
-    const int64_t id = client.send("sick", service, in);
-    for (int i = 0; i < 200; ++i) {
-      client.spin(0);
-      auto r = client.latest(id);
-      if (r && r->final()) return *r;
-    }
-    ADD_FAILURE() << "no reply to " << service;
-    return {};
-  }
   nlohmann::json statistics() {
-    rt::Reply r = call("Statistics", Empty{});
-    hibre::text_t t{};
-    EXPECT_TRUE(rt::decode(r.payload.data(), r.payload.size(), t));
-    return nlohmann::json::parse(t.text);
+    return nlohmann::json::parse(output<hibre::text_t>(call("Statistics", Empty{})).text);
   }
 };
 
@@ -146,8 +113,7 @@ TEST(SickModule, MalformedLaserMessagesDoNotCrashIt) {
   bytes[n_offset + 1] = 0xff;
   hibre::hw_laser_t plain{};
   EXPECT_ANY_THROW(plain.decode(bytes.data(), 0, static_cast<int>(bytes.size())));
-  GuardedLaser guarded{};
-  EXPECT_LT(guarded.decode(bytes.data(), 0, static_cast<int>(bytes.size())), 0);
+  EXPECT_FALSE(rt::decode(bytes.data(), bytes.size(), plain));  // the runtime's decode catches it
   rig.bus.publish(kDefaultLaserChannel, bytes.data(), bytes.size());
   // Truncated, and garbage.
   std::vector<uint8_t> good = rt::encode(SickRig::sweep());
