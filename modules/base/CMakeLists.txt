@@ -8,7 +8,7 @@ target_link_libraries(hibre_base_core PUBLIC hibre_robot)
 hibre_warnings(hibre_base_core)
 
 add_library(hibre_base STATIC base_module.cpp)
-target_link_libraries(hibre_base PUBLIC hibre_base_core hibre_runtime)
+target_link_libraries(hibre_base PUBLIC hibre_base_core hibre_robot_parameter hibre_runtime)
 hibre_warnings(hibre_base)
 
 add_executable(hibre-base main.cpp)
@@ -20,4 +20,4 @@ hibre_gtest(hibre_base_test
   test/odometry_test.cpp
   test/driver_test.cpp
   test/base_module_test.cpp)
-target_link_libraries(hibre_base_test PRIVATE hibre_base)
+target_link_libraries(hibre_base_test PRIVATE hibre_base hibre_runtime_testing)

@@ -2,7 +2,6 @@
 
 #include <cmath>
 #include <memory>
-#include <regex>
 
 #include <hibre/base_limits_t.hpp>
 #include <hibre/base_velocity_t.hpp>
@@ -16,40 +15,42 @@
 #include "base/driver.hpp"
 #include "context.hpp"
 #include "robot/geometry_yaml.hpp"
+#include "robot/robot_parameter.hpp"
 
 namespace hibre::base {
 
-robot::Geometry load_robot(const std::string& preset_or_path) {
-  static const std::regex preset_name("[a-z0-9_]+");
-  if (std::regex_match(preset_or_path, preset_name)) return robot::load_preset(preset_or_path);
-  return robot::load_geometry(preset_or_path);
-}
-
 namespace {
 
-constexpr const char* kDefaultRobot = "hibre2bis";
+using robot::kDefaultRobot;
+using robot::load_robot;
 
-// The module's state. The driver is configured from the parameters by sync()
-// at the start of every codel, so that SetParameter takes effect at once.
+// The module's state. The driver is configured from the parameters by
+// configure(), when they change, so that SetParameter takes effect at once.
 struct State {
   Driver driver{load_robot(kDefaultRobot), 0.1};
-  std::string robot = kDefaultRobot;  // the parameters the driver was configured with
-  double watchdog_s = 0.1;
-  double max_wheel_speed = -1, max_wheel_accel = -1, max_pan_rate = -1;
-  int64_t commands_seen = 0, encoders_seen = 0;  // input counts already taken
-  int64_t bad_commands = 0, bad_encoders = 0;    // not finite: ignored
+  std::string robot = kDefaultRobot;  // the robot the driver was configured with
+  int64_t bad_commands = 0, bad_encoders = 0;  // not finite: ignored
   std::string config_error;  // the robot parameter that could not be loaded (the last one)
 };
 State& base(rt::Context& ctx) { return ctx.state<State>(); }
+
+// The handles of what make_spec() declares.
+struct Ports {
+  rt::Param<std::string> robot;
+  rt::Param<double> watchdog_s, max_wheel_speed, max_wheel_accel, max_pan_rate;
+  rt::Output<hibre::hw_motors_t> motors;
+  rt::Poster<hibre::odometry_t> odometry;
+  rt::Input<hibre::wheel_command_t> command;
+  rt::Input<hibre::hw_encoders_t> encoders;
+};
 
 // A limit parameter: 0 means the robot's physical limit; a larger value than
 // that (after the robot changed) is capped to it.
 double effective(double param, double physical) { return param > 0 ? std::min(param, physical) : physical; }
 
-void sync(rt::Context& ctx) {
+void configure(rt::Context& ctx, const Ports& io) {
   State& st = base(ctx);
-  const auto& p = ctx.params();
-  const std::string robot = p.string("robot");
+  const std::string robot = io.robot.get();
   if (robot != st.robot) {
     st.robot = robot;
     try {
@@ -58,25 +59,14 @@ void sync(rt::Context& ctx) {
     } catch (const std::exception& e) {
       st.config_error = e.what();  // ...but the file may have changed since: keep the last robot
     }
-    st.max_wheel_speed = -1;  // re-apply the limits to the robot in force
   }
-  if (p.number("watchdog_s") != st.watchdog_s) {
-    st.watchdog_s = p.number("watchdog_s");
-    st.driver.set_watchdog(st.watchdog_s);
-  }
-  const double speed = p.number("max_wheel_speed"), accel = p.number("max_wheel_accel"),
-               pan_rate = p.number("max_pan_rate");
-  if (speed != st.max_wheel_speed || accel != st.max_wheel_accel || pan_rate != st.max_pan_rate) {
-    const Limits phys = st.driver.physical_limits();
-    Limits l = phys;
-    l.wheel_speed_max = effective(speed, phys.wheel_speed_max);
-    l.wheel_accel_max = effective(accel, phys.wheel_accel_max);
-    l.pan_rate_max = effective(pan_rate, phys.pan_rate_max);
-    st.driver.set_limits(l);
-    st.max_wheel_speed = speed;
-    st.max_wheel_accel = accel;
-    st.max_pan_rate = pan_rate;
-  }
+  st.driver.set_watchdog(io.watchdog_s.get());
+  const Limits phys = st.driver.physical_limits();
+  Limits l = phys;
+  l.wheel_speed_max = effective(io.max_wheel_speed.get(), phys.wheel_speed_max);
+  l.wheel_accel_max = effective(io.max_wheel_accel.get(), phys.wheel_accel_max);
+  l.pan_rate_max = effective(io.max_pan_rate.get(), phys.pan_rate_max);
+  st.driver.set_limits(l);
 }
 
 void fill(rt::Context& ctx, hibre::odometry_t& o) {
@@ -103,45 +93,39 @@ void fill(rt::Context& ctx, hibre::odometry_t& o) {
 }
 
 // Takes the inputs that came since the last period.
-void read_inputs(rt::Context& ctx) {
+void read_inputs(rt::Context& ctx, const Ports& io) {
   State& st = base(ctx);
-  if (const auto* slot = ctx.input_slot("encoders"); slot && slot->count != st.encoders_seen) {
-    st.encoders_seen = slot->count;
-    const auto* e = ctx.input<hibre::hw_encoders_t>("encoders");
+  if (const auto* e = io.encoders.take_new()) {
     if (!st.driver.on_encoders({e->right_wheel_angle, e->left_wheel_angle, e->pan_angle,
                                 e->right_wheel_speed, e->left_wheel_speed, e->pan_rate}))
       ++st.bad_encoders;
   }
-  if (const auto* slot = ctx.input_slot("command"); slot && slot->count != st.commands_seen) {
-    st.commands_seen = slot->count;
-    const auto* c = ctx.input<hibre::wheel_command_t>("command");
+  if (const auto* c = io.command.take_new()) {
     // The watchdog counts from this period: when the task first sees the command.
     if (!st.driver.on_command({c->q_ri, c->q_le, c->q_pan}, ctx.now_utime())) ++st.bad_commands;
   }
 }
 
-void every_period(rt::Context& ctx) {
+void every_period(rt::Context& ctx, const Ports& io) {
   State& st = base(ctx);
-  sync(ctx);
-  read_inputs(ctx);
+  read_inputs(ctx, io);
   const PeriodOutput out = st.driver.period(ctx.now_utime(), ctx.period_s());
   hibre::hw_motors_t m{};
   m.utime = ctx.now_utime();
   m.q_ri = out.motors.q_ri;
   m.q_le = out.motors.q_le;
   m.q_pan = out.motors.q_pl;
-  ctx.send("motors", m);
+  io.motors.send(m);
   hibre::odometry_t o{};
   fill(ctx, o);
   o.watchdog_tripped = out.watchdog_tripped;
   o.command_source = to_string(out.source);
-  ctx.publish("odometry", o);
+  io.odometry.publish(o);
 }
 
 class SetVelocity : public rt::Activity<hibre::base_velocity_t, hibre::odometry_t> {
  public:
   rt::Outcome start(rt::Context& ctx) override {
-    sync(ctx);
     Driver& d = base(ctx).driver;
     const DriveRequest r{input.v, input.w, input.pan_rate, input.duration_s};
     if (auto refused = d.check_drive(r)) {
@@ -199,41 +183,33 @@ rt::ModuleSpec make_spec() {
                       "pan rate and angle), a watchdog on the command's reception time, odometry "
                       "from the encoders (eq. 13, exact arcs); every period it sends hibre.hw_motors_t "
                       "on its output `motors` (HIBRE_HW/motors)");
-  spec.state(st);
-  spec.period(0.01)
-      .parameter("robot", rt::ParamType::String, kDefaultRobot,
-                 "robot geometry and physical limits: a preset name (modules/robot/presets) or a "
-                 "YAML path",
-                 [](const nlohmann::json& v) -> std::optional<std::string> {
-                   try {
-                     load_robot(v.get<std::string>());
-                     return std::nullopt;
-                   } catch (const std::exception& e) {
-                     return std::string(e.what());
-                   }
-                 })
-      .parameter("watchdog_s", rt::ParamType::Number, 0.1,
-                 "stop (ramped) when the latest command was received longer ago than this (s)",
-                 rt::validators::in_range(0.01, 60))
-      .parameter("max_wheel_speed", rt::ParamType::Number, 0.0,
-                 "wheel speed limit (rad/s); 0: the robot's", limit_validator(st, &Limits::wheel_speed_max))
-      .parameter("max_wheel_accel", rt::ParamType::Number, 0.0,
-                 "wheel acceleration limit (rad/s^2); 0: the robot's",
-                 limit_validator(st, &Limits::wheel_accel_max))
-      .parameter("max_pan_rate", rt::ParamType::Number, 0.0, "pan rate limit (rad/s); 0: the robot's",
-                 limit_validator(st, &Limits::pan_rate_max))
-      .output<hibre::hw_motors_t>("motors", kDefaultMotorsChannel,
-                                  "the limited joint velocities, to the hardware, every period")
-      .exception(kDisabled, "the base is disabled (SetVelocity refused, or ended by Disable)")
+  spec.state(st).period(0.01);
+  auto io = std::make_shared<const Ports>(Ports{
+      robot::declare_robot_parameter(
+          spec, "robot geometry and physical limits: a preset name (modules/robot/presets) or a YAML path"),
+      spec.param<double>("watchdog_s", 0.1,
+                         "stop (ramped) when the latest command was received longer ago than this (s)",
+                         rt::validators::in_range(0.01, 60)),
+      spec.param<double>("max_wheel_speed", 0.0, "wheel speed limit (rad/s); 0: the robot's",
+                         limit_validator(st, &Limits::wheel_speed_max)),
+      spec.param<double>("max_wheel_accel", 0.0, "wheel acceleration limit (rad/s^2); 0: the robot's",
+                         limit_validator(st, &Limits::wheel_accel_max)),
+      spec.param<double>("max_pan_rate", 0.0, "pan rate limit (rad/s); 0: the robot's",
+                         limit_validator(st, &Limits::pan_rate_max)),
+      spec.output<hibre::hw_motors_t>("motors", kDefaultMotorsChannel,
+                                      "the limited joint velocities, to the hardware, every period"),
+      spec.poster<hibre::odometry_t>("odometry",
+                                     "pose from the encoders, measured and commanded speeds, state; "
+                                     "every period"),
+      spec.input<hibre::wheel_command_t>("command", kDefaultCommandChannel,
+                                         "wheel and pan velocity command (servo, avoid or a user)"),
+      spec.input<hibre::hw_encoders_t>("encoders", kDefaultEncodersChannel,
+                                       "wheel angles and speeds, pan angle and rate (hardware)"),
+  });
+  spec.exception(kDisabled, "the base is disabled (SetVelocity refused, or ended by Disable)")
       .exception(kLimit, "the requested velocity is beyond the current limits")
-      .exception(kStopped, "SetVelocity ended early by Stop")
-      .poster<hibre::odometry_t>("odometry",
-                                 "pose from the encoders, measured and commanded speeds, state; "
-                                 "every period")
-      .input<hibre::wheel_command_t>("command", kDefaultCommandChannel,
-                                     "wheel and pan velocity command (servo, avoid or a user)")
-      .input<hibre::hw_encoders_t>("encoders", kDefaultEncodersChannel,
-                                   "wheel angles and speeds, pan angle and rate (hardware)");
+      .exception(kStopped, "SetVelocity ended early by Stop");
+  spec.on_parameters([io](rt::Context& ctx) { configure(ctx, *io); });
   spec.function<Empty, Empty>("Enable", "drive the motors again (after Disable)",
                               [](rt::Context& ctx, const Empty&, Empty&) {
                                 base(ctx).driver.enable();
@@ -253,8 +229,7 @@ rt::ModuleSpec make_spec() {
                               });
   spec.function<hibre::base_limits_t, Empty>(
       "SetLimits", "wheel speed, wheel acceleration and pan rate limits (0 keeps one as it is)",
-      [](rt::Context& ctx, const hibre::base_limits_t& in, Empty&) {
-        sync(ctx);
+      [io](rt::Context& ctx, const hibre::base_limits_t& in, Empty&) {
         const Driver& d = base(ctx).driver;
         Limits wanted = d.limits();
         const std::pair<double, double*> fields[] = {{in.max_wheel_speed, &wanted.wheel_speed_max},
@@ -265,10 +240,10 @@ rt::ModuleSpec make_spec() {
         if (auto why = check_within(wanted, d.physical_limits()))
           return rt::Outcome::Error(rt::exc::kInvalidArgument, *why);
         // Through the parameters, so that GetParameters shows the limits in force.
-        ctx.params().set("max_wheel_speed", wanted.wheel_speed_max);
-        ctx.params().set("max_wheel_accel", wanted.wheel_accel_max);
-        ctx.params().set("max_pan_rate", wanted.pan_rate_max);
-        sync(ctx);
+        // (on_parameters applies them before the next codel.)
+        io->max_wheel_speed.set(wanted.wheel_speed_max);
+        io->max_wheel_accel.set(wanted.wheel_accel_max);
+        io->max_pan_rate.set(wanted.pan_rate_max);
         return rt::Outcome::Ok();
       });
   spec.function<Empty, Empty>("ResetOdometry", "odometry pose back to (0, 0, 0)",
@@ -278,11 +253,11 @@ rt::ModuleSpec make_spec() {
                               });
   spec.function<Empty, hibre::text_t>(
       "Statistics", "inputs seen and ignored as not finite, the robot in force, as JSON",
-      [](rt::Context& ctx, const Empty&, hibre::text_t& out) {
+      [io](rt::Context& ctx, const Empty&, hibre::text_t& out) {
         const State& s = base(ctx);
-        out.text = nlohmann::json{{"commands", s.commands_seen},
+        out.text = nlohmann::json{{"commands", io->command.count()},
                                   {"bad_commands", s.bad_commands},
-                                  {"encoders", s.encoders_seen},
+                                  {"encoders", io->encoders.count()},
                                   {"bad_encoders", s.bad_encoders},
                                   {"robot", s.driver.geometry().name},
                                   {"config_error", s.config_error}}
@@ -293,7 +268,7 @@ rt::ModuleSpec make_spec() {
                              "drive at (v, w) and pan at pan_rate for duration_s, then stop (ramped); "
                              "DONE at rest, with the odometry")
       .raises({kDisabled, kLimit, kStopped});
-  spec.every_period(every_period);
+  spec.every_period([io](rt::Context& ctx) { every_period(ctx, *io); });
   return spec;
 }
 

@@ -28,9 +28,4 @@ inline const char* const kStopped = "stopped";    // SetVelocity ended early by 
 
 rt::ModuleSpec make_spec();
 
-// The geometry of a robot parameter: a preset name ([a-z0-9_]+, in
-// modules/robot/presets) or a path to a YAML file. Throws with a message
-// naming the file and what is wrong.
-robot::Geometry load_robot(const std::string& preset_or_path);
-
 }  // namespace hibre::base

@@ -11,6 +11,11 @@ target_compile_definitions(hibre_robot PRIVATE
   HIBRE_ROBOT_PRESETS_DIR="${CMAKE_CURRENT_SOURCE_DIR}/presets")
 hibre_warnings(hibre_robot)
 
+# The `robot` parameter of the modules that need the geometry (base, servo).
+add_library(hibre_robot_parameter STATIC robot_parameter.cpp)
+target_link_libraries(hibre_robot_parameter PUBLIC hibre_robot hibre_runtime)
+hibre_warnings(hibre_robot_parameter)
+
 find_package(VISP REQUIRED)
 hibre_gtest(hibre_robot_test
   test/kinematics_test.cpp

@@ -1,6 +1,7 @@
 #include "robot/geometry_yaml.hpp"
 
 #include <fstream>
+#include <regex>
 #include <stdexcept>
 
 #include "robot/strict_yaml.hpp"
@@ -76,5 +77,11 @@ std::string preset_path(const std::string& name) {
 }
 
 Geometry load_preset(const std::string& name) { return load_geometry(preset_path(name)); }
+
+Geometry load_robot(const std::string& preset_or_path) {
+  static const std::regex preset_name("[a-z0-9_]+");
+  if (std::regex_match(preset_or_path, preset_name)) return load_preset(preset_or_path);
+  return load_geometry(preset_or_path);
+}
 
 }  // namespace hibre::robot

@@ -36,5 +36,9 @@ std::string presets_dir();
 // for a name that is not [a-z0-9_]+ or has no file.
 std::string preset_path(const std::string& name);
 Geometry load_preset(const std::string& name);
+// A robot as a module's `robot` parameter names it: a preset name
+// ([a-z0-9_]+, in modules/robot/presets) or a path to a YAML file. Throws
+// with a message naming the file and what is wrong.
+Geometry load_robot(const std::string& preset_or_path);
 
 }  // namespace hibre::robot

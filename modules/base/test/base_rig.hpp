@@ -3,7 +3,7 @@
 // the hardware: every motor command is applied for one period (wheel angles and
 // pan integrated, the true pose integrated with eq. 13 by RK4 as an oracle) and
 // the encoders are published back, as the simulator does. The test steps the
-// module's task by hand (see modules/runtime/test/rig.hpp).
+// module's task by hand (hibre::rt::testing::Rig).
 #include <gtest/gtest.h>
 
 #include <optional>
@@ -15,20 +15,14 @@
 #include <hibre/wheel_command_t.hpp>
 
 #include "base/base_module.hpp"
-#include "client.hpp"
-#include "module.hpp"
 #include "robot/geometry_yaml.hpp"
 #include "robot/kinematics.hpp"
+#include "testing/rig.hpp"
 
 namespace hibre::base::testing {
 
-struct BaseRig {
-  rt::Bus bus{"memq://"};
-  rt::ModuleSpec spec = make_spec();
-  rt::Module module{spec, bus, rt::ModuleOptions{}};
-  rt::Client client{bus, "test"};
+struct BaseRig : rt::testing::Rig {
   robot::Geometry geometry = robot::load_preset("hibre2bis");
-  int64_t utime = 0;
   static constexpr int64_t kPeriodUs = 10000;
 
   // The hardware.
@@ -38,7 +32,7 @@ struct BaseRig {
   std::vector<hibre::hw_motors_t> motors;
   std::vector<hibre::odometry_t> odometry;
 
-  BaseRig() {
+  BaseRig() : Rig(make_spec()) {
     bus.subscribe(kDefaultMotorsChannel, [this](const rt::Message& m) {
       hibre::hw_motors_t cmd{};
       ASSERT_TRUE(rt::decode(m.data, m.size, cmd));
@@ -80,7 +74,7 @@ struct BaseRig {
     e.right_wheel_speed = last_speeds.q_ri;
     e.left_wheel_speed = last_speeds.q_le;
     e.pan_rate = last_speeds.q_pan;
-    bus.publish(kDefaultEncodersChannel, e);
+    bus.publish(channel_of("encoders"), e);
   }
   hibre::hw_motors_t last_speeds{};
 
@@ -92,18 +86,9 @@ struct BaseRig {
     c.q_ri = q_ri;
     c.q_le = q_le;
     c.q_pan = q_pan;
-    bus.publish(kDefaultCommandChannel, c);
-    client.spin(0);
+    feed("command", c);
   }
 
-  // Runs the module's task for n periods, pumping messages in between.
-  void periods(int n) {
-    for (int i = 0; i < n; ++i) {
-      utime += kPeriodUs;
-      module.run_period(utime);
-      client.spin(0);
-    }
-  }
   // The same, publishing a command before each period.
   void periods_commanding(int n, double q_ri, double q_le, double q_pan = 0) {
     for (int i = 0; i < n; ++i) {
@@ -112,23 +97,6 @@ struct BaseRig {
     }
   }
 
-  rt::Reply wait(int64_t id, bool want_final = true) {
-    for (int i = 0; i < 200; ++i) {
-      client.spin(0);
-      auto r = client.latest(id);
-      if (r && (!want_final || r->final())) return *r;
-    }
-    ADD_FAILURE() << "no reply to request " << id;
-    return {};
-  }
-  template <class In>
-  int64_t send(const std::string& service, const In& in) {
-    return client.send("base", service, in);
-  }
-  template <class In>
-  rt::Reply call(const std::string& service, const In& in) {
-    return wait(send(service, in));
-  }
   const hibre::hw_motors_t& last_motors() const { return motors.back(); }
   const hibre::odometry_t& last_odometry() const { return odometry.back(); }
 };
