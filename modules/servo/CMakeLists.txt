@@ -5,7 +5,8 @@ add_library(hibre_servo_core STATIC
   depth_estimate.cpp
   gain_schedule.cpp
   interaction.cpp
-  servo_law.cpp)
+  servo_law.cpp
+  task_guard.cpp)
 # Headers are included as "servo/<name>.hpp".
 target_include_directories(hibre_servo_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/..)
 target_link_libraries(hibre_servo_core PUBLIC Eigen3::Eigen)
@@ -13,7 +14,7 @@ hibre_warnings(hibre_servo_core)
 
 # The module process: the core behind the component runtime (servo_module.hpp).
 add_library(hibre_servo_module STATIC goto_request.cpp servo_module.cpp)
-target_link_libraries(hibre_servo_module PUBLIC hibre_servo_core hibre_robot hibre_runtime)
+target_link_libraries(hibre_servo_module PUBLIC hibre_servo_core hibre_robot_parameter hibre_runtime)
 hibre_warnings(hibre_servo_module)
 
 add_executable(hibre-servo main.cpp)
@@ -41,11 +42,12 @@ function(hibre_servo_visp_targets)
     test/test_gain_schedule.cpp
     test/test_interaction.cpp
     test/test_servo_law.cpp
-    test/test_closed_loop.cpp)
+    test/test_closed_loop.cpp
+    test/test_task_guard.cpp)
   target_link_libraries(hibre_servo_test PRIVATE hibre_servo_core ${VISP_LIBRARIES})
   target_include_directories(hibre_servo_test SYSTEM PRIVATE ${VISP_INCLUDE_DIRS})
 endfunction()
 hibre_servo_visp_targets()
 
-hibre_gtest(hibre_servo_module_test test/test_servo_module.cpp)
-target_link_libraries(hibre_servo_module_test PRIVATE hibre_servo_module)
+hibre_gtest(hibre_servo_module_test test/test_servo_module.cpp test/test_servo_tasks.cpp)
+target_link_libraries(hibre_servo_module_test PRIVATE hibre_servo_module hibre_runtime_testing)

@@ -4,8 +4,6 @@
 #include <cmath>
 #include <memory>
 #include <optional>
-#include <regex>
-#include <sstream>
 #include <stdexcept>
 
 #include <hibre/empty_t.hpp>
@@ -19,20 +17,14 @@
 #include "context.hpp"
 #include "robot/geometry_yaml.hpp"
 #include "robot/kinematics.hpp"
+#include "robot/robot_parameter.hpp"
 #include "servo/depth_estimate.hpp"
 #include "servo/goto_request.hpp"
+#include "servo/task_guard.hpp"
 
 namespace hibre::servo {
 
-robot::Geometry load_robot(const std::string& preset_or_path) {
-  static const std::regex preset_name("[a-z0-9_]+");
-  if (std::regex_match(preset_or_path, preset_name)) return robot::load_preset(preset_or_path);
-  return robot::load_geometry(preset_or_path);
-}
-
 namespace {
-
-constexpr const char* kDefaultRobot = "hibre2bis";
 
 struct State {
   const void* owner = nullptr;     // the GotoObject that publishes the posters, if one runs
@@ -40,34 +32,58 @@ struct State {
 };
 State& shared(rt::Context& ctx) { return ctx.state<State>(); }
 
-void publish_command(rt::Context& ctx, double q_ri, double q_le, double q_pan) {
+// The handles of what make_spec() declares.
+struct Ports {
+  rt::Param<std::string> robot;
+  rt::Param<double> px, py, u0, v0;
+  rt::Param<double> max_features_age_s, max_odometry_age_s, acquire_s;
+  rt::Poster<hibre::wheel_command_t> command;
+  rt::Poster<hibre::servo_state_t> servo;
+  rt::Input<hibre::features_t> features;
+  rt::Input<hibre::odometry_t> odometry;
+};
+using IO = std::shared_ptr<const Ports>;
+
+void publish_command(const Ports& io, double q_ri, double q_le, double q_pan) {
   hibre::wheel_command_t c{};
   c.q_ri = q_ri;
   c.q_le = q_le;
   c.q_pan = q_pan;
-  ctx.publish("command", c);
-}
-
-Intrinsics intrinsics_of(const rt::Parameters& p) {
-  return {p.number("px"), p.number("py"), p.number("u0"), p.number("v0")};
+  io.command.publish(c);
 }
 
 std::string describe_or_empty(const GainSchedule& s, bool used) { return used ? s.describe() : ""; }
 
 const char* depth_name(DepthChoice d) { return to_string(d); }
 
-std::string format(double v) {
-  std::ostringstream o;
-  o << v;
-  return o.str();
+// The messages as the task's rules (task_guard.hpp) see them.
+std::optional<FeaturesSample> sample(const hibre::features_t* f) {
+  if (f == nullptr) return std::nullopt;
+  FeaturesSample s;
+  s.utime = f->header.utime;
+  s.n_points = f->n_points;
+  s.valid = f->valid;
+  s.state = f->state;
+  s.reason = f->reason;
+  for (const auto& p : f->points) s.points.push_back({p.u, p.v, p.valid != 0, p.status});
+  return s;
+}
+std::optional<OdometrySample> sample(const hibre::odometry_t* o) {
+  if (o == nullptr) return std::nullopt;
+  return OdometrySample{o->header.utime, o->pan};
+}
+template <class T>
+const T* get(const std::optional<T>& o) {
+  return o ? &*o : nullptr;
 }
 
 class GotoObject : public rt::Activity<hibre::goto_object_t, hibre::goto_result_t> {
  public:
+  explicit GotoObject(IO io) : io_(std::move(io)) {}
   rt::Outcome start(rt::Context& ctx) override {
-    camera_ = intrinsics_of(ctx.params());
+    camera_ = {io_->px.get(), io_->py.get(), io_->u0.get(), io_->v0.get()};
     try {
-      geometry_ = load_robot(ctx.params().string("robot"));
+      geometry_ = robot::load_robot(io_->robot.get());
       task_ = make_goto_task(input, camera_);
     } catch (const std::exception& e) {
       return rt::Outcome::Error(rt::exc::kInvalidArgument, e.what());
@@ -85,24 +101,25 @@ class GotoObject : public rt::Activity<hibre::goto_object_t, hibre::goto_result_
       return end(ctx, "failed", rt::Step::Fail(kTimeout, "not at the goal after " + format(task_.timeout_s) +
                                                              " s: max |e| = " + format(poster_.error_max_px) +
                                                              " px, tolerance " + format(task_.tolerance_px) + " px"));
-    const auto* features = ctx.input<hibre::features_t>("features");
-    const auto* odometry = ctx.input<hibre::odometry_t>("odometry");
-    const std::string features_problem = check_features(ctx, features);
-    const std::string odometry_problem = check_odometry(ctx, odometry);
+    const hibre::features_t* features = io_->features.latest();
+    const hibre::odometry_t* odometry = io_->odometry.latest();
+    const std::string features_problem = servo::features_problem(
+        get(sample(features)), task_.n_points, ctx.now_utime(), io_->max_features_age_s.get());
+    const std::string odometry_problem = servo::odometry_problem(
+        get(sample(odometry)), ctx.now_utime(), io_->max_odometry_age_s.get());
     if (!servoing_) {
-      // Acquiring: wait (with a zero command) for both inputs, at most acquire_s.
-      if (features_problem.empty() && odometry_problem.empty()) {
-        servoing_ = true;
-        servo_start_utime_ = ctx.now_utime();
-      } else if (elapsed >= ctx.params().number("acquire_s")) {
-        return features_problem.empty()
-                   ? end(ctx, "failed", rt::Step::Fail(kNoOdometry, odometry_problem))
-                   : end(ctx, "failed", rt::Step::Fail(kFeaturesLost, features_problem));
-      } else {
-        poster_.state = "acquiring";
-        publish_command(ctx, 0, 0, 0);
-        ctx.publish("servo", poster_);
-        return rt::Step::Continue();
+      switch (acquire(features_problem, odometry_problem, elapsed, io_->acquire_s.get())) {
+        case Acquisition::Servo:
+          servoing_ = true;
+          servo_start_utime_ = ctx.now_utime();
+          break;
+        case Acquisition::NoOdometry: return end(ctx, "failed", rt::Step::Fail(kNoOdometry, odometry_problem));
+        case Acquisition::FeaturesLost: return end(ctx, "failed", rt::Step::Fail(kFeaturesLost, features_problem));
+        case Acquisition::Wait:
+          poster_.state = "acquiring";
+          publish_command(*io_, 0, 0, 0);
+          io_->servo.publish(poster_);
+          return rt::Step::Continue();
       }
     }
     if (!features_problem.empty()) return end(ctx, "failed", rt::Step::Fail(kFeaturesLost, features_problem));
@@ -111,12 +128,12 @@ class GotoObject : public rt::Activity<hibre::goto_object_t, hibre::goto_result_
   }
 
   void stop(rt::Context& ctx) override {
-    publish_command(ctx, 0, 0, 0);
+    publish_command(*io_, 0, 0, 0);
     if (shared(ctx).owner != this) return;  // a newer GotoObject took over
     poster_.state = "stopped";
     poster_.message = "interrupted";
     poster_.command[0] = poster_.command[1] = poster_.command[2] = 0;
-    ctx.publish("servo", poster_);
+    io_->servo.publish(poster_);
     shared(ctx).poster = poster_;
     shared(ctx).owner = nullptr;
   }
@@ -149,34 +166,6 @@ class GotoObject : public rt::Activity<hibre::goto_object_t, hibre::goto_result_
     poster_.depth_used.assign(static_cast<size_t>(n), 0.0);
     poster_.e.assign(static_cast<size_t>(2 * n), 0.0);
     poster_.lambdas.assign(static_cast<size_t>(2 * n), 0.0);
-  }
-
-  // Why the features cannot drive the robot now, or "".
-  std::string check_features(rt::Context& ctx, const hibre::features_t* f) const {
-    if (f == nullptr) return "no features from the tracker";
-    const double age = static_cast<double>(ctx.now_utime() - f->header.utime) * 1e-6;
-    if (age > ctx.params().number("max_features_age_s"))
-      return "the latest features are " + format(age) + " s old";
-    if (f->n_points != task_.n_points || f->points.size() != static_cast<size_t>(task_.n_points))
-      return "the tracker gives " + std::to_string(f->n_points) + " points, the task has " +
-             std::to_string(task_.n_points) + " (tracker state " + f->state + ")";
-    if (!f->valid || f->state != "tracking")
-      return "tracker state " + f->state + (f->reason.empty() ? "" : ": " + f->reason);
-    for (size_t i = 0; i < f->points.size(); ++i) {
-      const auto& p = f->points[i];
-      if (!p.valid || !std::isfinite(p.u) || !std::isfinite(p.v))
-        return "point " + std::to_string(i) + " is not valid (" + p.status + ")";
-    }
-    return "";
-  }
-
-  std::string check_odometry(rt::Context& ctx, const hibre::odometry_t* o) const {
-    if (o == nullptr) return "no odometry from the base";
-    const double age = static_cast<double>(ctx.now_utime() - o->header.utime) * 1e-6;
-    if (age > ctx.params().number("max_odometry_age_s"))
-      return "the latest odometry is " + format(age) + " s old";
-    if (!std::isfinite(o->pan)) return "the odometry's pan angle is not finite";
-    return "";
   }
 
   rt::Step control(rt::Context& ctx, const hibre::features_t& f, const hibre::odometry_t& odometry) {
@@ -240,26 +229,27 @@ class GotoObject : public rt::Activity<hibre::goto_object_t, hibre::goto_result_
     // Soft start: the command grows from zero over ramp_s, so that the first
     // one is not a step from rest.
     const double since = static_cast<double>(ctx.now_utime() - servo_start_utime_) * 1e-6;
-    const double scale = task_.ramp_s > 0 ? std::min(1.0, since / task_.ramp_s) : 1.0;
+    const double scale = soft_start(since, task_.ramp_s);
     for (int j = 0; j < 3; ++j) poster_.command[j] = scale * poster_.q_dot[j];
     poster_.state = "servoing";
-    publish_command(ctx, poster_.command[0], poster_.command[1], poster_.command[2]);
-    ctx.publish("servo", poster_);
+    publish_command(*io_, poster_.command[0], poster_.command[1], poster_.command[2]);
+    io_->servo.publish(poster_);
     return rt::Step::Continue();
   }
 
   // Ends the task: a zero command, the final poster, and the module idle.
   rt::Step end(rt::Context& ctx, const char* state, rt::Step how) {
-    publish_command(ctx, 0, 0, 0);
+    publish_command(*io_, 0, 0, 0);
     poster_.state = state;
     poster_.message = how.error.message;
     poster_.command[0] = poster_.command[1] = poster_.command[2] = 0;
-    ctx.publish("servo", poster_);
+    io_->servo.publish(poster_);
     shared(ctx).poster = poster_;
     if (shared(ctx).owner == this) shared(ctx).owner = nullptr;
     return how;
   }
 
+  IO io_;
   Intrinsics camera_;
   robot::Geometry geometry_;
   GotoTask task_;
@@ -274,63 +264,58 @@ class GotoObject : public rt::Activity<hibre::goto_object_t, hibre::goto_result_
 
 class Stop : public rt::Activity<hibre::empty_t, hibre::empty_t> {
  public:
-  rt::Step step(rt::Context& ctx) override {
-    publish_command(ctx, 0, 0, 0);
+  explicit Stop(IO io) : io_(std::move(io)) {}
+  rt::Step step(rt::Context&) override {
+    publish_command(*io_, 0, 0, 0);
     return rt::Step::Done();
   }
   std::string state() const override { return "stopping"; }
-};
 
-rt::Validator loadable_robot() {
-  return [](const nlohmann::json& v) -> std::optional<std::string> {
-    try {
-      load_robot(v.get<std::string>());
-      return std::nullopt;
-    } catch (const std::exception& e) {
-      return std::string("is not a usable robot: ") + e.what();
-    }
-  };
-}
+ private:
+  IO io_;
+};
 
 }  // namespace
 
 rt::ModuleSpec make_spec() {
   namespace v = rt::validators;
-  using rt::ParamType;
   auto st = std::make_shared<State>();
   st->poster.state = "idle";
   rt::ModuleSpec spec("servo", "gain-scheduled image-based visual servoing on point features (paper, Section II)");
-  spec.state(st);
-  spec.period(0.05)
-      .parameter("robot", ParamType::String, kDefaultRobot,
-                 "robot geometry for the Jacobian (eq. 13-15): a preset (modules/robot/presets) or a file",
-                 loadable_robot())
-      .parameter("px", ParamType::Number, 600.0, "focal length in pixels, x (normalizes s and s*)", v::positive())
-      .parameter("py", ParamType::Number, 600.0, "focal length in pixels, y", v::positive())
-      .parameter("u0", ParamType::Number, 320.0, "principal point u (px)", v::in_range(0, 16384))
-      .parameter("v0", ParamType::Number, 240.0, "principal point v (px)", v::in_range(0, 16384))
-      .parameter("max_features_age_s", ParamType::Number, 0.5,
-                 "features older than this are lost (features_lost)", v::positive())
-      .parameter("max_odometry_age_s", ParamType::Number, 0.5,
-                 "odometry older than this is lost (no_odometry)", v::positive())
-      .parameter("acquire_s", ParamType::Number, 1.0,
-                 "GotoObject waits this long for valid features and odometry before failing", v::positive())
-      .exception(kFeaturesLost, "the tracker lost the target (or its features stopped coming)")
+  spec.state(st).period(0.05);
+  const IO io = std::make_shared<const Ports>(Ports{
+      robot::declare_robot_parameter(
+          spec, "robot geometry for the Jacobian (eq. 13-15): a preset (modules/robot/presets) or a file"),
+      spec.param<double>("px", 600.0, "focal length in pixels, x (normalizes s and s*)", v::positive()),
+      spec.param<double>("py", 600.0, "focal length in pixels, y", v::positive()),
+      spec.param<double>("u0", 320.0, "principal point u (px)", v::in_range(0, 16384)),
+      spec.param<double>("v0", 240.0, "principal point v (px)", v::in_range(0, 16384)),
+      spec.param<double>("max_features_age_s", 0.5, "features older than this are lost (features_lost)",
+                         v::positive()),
+      spec.param<double>("max_odometry_age_s", 0.5, "odometry older than this is lost (no_odometry)",
+                         v::positive()),
+      spec.param<double>("acquire_s", 1.0,
+                         "GotoObject waits this long for valid features and odometry before failing",
+                         v::positive()),
+      spec.poster<hibre::wheel_command_t>("command",
+                                          "joint velocities (q_ri, q_le, q_pan) for the base, every period of a task"),
+      spec.poster<hibre::servo_state_t>("servo", "e, every lambda_i, the law's output, the command and the options"),
+      spec.input<hibre::features_t>("features", kDefaultFeaturesChannel, "the tracker's features poster"),
+      spec.input<hibre::odometry_t>("odometry", kDefaultOdometryChannel, "the base's odometry (its pan angle)"),
+  });
+  spec.exception(kFeaturesLost, "the tracker lost the target (or its features stopped coming)")
       .exception(kNoOdometry, "no recent odometry: the pan angle is unknown")
       .exception(kTimeout, "the goal was not reached within the task's timeout_s")
-      .exception(kSingular, "L J is rank-deficient: no command")
-      .poster<hibre::wheel_command_t>("command",
-                                      "joint velocities (q_ri, q_le, q_pan) for the base, every period of a task")
-      .poster<hibre::servo_state_t>("servo", "e, every lambda_i, the law's output, the command and the options")
-      .input<hibre::features_t>("features", kDefaultFeaturesChannel, "the tracker's features poster")
-      .input<hibre::odometry_t>("odometry", kDefaultOdometryChannel, "the base's odometry (its pan angle)");
+      .exception(kSingular, "L J is rank-deficient: no command");
   spec.activity<GotoObject>("GotoObject",
-                            "bring the tracked points to s* (goto_object_t); DONE below tolerance_px")
+                            "bring the tracked points to s* (goto_object_t); DONE below tolerance_px",
+                            [io] { return std::make_unique<GotoObject>(io); })
       .raises({kFeaturesLost, kNoOdometry, kTimeout, kSingular});
-  spec.activity<Stop>("Stop", "a zero command; interrupts GotoObject").interrupts({"GotoObject"});
-  spec.every_period([](rt::Context& ctx) {
+  spec.activity<Stop>("Stop", "a zero command; interrupts GotoObject", [io] { return std::make_unique<Stop>(io); })
+      .interrupts({"GotoObject"});
+  spec.every_period([io](rt::Context& ctx) {
     State& s = shared(ctx);
-    if (s.owner == nullptr) ctx.publish("servo", s.poster);
+    if (s.owner == nullptr) io->servo.publish(s.poster);
   });
   return spec;
 }

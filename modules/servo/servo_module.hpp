@@ -40,9 +40,4 @@ inline const char* const kDefaultOdometryChannel = "HIBRE/base/odometry";
 
 rt::ModuleSpec make_spec();
 
-// A robot parameter: a preset name ([a-z0-9_]+, modules/robot/presets) or a
-// path to a geometry file (with a '/' or ending in .yaml). Throws
-// std::invalid_argument (or robot::GeometryError) saying what is wrong.
-robot::Geometry load_robot(const std::string& preset_or_path);
-
 }  // namespace hibre::servo

@@ -19,132 +19,16 @@
 #include <hibre/set_parameter_t.hpp>
 #include <hibre/wheel_command_t.hpp>
 
-#include "client.hpp"
-#include "module.hpp"
 #include "robot/geometry_yaml.hpp"
 #include "robot/kinematics.hpp"
 #include "servo/servo_module.hpp"
+#include "servo/test/servo_rig.hpp"
 
 namespace hibre::servo {
 namespace {
 
-using Status = rt::Reply::Status;
+using namespace testing;  // NOLINT: the rig and its tasks
 constexpr int64_t kPeriodUs = 50000;
-
-struct Rig {
-  rt::Bus bus{"memq://"};
-  rt::ModuleSpec spec = make_spec();
-  rt::Module module{spec, bus, rt::ModuleOptions{}};
-  rt::Client client{bus, "test"};
-  std::vector<hibre::wheel_command_t> commands;
-  std::vector<hibre::servo_state_t> states;
-  int64_t utime = 1000000;
-  int64_t frame = 0;
-
-  Rig() {
-    bus.subscribe("HIBRE/servo/command", [this](const rt::Message& m) {
-      hibre::wheel_command_t c;
-      ASSERT_TRUE(rt::decode(m.data, m.size, c));
-      commands.push_back(c);
-    });
-    bus.subscribe("HIBRE/servo/servo", [this](const rt::Message& m) {
-      hibre::servo_state_t s;
-      ASSERT_TRUE(rt::decode(m.data, m.size, s));
-      states.push_back(s);
-    });
-  }
-  void period() {
-    client.spin(0);
-    utime += kPeriodUs;
-    module.run_period(utime);
-    client.spin(0);
-  }
-  // A features poster as the tracker would publish it, stamped now.
-  void send_features(const std::vector<Eigen::Vector2d>& px, bool valid = true) {
-    hibre::features_t f{};
-    f.header.utime = utime;
-    f.header.source = "tracker";
-    f.frame_utime = ++frame;
-    f.state = valid ? "tracking" : "lost";
-    f.valid = valid;
-    f.reason = valid ? "" : "dot 1: out_of_image";
-    f.n_points = static_cast<int16_t>(px.size());
-    for (size_t i = 0; i < px.size(); ++i) {
-      hibre::feature_point_t p{};
-      p.u = px[i].x();
-      p.v = px[i].y();
-      p.valid = valid || i != 1;
-      p.status = p.valid ? "ok" : "out_of_image";
-      f.points.push_back(p);
-    }
-    bus.publish("HIBRE/tracker/features", f);
-  }
-  void send_odometry(double pan) {
-    hibre::odometry_t o{};
-    o.header.utime = utime;
-    o.pan = pan;
-    bus.publish("HIBRE/base/odometry", o);
-  }
-  rt::Reply wait(int64_t id, bool want_final = true) {
-    for (int i = 0; i < 100; ++i) {
-      client.spin(0);
-      auto r = client.latest(id);
-      if (r && (!want_final || r->final())) return *r;
-    }
-    ADD_FAILURE() << "no reply to request " << id;
-    return {};
-  }
-  void set(const std::string& name, const std::string& json) {
-    hibre::set_parameter_t p{};
-    p.name = name;
-    p.value_json = json;
-    ASSERT_EQ(wait(client.send("servo", "SetParameter", p)).status, Status::Done);
-  }
-};
-
-// The goal view of the 0.2 m 4-dot target 1 m ahead, with hibre-sim's intrinsics.
-std::vector<Eigen::Vector2d> goal_pixels() { return {{260, 180}, {380, 180}, {380, 300}, {260, 300}}; }
-
-hibre::gain_schedule_t exponential(double beta, double gamma, double delta) {
-  hibre::gain_schedule_t g{};
-  g.kind = "exponential";
-  g.beta = beta;
-  g.gamma = gamma;
-  g.delta = delta;
-  return g;
-}
-hibre::gain_schedule_t constant(double lambda) {
-  hibre::gain_schedule_t g{};
-  g.kind = "constant";
-  g.value = lambda;
-  return g;
-}
-
-hibre::goto_object_t diagonal_task() {
-  hibre::goto_object_t t{};
-  t.n_points = 4;
-  for (const auto& p : goal_pixels()) t.s_star_px.push_back({p.x(), p.y()});
-  t.z_star = 1.0;
-  t.depth = "desired";
-  t.solver = "svd";
-  t.gain_shape = "diagonal";
-  t.gain_u = exponential(1.5, 10, 0.2);
-  t.gain_v = exponential(0.6, 8, 0.1);
-  t.tolerance_px = 1.0;
-  t.timeout_s = 30;
-  return t;
-}
-
-hibre::goto_object_t scalar_task(double lambda) {
-  hibre::goto_object_t t = diagonal_task();
-  t.gain_shape = "scalar";
-  t.gain = constant(lambda);
-  t.gain_u = t.gain_v = hibre::gain_schedule_t{};
-  return t;
-}
-
-// The target seen off its goal: shifted right, smaller (farther), a little skewed.
-std::vector<Eigen::Vector2d> start_pixels() { return {{352, 205}, {402, 207}, {400, 256}, {350, 254}}; }
 
 // Eq. 7 computed here, independently of the core: the textbook point
 // interaction matrix at (s*, z*), Lambda from eq. 5 per component, and the
@@ -167,12 +51,6 @@ Eigen::Vector3d direct_law(const std::vector<Eigen::Vector2d>& s_px, const std::
   }
   const Eigen::MatrixXd A = L * robot::camera_jacobian(robot::load_preset("hibre2bis"), pan);
   return -(A.completeOrthogonalDecomposition().pseudoInverse() * lambda.cwiseProduct(e));
-}
-
-int64_t start(Rig& rig, const hibre::goto_object_t& task) {
-  const int64_t id = rig.client.send("servo", "GotoObject", task);
-  EXPECT_EQ(rig.wait(id, false).status, Status::Accepted);
-  return id;
 }
 
 TEST(ServoModule, AppliesEq7EveryPeriodAndPublishesTheCommand) {
@@ -368,120 +246,6 @@ TEST(ServoModule, StopInterruptsGotoObjectWithAZeroCommand) {
   EXPECT_EQ(rig.states.back().state, "stopped");
   rig.period();
   EXPECT_EQ(rig.wait(stop).status, Status::Done);
-}
-
-TEST(ServoModule, SoftStartRampsTheCommandFromZero) {
-  Rig rig;
-  hibre::goto_object_t task = diagonal_task();
-  task.ramp_s = 0.2;
-  start(rig, task);
-  for (int k = 0; k < 6; ++k) {
-    rig.send_features(start_pixels());
-    rig.send_odometry(0);
-    rig.period();
-    const hibre::servo_state_t& s = rig.states.back();
-    const double scale = std::min(1.0, 0.05 * k / 0.2);
-    for (int j = 0; j < 3; ++j) EXPECT_NEAR(s.command[j], scale * s.q_dot[j], 1e-12) << "period " << k;
-  }
-}
-
-TEST(ServoModule, RefusesBadRequestsNamingTheField) {
-  Rig rig;
-  auto refused = [&](const hibre::goto_object_t& t, const std::string& field) {
-    const rt::Reply r = rig.wait(rig.client.send("servo", "GotoObject", t));
-    EXPECT_EQ(r.exception, rt::exc::kInvalidArgument);
-    EXPECT_NE(r.message.find(field), std::string::npos) << r.message;
-  };
-  hibre::goto_object_t t = diagonal_task();
-  t.depth = "actual";
-  refused(t, "depth");
-  t = diagonal_task();
-  t.solver = "qr";
-  refused(t, "solver");
-  t = diagonal_task();
-  t.gain_shape = "";
-  refused(t, "gain_shape");
-  t = diagonal_task();
-  t.gain = constant(1);  // set, but a diagonal gain does not use it
-  refused(t, "gain.kind");
-  t = diagonal_task();
-  t.gain_v.gamma = -1;
-  refused(t, "gain_v");
-  t = scalar_task(0.5);
-  t.gain.kind = "quadratic";
-  refused(t, "gain.kind");
-  t = diagonal_task();
-  t.z_star = 0;
-  refused(t, "z_star");
-  t = diagonal_task();
-  t.s_star_px[1][0] = std::nan("");
-  refused(t, "s_star_px[1][0]");
-  t = diagonal_task();
-  t.n_points = 1;
-  t.s_star_px.resize(1);
-  refused(t, "s_star_px");
-  t = diagonal_task();
-  t.tolerance_px = 0;
-  refused(t, "tolerance_px");
-  t = diagonal_task();
-  t.ramp_s = -1;
-  refused(t, "ramp_s");
-  EXPECT_TRUE(rig.commands.empty());
-  hibre::set_parameter_t p{};
-  p.name = "robot";
-  p.value_json = "\"no_such_robot\"";
-  EXPECT_EQ(rig.wait(rig.client.send("servo", "SetParameter", p)).exception, rt::exc::kInvalidArgument);
-}
-
-// A kinematic robot (hibre2bis) in front of the target: the servo, fed the
-// projected points and the pan angle, drives it to the goal view.
-TEST(ServoModule, ClosedLoopOnAKinematicRobotReachesTheGoal) {
-  Rig rig;
-  const robot::Geometry g = robot::load_preset("hibre2bis");
-  robot::BasePose pose{-0.6, 0.25, -0.1};
-  double pan = 0.05;
-  // The target plane x = 2.0 m, dots 0.2 m apart at the camera's height,
-  // in the tracker's order as seen from -x: top-left is +y (the viewer's left).
-  const double h = g.camera_height;
-  const std::vector<Eigen::Vector3d> dots = {{2.0, 0.1, h + 0.1}, {2.0, -0.1, h + 0.1}, {2.0, -0.1, h - 0.1}, {2.0, 0.1, h - 0.1}};
-  auto project = [&]() {
-    const Eigen::Isometry3d c_T_w = robot::world_T_camera(g, pose, pan).inverse();
-    std::vector<Eigen::Vector2d> px;
-    for (const auto& d : dots) {
-      const Eigen::Vector3d c = c_T_w * d;
-      px.emplace_back(320 + 600 * c.x() / c.z(), 240 + 600 * c.y() / c.z());
-    }
-    return px;
-  };
-  hibre::goto_object_t task = diagonal_task();
-  task.ramp_s = 0.5;
-  const int64_t id = start(rig, task);
-  double max_offcentre = 0;
-  int periods = 0;
-  for (; periods < 1200 && !rig.client.latest(id)->final(); ++periods) {
-    const auto px = project();
-    for (const auto& p : px) max_offcentre = std::max(max_offcentre, std::abs(p.x() - 320));
-    rig.send_features(px);
-    rig.send_odometry(pan);
-    rig.period();
-    const hibre::wheel_command_t& c = rig.commands.back();
-    const robot::BaseTwist tw = robot::to_twist(g, {c.q_ri, c.q_le, c.q_pan});
-    for (int k = 0; k < 10; ++k) {  // 50 ms in 5 ms steps
-      pose.x += tw.v * std::cos(pose.theta) * 0.005;
-      pose.y += tw.v * std::sin(pose.theta) * 0.005;
-      pose.theta += tw.omega * 0.005;
-      pan += tw.pan_rate * 0.005;
-    }
-  }
-  const rt::Reply r = rig.wait(id);
-  ASSERT_EQ(r.status, Status::Done) << r.exception << ": " << r.message;
-  EXPECT_LT(max_offcentre, 300);  // in the 640-pixel image all along
-  // The camera 1 m in front of the target, facing it.
-  const Eigen::Isometry3d w_T_c = robot::world_T_camera(g, pose, pan);
-  EXPECT_NEAR(w_T_c.translation().x(), 1.0, 0.02);
-  EXPECT_NEAR(w_T_c.translation().y(), 0.0, 0.02);
-  EXPECT_NEAR(pose.theta + pan, 0.0, 0.02);
-  EXPECT_GT(periods, 20);
 }
 
 }  // namespace
