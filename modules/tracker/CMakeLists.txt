@@ -34,4 +34,4 @@ hibre_warnings(hibre-tracker)
 
 hibre_gtest(hibre_tracker_module_test test/test_tracker_module.cpp test/frames.cpp)
 target_include_directories(hibre_tracker_module_test PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/test)
-target_link_libraries(hibre_tracker_module_test PRIVATE hibre_tracker_module hibre_sim_render)
+target_link_libraries(hibre_tracker_module_test PRIVATE hibre_tracker_module hibre_sim_render hibre_runtime_testing)

@@ -1,7 +1,6 @@
 #include "tracker_module.hpp"
 
 #include <cmath>
-#include <cstdio>
 #include <memory>
 #include <optional>
 #include <stdexcept>
@@ -11,6 +10,7 @@
 
 #include "context.hpp"
 #include "gray_view.hpp"
+#include "logging.hpp"
 #include "tracker.hpp"
 
 namespace hibre::tracker {
@@ -71,40 +71,46 @@ namespace {
 struct State {
   std::unique_ptr<TargetTracker> tracker;  // set while tracking (after Track, until Stop)
   CameraIntrinsics camera;
-  int64_t images_seen = 0;      // count of the image input already handled
   int64_t frames = 0;           // since Track
   int64_t detections = 0;
   int64_t losses = 0;
   int64_t bad_frames = 0;       // since the module started
   hibre::features_t detection;  // the poster of the latest detection (Track's output)
+  rt::LogLimiter refusals;      // a broken camera must not flood the log
 };
 State& shared(rt::Context& ctx) { return ctx.state<State>(); }
 
-void publish(rt::Context& ctx, hibre::features_t& m) {
+// The handles of what make_spec() declares.
+struct Ports {
+  rt::Param<double> px, py, u0, v0;
+  rt::Param<int64_t> threshold, min_dot_pixels, image_width, image_height;
+  rt::Poster<hibre::features_t> features;
+  rt::Input<hibre::image_t> image;
+};
+using IO = std::shared_ptr<const Ports>;
+
+void publish(rt::Context& ctx, const Ports& io, hibre::features_t& m) {
   State& st = shared(ctx);
   m.frames = st.frames;
   m.detections = st.detections;
   m.losses = st.losses;
   m.bad_frames = st.bad_frames;
-  ctx.publish("features", m);
+  io.features.publish(m);
 }
 
 void refuse_frame(rt::Context& ctx, const std::string& why) {
   State& st = shared(ctx);
   ++st.bad_frames;
-  // A few messages, then one in a hundred: a broken camera must not flood the log.
-  if (st.bad_frames <= 5 || st.bad_frames % 100 == 0)
-    std::fprintf(stderr, "%s: frame refused (%lld so far): %s\n", ctx.module().c_str(),
-                 static_cast<long long>(st.bad_frames), why.c_str());
+  int64_t held = 0;
+  if (st.refusals.allow(&held))
+    spdlog::warn("frame refused ({} so far, {} not shown): {}", st.bad_frames, held, why);
 }
 
 // Every period: process the newest frame, if there is one.
-void on_period(rt::Context& ctx) {
+void on_period(rt::Context& ctx, const Ports& io) {
   State& st = shared(ctx);
-  const rt::Context::InputSlot* slot = ctx.input_slot("image");
-  if (slot == nullptr || slot->count == st.images_seen) return;
-  st.images_seen = slot->count;
-  const auto* image = ctx.input<hibre::image_t>("image");
+  const hibre::image_t* image = io.image.take_new();
+  if (image == nullptr) return;
   if (!st.tracker) {
     hibre::features_t idle{};
     idle.frame_utime = image->utime;
@@ -113,12 +119,11 @@ void on_period(rt::Context& ctx) {
     idle.py = st.camera.py;
     idle.u0 = st.camera.u0;
     idle.v0 = st.camera.v0;
-    publish(ctx, idle);
+    publish(ctx, io, idle);
     return;
   }
-  const std::string problem =
-      frame_problem(*image, static_cast<int>(ctx.params().integer("image_width")),
-                    static_cast<int>(ctx.params().integer("image_height")));
+  const std::string problem = frame_problem(*image, static_cast<int>(io.image_width.get()),
+                                            static_cast<int>(io.image_height.get()));
   if (!problem.empty()) return refuse_frame(ctx, problem);
   const GrayView view(image->data.data(), image->width, image->height);
   TrackerOutput out;
@@ -131,20 +136,21 @@ void on_period(rt::Context& ctx) {
   if (out.detected_this_frame) ++st.detections;
   if (out.lost_this_frame) ++st.losses;
   hibre::features_t m = to_message(out, st.camera, image->utime);
-  publish(ctx, m);
+  publish(ctx, io, m);
   if (out.detected_this_frame) st.detection = m;
 }
 
-TrackerConfig config_from(const rt::Parameters& p, int threshold) {
+TrackerConfig config_from(const Ports& io, int threshold) {
   TrackerConfig c;
-  c.camera = {p.number("px"), p.number("py"), p.number("u0"), p.number("v0")};
+  c.camera = {io.px.get(), io.py.get(), io.u0.get(), io.v0.get()};
   c.detector.threshold = threshold;
-  c.detector.min_dot_pixels = static_cast<int>(p.integer("min_dot_pixels"));
+  c.detector.min_dot_pixels = static_cast<int>(io.min_dot_pixels.get());
   return c;
 }
 
 class Track : public rt::Activity<hibre::track_t, hibre::features_t> {
  public:
+  explicit Track(IO io) : io_(std::move(io)) {}
   rt::Outcome start(rt::Context& ctx) override {
     if (input.n_dots != 4)
       return rt::Outcome::Error(rt::exc::kInvalidArgument,
@@ -156,10 +162,10 @@ class Track : public rt::Activity<hibre::track_t, hibre::features_t> {
                                     ", expected -1 (Otsu), 0 (the parameter) or 1..254");
     if (!std::isfinite(input.timeout_s) || input.timeout_s < 0)
       return rt::Outcome::Error(rt::exc::kInvalidArgument, "timeout_s must be finite and >= 0");
-    const int threshold = input.threshold == 0    ? static_cast<int>(ctx.params().integer("threshold"))
+    const int threshold = input.threshold == 0    ? static_cast<int>(io_->threshold.get())
                           : input.threshold == -1 ? 0  // the core's "Otsu on each frame"
                                                   : input.threshold;
-    const TrackerConfig config = config_from(ctx.params(), threshold);
+    const TrackerConfig config = config_from(*io_, threshold);
     State& st = shared(ctx);
     try {
       st.tracker = std::make_unique<TargetTracker>(config);
@@ -187,6 +193,7 @@ class Track : public rt::Activity<hibre::track_t, hibre::features_t> {
   std::string state() const override { return "detecting"; }
 
  private:
+  IO io_;
   double started_s_ = 0;
 };
 
@@ -204,36 +211,33 @@ class Stop : public rt::Activity<hibre::empty_t, hibre::empty_t> {
 
 rt::ModuleSpec make_spec() {
   namespace v = rt::validators;
-  using rt::ParamType;
-  auto st = std::make_shared<State>();
   rt::ModuleSpec spec("tracker", "tracks the 4-dot target in the camera frames (paper, Section II)");
-  spec.state(st);
-  spec.period(0.02)
-      .parameter("px", ParamType::Number, 600.0, "focal length in pixels, x (normalized x = (u - u0) / px)",
-                 v::positive())
-      .parameter("py", ParamType::Number, 600.0, "focal length in pixels, y", v::positive())
-      .parameter("u0", ParamType::Number, 320.0, "principal point u (px)", v::in_range(0, 16384))
-      .parameter("v0", ParamType::Number, 240.0, "principal point v (px)", v::in_range(0, 16384))
-      .parameter("threshold", ParamType::Integer, 128,
-                 "detection: gray level between the dots (darker) and the plate; 0 = Otsu on each frame",
-                 v::in_range(0, 254))
-      .parameter("min_dot_pixels", ParamType::Integer, 6, "detection: pixels a dot covers at least",
-                 v::in_range(1, 100000))
-      .parameter("image_width", ParamType::Integer, 640, "frames of another width are refused (0: any)",
-                 v::in_range(0, 16384))
-      .parameter("image_height", ParamType::Integer, 480, "frames of another height are refused (0: any)",
-                 v::in_range(0, 16384))
-      .exception(kNotDetected, "Track: the target was not detected within the timeout")
-      .poster<hibre::features_t>("features",
-                                 "the target's points in the last frame (pixels and normalized), validity, "
-                                 "quality, status, centre of gravity, state, the frame's stamp; once per frame")
-      .input<hibre::image_t>("image", kDefaultCameraChannel, "camera frames (8-bit gray)");
+  spec.state(std::make_shared<State>()).period(0.02);
+  const IO io = std::make_shared<const Ports>(Ports{
+      spec.param<double>("px", 600.0, "focal length in pixels, x (normalized x = (u - u0) / px)", v::positive()),
+      spec.param<double>("py", 600.0, "focal length in pixels, y", v::positive()),
+      spec.param<double>("u0", 320.0, "principal point u (px)", v::in_range(0, 16384)),
+      spec.param<double>("v0", 240.0, "principal point v (px)", v::in_range(0, 16384)),
+      spec.param<int64_t>("threshold", 128,
+                          "detection: gray level between the dots (darker) and the plate; 0 = Otsu on each frame",
+                          v::in_range(0, 254)),
+      spec.param<int64_t>("min_dot_pixels", 6, "detection: pixels a dot covers at least", v::in_range(1, 100000)),
+      spec.param<int64_t>("image_width", 640, "frames of another width are refused (0: any)", v::in_range(0, 16384)),
+      spec.param<int64_t>("image_height", 480, "frames of another height are refused (0: any)",
+                          v::in_range(0, 16384)),
+      spec.poster<hibre::features_t>("features",
+                                     "the target's points in the last frame (pixels and normalized), validity, "
+                                     "quality, status, centre of gravity, state, the frame's stamp; once per frame"),
+      spec.input<hibre::image_t>("image", kDefaultCameraChannel, "camera frames (8-bit gray)"),
+  });
+  spec.exception(kNotDetected, "Track: the target was not detected within the timeout");
   spec.activity<Track>("Track",
                        "track the target (track_t: n_dots, threshold, timeout_s); DONE with the features "
-                       "of its first detection, tracking goes on until Stop")
+                       "of its first detection, tracking goes on until Stop",
+                       [io] { return std::make_unique<Track>(io); })
       .raises({kNotDetected});
   spec.activity<Stop>("Stop", "stop tracking (features then say idle)").interrupts({"Track"});
-  spec.every_period(on_period);
+  spec.every_period([io](rt::Context& ctx) { on_period(ctx, *io); });
   return spec;
 }
 

@@ -15,10 +15,9 @@
 #include <hibre/set_parameter_t.hpp>
 #include <hibre/track_t.hpp>
 
-#include "client.hpp"
 #include "frames.hpp"
-#include "module.hpp"
 #include "scene_builders.hpp"
+#include "testing/rig.hpp"
 #include "tracker_module.hpp"
 
 namespace hibre::tracker {
@@ -26,31 +25,19 @@ namespace {
 
 using Status = rt::Reply::Status;
 
-struct Rig {
-  rt::Bus bus{"memq://"};
-  rt::ModuleSpec spec = make_spec();
-  rt::Module module{spec, bus, rt::ModuleOptions{}};
-  rt::Client client{bus, "test"};
+struct Rig : rt::testing::Rig {
+  Rig() : rt::testing::Rig(make_spec()) {}
   render::Scene scene = render::typical_room();
-  std::vector<hibre::features_t> posters;
-  int64_t utime = 0;
+  rt::testing::Record<hibre::features_t> recorded = record_poster<hibre::features_t>("features");
+  std::vector<hibre::features_t>& posters = *recorded;
 
-  Rig() {
-    bus.subscribe("HIBRE/tracker/features", [this](const rt::Message& m) {
-      hibre::features_t f;
-      ASSERT_TRUE(rt::decode(m.data, m.size, f));
-      posters.push_back(f);
-    });
-  }
   // One period of the module's task (20 ms), with messages pumped around it.
   void period() {
-    client.spin(0);
-    utime += 20000;
-    module.run_period(utime);
-    client.spin(0);
+    pump();
+    periods(1);
   }
   void send_image(const hibre::image_t& image) {
-    bus.publish(kDefaultCameraChannel, image);
+    feed("image", image);
     period();
   }
   // Renders the typical room from `pose`, sends it stamped `stamp_us`, runs a
@@ -68,15 +55,6 @@ struct Rig {
     m.size = img.width * img.height;
     m.data.assign(img.data.begin(), img.data.end());
     return m;
-  }
-  rt::Reply wait(int64_t id, bool want_final = true) {
-    for (int i = 0; i < 100; ++i) {
-      client.spin(0);
-      auto r = client.latest(id);
-      if (r && (!want_final || r->final())) return *r;
-    }
-    ADD_FAILURE() << "no reply to request " << id;
-    return {};
   }
   int64_t track(int16_t n_dots = 4, int32_t threshold = 0, double timeout_s = 0) {
     hibre::track_t t{};
