@@ -1,7 +1,7 @@
 # The component runtime: module spec, module engine (requests, activities,
 # posters, status, wall and lockstep clocks), client library and bus.
 add_library(hibre_runtime STATIC
-  bus.cpp parameters.cpp ports.cpp spec.cpp module.cpp module_main.cpp client.cpp lockstep.cpp
+  bus.cpp parameters.cpp ports.cpp spec.cpp module.cpp module_builtins.cpp module_main.cpp client.cpp lockstep.cpp
   logging.cpp)
 target_include_directories(hibre_runtime PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(hibre_runtime PUBLIC hibre_lcmtypes nlohmann_json::nlohmann_json spdlog::spdlog

@@ -71,17 +71,13 @@ TEST(BaseModule, WatchdogStopsAfter100msOfSilenceAndANewCommandResumes) {
 
 TEST(BaseModule, WatchdogDurationIsAParameter) {
   BaseRig rig;
-  hibre::set_parameter_t p{};
-  p.name = "watchdog_s";
-  p.value_json = "0.05";
-  ASSERT_EQ(rig.call("SetParameter", p).status, S::Done);
+  ASSERT_EQ(rig.set("watchdog_s", "0.05").status, S::Done);
   rig.periods_commanding(30, 1, 1);
   rig.periods(4);
   EXPECT_FALSE(rig.last_odometry().watchdog_tripped);
   rig.periods(1);
   EXPECT_TRUE(rig.last_odometry().watchdog_tripped);
-  p.value_json = "0.001";  // below a period: refused
-  EXPECT_EQ(rig.call("SetParameter", p).exception, rt::exc::kInvalidArgument);
+  EXPECT_EQ(rig.set("watchdog_s", "0.001").exception, rt::exc::kInvalidArgument);  // below a period
 }
 
 TEST(BaseModule, SpeedAndAccelerationLimitsKeepThePathCurvature) {

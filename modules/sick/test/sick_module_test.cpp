@@ -173,10 +173,7 @@ TEST(SickModule, SetRatePublishesAtMostAtThatRate) {
 
 TEST(SickModule, RangeLimitsAreParameters) {
   SickRig rig;
-  hibre::set_parameter_t p{};
-  p.name = "range_min";
-  p.value_json = "0.5";
-  ASSERT_EQ(rig.call("SetParameter", p).status, S::Done);
+  ASSERT_EQ(rig.set("range_min", "0.5").status, S::Done);
   auto l = SickRig::sweep(3.0f);
   l.ranges[0] = 0.3f;
   rig.send(l);
@@ -186,17 +183,13 @@ TEST(SickModule, RangeLimitsAreParameters) {
   EXPECT_EQ(rig.scans[0].n_invalid, 1);
   // A range_max below range_min: each value is fine alone, together they are
   // refused; the last good configuration stays and Statistics says why.
-  p.name = "range_max";
-  p.value_json = "0.4";
-  ASSERT_EQ(rig.call("SetParameter", p).status, S::Done);
+  ASSERT_EQ(rig.set("range_max", "0.4").status, S::Done);
   rig.send(l);
   rig.periods(1);
   ASSERT_EQ(rig.scans.size(), 2u);
   EXPECT_EQ(rig.scans[1].n_invalid, 1);
   EXPECT_NE(rig.statistics()["config_error"].get<std::string>().find("range_max"), std::string::npos);
-  p.name = "beams";
-  p.value_json = "-1";
-  EXPECT_EQ(rig.call("SetParameter", p).exception, rt::exc::kInvalidArgument);
+  EXPECT_EQ(rig.set("beams", "-1").exception, rt::exc::kInvalidArgument);
 }
 
 TEST(SickModule, InterfaceAndPeriod) {
