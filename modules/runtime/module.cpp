@@ -105,21 +105,21 @@ void Module::run() {
 void Module::spin_once(int timeout_ms) {
   if (options_.clock == ClockMode::Sim) {
     bus_.handle(timeout_ms);
-    if (monotonic_utime() - last_status_mono_ > kStatusWallIntervalUs) publish_status();
+    if (options_.monotonic_clock() - last_status_mono_ > kStatusWallIntervalUs) publish_status();
     return;
   }
   // Periods are scheduled on the monotonic clock; the task's time (stamps in
   // posters) is the wall clock, which they document.
-  const int64_t now = monotonic_utime();
+  const int64_t now = options_.monotonic_clock();
   if (next_period_mono_ < 0) next_period_mono_ = now;
   if (now >= next_period_mono_) {
-    run_period(wall_utime());
+    run_period(options_.wall_clock());
     const auto period_us = static_cast<int64_t>(spec_.period_s() * 1e6);
     next_period_mono_ += period_us;
     // Fell behind by more than a period: skip the missed ones (counted as overruns).
-    if (next_period_mono_ <= monotonic_utime()) next_period_mono_ = monotonic_utime() + period_us;
+    if (next_period_mono_ <= options_.monotonic_clock()) next_period_mono_ = options_.monotonic_clock() + period_us;
   }
-  const int64_t wait_us = next_period_mono_ - monotonic_utime();
+  const int64_t wait_us = next_period_mono_ - options_.monotonic_clock();
   const int wait_ms = static_cast<int>(std::max<int64_t>(0, wait_us) / 1000);
   bus_.handle(std::min(timeout_ms, wait_ms));
 }
@@ -343,7 +343,7 @@ void Module::reply(const std::string& client, int64_t id, const std::string& ser
 void Module::publish_status() {
   refresh_activities();
   last_status_utime_ = ctx_.now_utime();
-  last_status_mono_ = monotonic_utime();
+  last_status_mono_ = options_.monotonic_clock();
   status_poster_.publish(status_);
 }
 

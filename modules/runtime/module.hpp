@@ -27,6 +27,10 @@ struct ModuleOptions {
   std::string name;                            // "" = the spec's name
   ClockMode clock = ClockMode::Wall;
   std::map<std::string, std::string> remap;    // input or output name -> channel
+  // The clocks the module reads: wall time stamps its wall-clock periods, the
+  // monotonic clock schedules them. Replaceable for tests of clock steps.
+  int64_t (*wall_clock)() = wall_utime;
+  int64_t (*monotonic_clock)() = monotonic_utime;
 };
 
 // Channels of the component model.
