@@ -183,6 +183,13 @@ class ModuleSpec {
   }
   const std::shared_ptr<void>& state_object() const { return state_; }
   const std::any& typed_state() const { return typed_state_; }
+  // The state as S, or null when it is not an S: for a program that runs the
+  // module's task by hand (prefer it to casting state_object()).
+  template <class S>
+  std::shared_ptr<S> state_as() const {
+    const auto* s = std::any_cast<std::shared_ptr<S>>(&typed_state_);
+    return s ? *s : nullptr;
+  }
 
   // A codel run at every period before the activities (e.g. publish a poster).
   ModuleSpec& every_period(std::function<void(Context&)> fn) {

@@ -159,6 +159,14 @@ TEST(PortsDeathTest, TheStateIsCheckedAgainstItsDeclaredType) {
   EXPECT_DEATH(rig.call("Wrong", hibre::empty_t{}), "not the type its spec declared");
 }
 
+TEST(Ports, TheStateIsReachedAsItsDeclaredTypeOnly) {
+  ModuleSpec spec("typed", "");
+  auto seen = std::make_shared<Seen>();
+  spec.state(seen);
+  EXPECT_EQ(spec.state_as<Seen>(), seen);
+  EXPECT_EQ(spec.state_as<State>(), nullptr);
+}
+
 TEST(PortsDeathTest, APosterUsedWithoutAModuleIsABug) {
   ModuleSpec spec("alone", "");
   Poster<State> p = spec.poster<State>("p", "");
