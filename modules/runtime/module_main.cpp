@@ -86,7 +86,7 @@ int module_main(ModuleSpec& spec, int argc, char** argv) {
     Bus bus(url);
     Module module(spec, bus, options);
     Module::install_signal_handlers();
-    spdlog::info("hibre-{} running as '{}' ({} clock, period {:.3g} s) on {}", spec.name(), name,
+    spdlog::info("hibre-{}: running as '{}' ({} clock, period {:.3g} s) on {}", spec.name(), name,
                  clock, spec.period_s(), bus.url());
     module.run();
     return 0;
