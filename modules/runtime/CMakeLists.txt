@@ -8,15 +8,15 @@ target_link_libraries(hibre_runtime PUBLIC hibre_lcmtypes nlohmann_json::nlohman
                       PRIVATE CLI11::CLI11)
 hibre_warnings(hibre_runtime)
 
+# The test rig for any module (hibre::rt::testing::Rig): unit tests only.
+add_library(hibre_runtime_testing STATIC testing/rig.cpp)
+target_include_directories(hibre_runtime_testing PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(hibre_runtime_testing PUBLIC hibre_runtime GTest::gtest)
+hibre_warnings(hibre_runtime_testing)
+
 if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/schema/CMakeLists.txt)
   add_subdirectory(schema)
 endif()
 if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/test/CMakeLists.txt)
   add_subdirectory(test)
 endif()
-
-# The test rig for any module (hibre::rt::testing::Rig): unit tests only.
-add_library(hibre_runtime_testing STATIC testing/rig.cpp)
-target_include_directories(hibre_runtime_testing PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(hibre_runtime_testing PUBLIC hibre_runtime GTest::gtest)
-hibre_warnings(hibre_runtime_testing)
