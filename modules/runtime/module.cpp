@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <chrono>
 #include <csignal>
+#include <cstdlib>
 #include <exception>
 
 #include <spdlog/spdlog.h>
@@ -53,7 +54,13 @@ Module::Module(ModuleSpec& spec, Bus& bus, ModuleOptions options)
   status_.period_s = spec_.period_s();
 
   bus_.subscribe(request_channel(name_), [this](const Message& m) { on_request(m); });
-  // Binds the spec's ports (the handles its codels hold) to this module.
+  // Binds the spec's ports (the handles its codels hold) to this module. The
+  // handles reach one module: a spec runs in one Module at a time.
+  for (const auto& p : spec_.posters())
+    if (p.port->bus) {
+      spdlog::critical("module '{}': its spec already runs in another Module (make one spec per module)", name_);
+      std::abort();
+    }
   auto bind = [&](SenderPort& p, std::string channel) {
     p.bus = &bus_;
     p.ctx = &ctx_;
@@ -82,6 +89,7 @@ Module::~Module() {
   // The ports outlive the module (the spec and its handles hold them).
   for (const auto& p : spec_.posters()) p.port->bus = nullptr;
   for (const auto& o : spec_.outputs()) o.port->bus = nullptr;
+  status_poster_.port()->bus = nullptr;
 }
 
 void Module::sync_parameters() {

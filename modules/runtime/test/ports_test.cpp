@@ -167,6 +167,13 @@ TEST(Ports, TheStateIsReachedAsItsDeclaredTypeOnly) {
   EXPECT_EQ(spec.state_as<State>(), nullptr);
 }
 
+TEST(PortsDeathTest, ASpecRunsInOneModuleAtATime) {
+  Probe p;
+  Bus bus("memq://");
+  Module first(p.spec, bus, ModuleOptions{});
+  EXPECT_DEATH(Module second(p.spec, bus, ModuleOptions{}), "already runs in another Module");
+}
+
 TEST(PortsDeathTest, APosterUsedWithoutAModuleIsABug) {
   ModuleSpec spec("alone", "");
   Poster<State> p = spec.poster<State>("p", "");
