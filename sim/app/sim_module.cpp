@@ -1,6 +1,6 @@
 #include "sim_module.hpp"
 
-#include <cstdio>
+#include <spdlog/spdlog.h>
 
 #include <hibre/empty_t.hpp>
 #include <hibre/ground_truth_t.hpp>
@@ -15,33 +15,39 @@ namespace hibre::sim {
 
 namespace {
 
+// The hardware's ports, held by the codel that steps the world.
+struct Ports {
+  rt::Input<hibre::hw_motors_t> motors;
+  rt::Output<hibre::hw_encoders_t> encoders;
+  rt::Output<hibre::hw_laser_t> laser;
+  rt::Output<hibre::image_t> camera;
+  rt::Output<hibre::ground_truth_t> truth;
+};
+
 // The task: one step of the world. The latest motor command is hardware data
 // (no poster header): the motors get it at the step after it came, as they
 // did when the simulator read its channel itself.
-void step_world(rt::Context& ctx) {
+void step_world(rt::Context& ctx, const Ports& io) {
   SimState& st = ctx.state<SimState>();
   Simulator& sim = *st.sim;
-  if (const auto* slot = ctx.input_slot("motors"); slot && slot->count != st.commands_seen) {
-    st.commands_seen = slot->count;
-    const auto* m = ctx.input<hibre::hw_motors_t>("motors");
+  if (const hibre::hw_motors_t* m = io.motors.take_new())
     sim.set_command({m->q_ri, m->q_le, m->q_pan});  // not finite: refused, the motors keep the last
-  }
   const auto due = sim.step();
   const int64_t t = sim.utime();
-  ctx.send("encoders", to_message(sim.encoders()));
+  io.encoders.send(to_message(sim.encoders()));
   if (due.laser) {
     to_message(sim.laser_scan(), static_cast<float>(sim.config().laser.max_range), t, st.laser);
-    ctx.send("laser", st.laser);
+    io.laser.send(st.laser);
   }
   if (due.camera) {
     to_message(sim.frame(), t, st.image);
-    ctx.send("camera", st.image);
+    io.camera.send(st.image);
   }
-  ctx.send("truth", to_message(sim.truth()));
+  io.truth.send(to_message(sim.truth()));
   if (sim.collided() && !st.reported_collision) {
     st.reported_collision = true;
-    std::fprintf(stderr, "hibre-sim: COLLISION at t=%.3f s with %s\n", static_cast<double>(t) * 1e-6,
-                 sim.truth().collided_with.c_str());
+    spdlog::warn("hibre-sim: COLLISION at t={:.3f} s with {}", static_cast<double>(t) * 1e-6,
+                 sim.truth().collided_with);
   }
 }
 
@@ -82,15 +88,16 @@ rt::ModuleSpec make_sim_spec() {
                  "the motors follow a speed step of wheel_accel_max times this at once, and ramp "
                  "beyond (a driver's period; sim/app/motors.hpp)",
                  v::in_range(1e-4, 1));
-  spec.input<hibre::hw_motors_t>("motors", kMotorsChannel,
-                                 "the motor command (joint velocities), applied within the robot's "
-                                 "speed, acceleration and pan rate limits");
-  spec.output<hibre::hw_encoders_t>("encoders", kEncodersChannel, "joint angles and speeds, every step");
-  spec.output<hibre::hw_laser_t>("laser", kLaserChannel, "laser sweeps, at laser_rate_hz");
-  spec.output<hibre::image_t>("camera", kCameraChannel, "camera frames, at camera_rate_hz");
-  spec.output<hibre::ground_truth_t>("truth", kTruthChannel,
-                                     "the ground truth, every step (evaluation only: no module reads it)");
-  spec.every_period(step_world);
+  Ports io{
+      spec.input<hibre::hw_motors_t>("motors", kMotorsChannel,
+                                     "the motor command (joint velocities), applied within the "
+                                     "robot's speed, acceleration and pan rate limits"),
+      spec.output<hibre::hw_encoders_t>("encoders", kEncodersChannel, "joint angles and speeds, every step"),
+      spec.output<hibre::hw_laser_t>("laser", kLaserChannel, "laser sweeps, at laser_rate_hz"),
+      spec.output<hibre::image_t>("camera", kCameraChannel, "camera frames, at camera_rate_hz"),
+      spec.output<hibre::ground_truth_t>("truth", kTruthChannel,
+                                         "the ground truth, every step (evaluation only: no module reads it)")};
+  spec.every_period([io](rt::Context& ctx) { step_world(ctx, io); });
   spec.function<hibre::empty_t, hibre::ground_truth_t>(
       "GetTruth", "the ground truth now (for evaluation and tests, never for modules)",
       [](rt::Context& ctx, const hibre::empty_t&, hibre::ground_truth_t& out) {
@@ -128,7 +135,7 @@ SimConfig config_from_parameters(const rt::Parameters& p) {
 }
 
 void prepare_simulator(rt::ModuleSpec& spec, const std::string& world_file) {
-  auto& st = *std::static_pointer_cast<SimState>(spec.state_object());
+  SimState& st = *spec.state_as<SimState>();
   st.sim = std::make_unique<Simulator>(world::load_world(world_file), config_from_parameters(spec.params()));
   spec.period(st.sim->config().dt);
 }

@@ -26,7 +26,6 @@ inline const char* const kTruthChannel = "HIBRE_SIM/truth";
 struct SimState {
   std::unique_ptr<Simulator> sim;  // made once the world and the parameters are known
   bool stop_requested = false;     // the Stop service
-  int64_t commands_seen = 0;       // motor commands already given to the simulator
   bool reported_collision = false;
   // Reused from step to step: a camera frame is 300 kB.
   hibre::hw_laser_t laser{};

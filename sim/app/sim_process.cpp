@@ -11,6 +11,7 @@
 #include <vector>
 
 #include <CLI/CLI.hpp>
+#include <spdlog/spdlog.h>
 
 #include "clock_source.hpp"
 #include "module_main.hpp"
@@ -37,12 +38,11 @@ std::string joined(const std::vector<std::string>& v) {
 }
 
 int run(const Options& o, rt::ModuleSpec& spec, rt::Bus& bus, const rt::ModuleOptions& mo) {
-  auto& st = *std::static_pointer_cast<SimState>(spec.state_object());
+  SimState& st = *spec.state_as<SimState>();
   const Simulator& sim = *st.sim;
   const bool lockstep = mo.clock == rt::ClockMode::Sim;
-  std::fprintf(stderr, "hibre-sim: world '%s' (%s), %s clock, dt %.4g s, waiting for [%s]\n",
-               sim.world().name.c_str(), o.world.c_str(), lockstep ? "sim" : "wall", sim.config().dt,
-               joined(o.modules).c_str());
+  spdlog::info("hibre-sim: world '{}' ({}), {} clock, dt {:.4g} s, waiting for [{}]", sim.world().name,
+               o.world, lockstep ? "sim" : "wall", sim.config().dt, joined(o.modules));
   rt::ClockSourceOptions co;
   co.lockstep = lockstep;
   co.modules = o.modules;
@@ -50,9 +50,8 @@ int run(const Options& o, rt::ModuleSpec& spec, rt::Bus& bus, const rt::ModuleOp
   co.done = [&st] { return st.stop_requested; };
   const rt::ClockSourceResult r = rt::run_clock_source(spec, bus, mo, co);
   const double t = static_cast<double>(sim.utime()) * 1e-6;
-  std::fprintf(stderr, "hibre-sim: ended at t=%.3f s after %.3f s wall (real-time factor %.1f), %s%s\n", t,
-               r.wall_s, t / std::max(r.wall_s, 1e-9), r.why.c_str(),
-               sim.collided() ? ", after a COLLISION" : "");
+  spdlog::info("hibre-sim: ended at t={:.3f} s after {:.3f} s wall (real-time factor {:.1f}), {}{}", t,
+               r.wall_s, t / std::max(r.wall_s, 1e-9), r.why, sim.collided() ? ", after a COLLISION" : "");
   return 0;
 }
 
@@ -76,8 +75,8 @@ int sim_main(rt::ModuleSpec& spec, int argc, char** argv) {
   ext.prepare = [o](rt::ModuleSpec& s) {
     if (o->world.empty()) throw std::runtime_error("--world is required: a world file (sim/worlds/*.yaml)");
     prepare_simulator(s, o->world);
-    const auto& st = *std::static_pointer_cast<SimState>(s.state_object());
-    for (const auto& w : st.sim->world().warnings) std::fprintf(stderr, "hibre-sim: warning: %s\n", w.c_str());
+    const SimState& st = *s.state_as<SimState>();
+    for (const auto& w : st.sim->world().warnings) spdlog::warn("hibre-sim: {}", w);
   };
   ext.run = [o](rt::ModuleSpec& s, rt::Bus& bus, const rt::ModuleOptions& mo) { return run(*o, s, bus, mo); };
   return rt::module_main(spec, argc, argv, ext);
