@@ -62,7 +62,7 @@ add_subdirectory(modules/runtime)
 # parts can grow side by side without editing this file. HIBRE_PARTS (a list of
 # those folders) builds only some of them, e.g. -DHIBRE_PARTS="bench;sim".
 set(HIBRE_ALL_PARTS
-    bench modules/robot modules/example modules/base modules/sick modules/tracker
+    libs/strict_yaml bench modules/robot modules/example modules/base modules/sick modules/tracker
     modules/servo modules/avoid modules/pancomp sim supervisor tools test)
 set(HIBRE_PARTS "${HIBRE_ALL_PARTS}" CACHE STRING "parts to build (folders)")
 foreach(dir ${HIBRE_ALL_PARTS})

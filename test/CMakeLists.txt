@@ -16,6 +16,10 @@ hibre_process_test(process.runtime_cli runtime/test_example_processes.py)
 hibre_process_test(process.lockstep runtime/test_lockstep_processes.py)
 hibre_process_test(process.supervisor_drive_square supervisor/test_drive_square.py)
 hibre_process_test(process.supervisor_failures supervisor/test_supervisor_failures.py)
+# Issue 9: hostile input and a faulty machine (not UTF-8, a full disk, one
+# folder for two runs, a stopped supervisor; bad missions and worlds).
+hibre_process_test(process.supervisor_hostile supervisor/test_supervisor_hostile.py)
+hibre_process_test(process.supervisor_bad_input supervisor/test_supervisor_bad_input.py)
 
 # The visual-servoing missions (supervisor/missions/fig*.yaml, goto4.yaml):
 # outcomes and figures from summary.json and the run's log.

@@ -1,5 +1,7 @@
 #include "robot/strict_yaml.hpp"
 
+#include "strict_yaml/load.hpp"
+
 #include <cmath>
 #include <sstream>
 #include <utility>
@@ -7,12 +9,6 @@
 namespace hibre::robot {
 
 namespace {
-
-std::string format(const std::string& file, int line, const std::string& message) {
-  std::ostringstream s;
-  s << file << ":" << line << ": " << message;
-  return s.str();
-}
 
 const char* type_name(const YAML::Node& n) {
   switch (n.Type()) {
@@ -26,9 +22,6 @@ const char* type_name(const YAML::Node& n) {
 
 }  // namespace
 
-FileError::FileError(const std::string& file, int line, const std::string& message)
-    : std::runtime_error(format(file, line, message)), file_(file), line_(line), message_(message) {}
-
 int line_of(const YAML::Node& node) {
   if (!node.IsDefined()) return 0;
   const YAML::Mark m = node.Mark();
@@ -37,11 +30,9 @@ int line_of(const YAML::Node& node) {
 
 YAML::Node load_yaml_file(const std::string& path) {
   try {
-    return YAML::LoadFile(path);
-  } catch (const YAML::BadFile&) {
-    throw FileError(path, 0, "cannot open file");
-  } catch (const YAML::ParserException& e) {
-    throw FileError(path, e.mark.is_null() ? 0 : e.mark.line + 1, "YAML syntax error: " + e.msg);
+    return strict_yaml::load_file(path);
+  } catch (const strict_yaml::Error& e) {
+    throw FileError(path, e.where().line, e.message());
   }
 }
 

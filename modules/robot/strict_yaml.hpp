@@ -14,24 +14,23 @@
 #include <Eigen/Core>
 #include <yaml-cpp/yaml.h>
 
+#include "strict_yaml/error.hpp"
+
 namespace hibre::robot {
 
-// A malformed file: what() is "<file>:<line>: <message>" (line 0 if unknown).
-class FileError : public std::runtime_error {
+// A malformed file: what() is "<file>:<line>: <message>" ("<file>: <message>"
+// when the line is unknown). The shared strict-YAML error (libs/strict_yaml),
+// so that whoever reads a world, a preset or a mission catches one type.
+class FileError : public strict_yaml::Error {
  public:
-  FileError(const std::string& file, int line, const std::string& message);
-  const std::string& file() const { return file_; }
-  int line() const { return line_; }
-  int key_line(const std::string& key) const;  // line of key's value, else of this mapping
-  const std::string& message() const { return message_; }
-
- private:
-  std::string file_;
-  int line_;
-  std::string message_;
+  FileError(const std::string& file, int line, const std::string& message)
+      : strict_yaml::Error({file, line, 0}, message) {}
+  const std::string& file() const { return where().file; }
+  int line() const { return where().line; }
 };
 
-// Parses a YAML file; I/O and syntax errors become FileError.
+// Parses a YAML file, bounded in size and alias expansion
+// (strict_yaml::load_file); I/O and syntax errors become FileError.
 YAML::Node load_yaml_file(const std::string& path);
 
 // 1-based line of a node, 0 when yaml-cpp has no mark (e.g. a missing node).

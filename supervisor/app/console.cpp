@@ -2,30 +2,66 @@
 
 #include <cstdio>
 
+#include <spdlog/sinks/basic_file_sink.h>
+#include <spdlog/sinks/stdout_sinks.h>
+
+#include "strict_yaml/text.hpp"
+
 namespace hibre::supervisor {
 namespace {
 constexpr auto kTtyPeriod = std::chrono::milliseconds(100);
 constexpr auto kPlainPeriod = std::chrono::seconds(5);
+// A line that says something went wrong is logged as such (the text is the
+// same; the level is for whoever filters).
+spdlog::level::level_enum level_of(const std::string& text) {
+  if (text.rfind("ERROR", 0) == 0 || text.rfind("INTERNAL ERROR", 0) == 0) return spdlog::level::err;
+  if (text.rfind("WARNING", 0) == 0) return spdlog::level::warn;
+  return spdlog::level::info;
+}
+
 }  // namespace
+
+spdlog::logger& diagnostics() {
+  static const std::shared_ptr<spdlog::logger> logger = [] {
+    auto l = std::make_shared<spdlog::logger>("hibre run",
+                                              std::make_shared<spdlog::sinks::stderr_sink_mt>());
+    l->set_pattern("%n: %v");
+    l->set_level(spdlog::level::info);
+    return l;
+  }();
+  return *logger;
+}
 
 Console::Console(bool show_progress, bool tty) : show_(show_progress), tty_(tty) {}
 
-void Console::log_to(const std::string& path) { file_.open(path, std::ios::app); }
+void Console::log_to(const std::string& path) {
+  try {
+    file_ = std::make_shared<spdlog::logger>(
+        "supervisor.log", std::make_shared<spdlog::sinks::basic_file_sink_st>(path));
+  } catch (const spdlog::spdlog_ex& e) {
+    diagnostics().warn("WARNING: no supervisor.log: {}", e.what());
+    return;
+  }
+  file_->set_pattern("%v");
+  file_->flush_on(spdlog::level::trace);  // every line: the file is read during runs
+}
 
 void Console::clear() {
   if (tty_ && shown_) std::fputs("\r\033[K", stderr);
   shown_ = false;
 }
 
-void Console::line(const std::string& text) {
+void Console::line(const std::string& raw) {
+  // Lines quote files and modules' output: NUL would cut them short and
+  // escape sequences would drive the terminal.
+  const std::string text = strict_yaml::printable(raw);
   clear();
-  std::fprintf(stderr, "hibre run: %s\n", text.c_str());
+  const auto level = level_of(text);
+  diagnostics().log(level, text);
   if (file_) {
+    // Stamped with seconds since the supervisor's start, the run's own clock.
     const double t = std::chrono::duration<double>(Clock::now() - start_).count();
-    char stamp[32];
-    std::snprintf(stamp, sizeof stamp, "%9.3f ", t);
-    file_ << stamp << text << '\n';
-    file_.flush();
+    file_->log(level, "{:9.3f} {}", t, text);
   }
 }
 
@@ -39,7 +75,7 @@ void Console::progress(const std::string& text) {
     std::fflush(stderr);
     shown_ = true;
   } else {
-    std::fprintf(stderr, "hibre run: [progress] %s\n", text.c_str());
+    diagnostics().info("[progress] {}", text);
   }
 }
 

@@ -4,10 +4,15 @@
 // rewritten in place on a terminal, printed now and then otherwise (so that
 // a captured stderr stays short).
 #include <chrono>
-#include <fstream>
+#include <memory>
 #include <string>
 
+#include <spdlog/logger.h>
+
 namespace hibre::supervisor {
+
+// The supervisor's diagnostics on stderr, "hibre run: what" (spdlog).
+spdlog::logger& diagnostics();
 
 class Console {
  public:
@@ -28,7 +33,7 @@ class Console {
   bool shown_ = false;  // a progress line is on the terminal
   Clock::time_point start_ = Clock::now();
   Clock::time_point last_progress_{};
-  std::ofstream file_;
+  std::shared_ptr<spdlog::logger> file_;  // supervisor.log, when log_to() was called
 };
 
 }  // namespace hibre::supervisor

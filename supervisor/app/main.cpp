@@ -10,16 +10,22 @@
 #include <climits>
 #include <cstdio>
 #include <cstdlib>
+#include <cstring>
 #include <ctime>
 #include <filesystem>
+#include <memory>
 
 #include <CLI/CLI.hpp>
 
 #include "app/interface_probe.hpp"
+#include "app/console.hpp"
 #include "app/mission_run.hpp"
+#include "app/run_folder.hpp"
 #include "hibre/lcmschema/registry.hpp"
 #include "mission/mission_parser.hpp"
 #include "run/run_paths.hpp"
+#include "strict_yaml/text.hpp"
+#include "world/world_file.hpp"
 
 namespace {
 
@@ -36,6 +42,8 @@ struct Args {
   bool realtime = false;
   bool host_network = false;
   bool no_progress = false;
+  bool force = false;
+  bool out_given = false;
   double dead_after = 0.5;
 };
 
@@ -48,8 +56,21 @@ std::string self_exe() {
 const std::string kRoot = HIBRE_SOURCE_DIR;
 
 int bad_input(const std::string& what) {
-  std::fprintf(stderr, "hibre run: %s\n", what.c_str());
+  // Escaped: a message may quote a file's bytes (NUL, escape sequences).
+  diagnostics().error(strict_yaml::printable(what));
   return kBadInput;
+}
+
+// The world as the simulator will read it (sim/world's loader), so that a
+// world it would refuse is refused here, before any process starts.
+void check_world(const std::string& world_file) {
+  try {
+    world::load_world(world_file);
+  } catch (const mission::MissionError&) {
+    throw;  // the loader's "file:line: what"
+  } catch (const std::exception& e) {
+    throw mission::MissionError({world_file, 0, 0}, e.what());
+  }
 }
 
 // Reads and checks everything that can be checked before anything starts.
@@ -69,6 +90,7 @@ Prepared prepare(const Args& a, const std::string& out_dir, InterfaceBook* book)
                      : mission::resolve_world(a.world, worlds, fs::current_path().string(),
                                               {"--world", 0, 0});
   p.world_file = fs::absolute(p.world_file).lexically_normal().string();
+  check_world(p.world_file);
   RunSettings s;
   s.clock = a.realtime ? mission::ClockMode::wall : p.mission.clock;
   s.seed = a.seed;
@@ -104,10 +126,13 @@ void isolate(int argc, char** argv) {
   for (auto& s : args) cargs.push_back(s.data());
   cargs.push_back(nullptr);
   ::execv(netns.c_str(), cargs.data());
-  std::perror("hibre run: cannot run tools/netns-run (use --host-network to stay on this network)");
+  diagnostics().error("cannot run {}: {} (use --host-network to stay on this network)", netns,
+                      std::strerror(errno));
 }
 
 int run(const Args& a, int argc, char** argv) {
+  if (a.out_given && a.out.empty())
+    return bad_input("--out: an empty folder name (leave --out out for runs/<mission>-<time>/)");
   Prepared p;
   try {
     p = prepare(a, "", nullptr);  // the file alone, before anything else
@@ -135,9 +160,13 @@ int run(const Args& a, int argc, char** argv) {
   } catch (const mission::MissionError& e) {
     return bad_input(e.what());
   }
+  std::unique_ptr<RunFolder> folder;
+  try {
+    folder = std::make_unique<RunFolder>(out_dir, a.force);
+  } catch (const std::runtime_error& e) {
+    return bad_input(e.what());
+  }
   std::error_code ec;
-  fs::create_directories(out_dir, ec);
-  if (ec) return bad_input("cannot create the output folder " + out_dir + ": " + ec.message());
   fs::copy_file(p.mission.file, fs::path(out_dir) / "mission.yaml",
                 fs::copy_options::overwrite_existing, ec);
 
@@ -161,7 +190,7 @@ int run(const Args& a, int argc, char** argv) {
     MissionRun mission_run(config);
     return mission_run.run(g_signals);
   } catch (const std::exception& e) {
-    std::fprintf(stderr, "hibre run: %s\n", e.what());
+    diagnostics().error(strict_yaml::printable(e.what()));
     return kFailure;
   }
 }
@@ -197,7 +226,10 @@ int main(int argc, char** argv) {
   CLI::App* run_cmd = app.add_subcommand(
       "run", "run a mission: exit 0 when it succeeded, 1 when it failed, 2 on bad input");
   add_mission(run_cmd);
-  run_cmd->add_option("--out", a.out, "the run's folder (default: runs/<mission>-<time>/)");
+  CLI::Option* out_opt =
+      run_cmd->add_option("--out", a.out, "the run's folder (default: runs/<mission>-<time>/)");
+  run_cmd->add_flag("--force", a.force,
+                    "reuse an --out folder that holds an earlier run: empty it first");
   run_cmd->add_flag("--host-network", a.host_network,
                     "lockstep runs: stay on this host's network instead of a private network "
                     "namespace (then `hibre status` sees the run, and parallel runs interfere)");
@@ -219,6 +251,7 @@ int main(int argc, char** argv) {
     app.exit(e);
     return kBadInput;
   }
+  a.out_given = out_opt->count() > 0;
   if (run_cmd->parsed()) return run(a, argc, argv);
   return check(a);
 }

@@ -222,7 +222,7 @@ void MissionRun::stop_robot(const std::string& outcome) {
       continue;
     }
     try {
-      stop_requests_.push_back(link_.send_plain(r));
+      stop_requests_.push_back({link_.send_plain(r), r.module + "." + r.service});
       console_.line("stopping the robot: " + r.module + "." + r.service);
     } catch (const std::exception& e) {
       console_.line("cannot send " + r.module + "." + r.service + ": " + e.what());
@@ -234,8 +234,8 @@ void MissionRun::stop_robot(const std::string& outcome) {
 void MissionRun::finish_stop_requests() {
   if (!stop_requests_deadline_) return;
   auto all_answered = [&] {
-    for (int64_t id : stop_requests_) {
-      auto r = link_.reply(id);
+    for (const auto& s : stop_requests_) {
+      auto r = link_.reply(s.id);
       if (!r || !r->final()) return false;
     }
     return true;
@@ -245,12 +245,12 @@ void MissionRun::finish_stop_requests() {
     service();
     if (follower_) step_lockstep();
   }
-  for (int64_t id : stop_requests_) {
-    auto r = link_.reply(id);
+  for (const auto& s : stop_requests_) {
+    auto r = link_.reply(s.id);
     if (!r || !r->final())
-      console_.line("no final reply to a stop request (" + r.value_or(rt::Reply{}).service + ")");
+      console_.line("no final reply to the stop request " + s.name);
     else if (r->status != rt::Reply::Status::Done)
-      console_.line(r->service + ": " + rt::to_string(r->status) + " " + r->exception + " " +
+      console_.line(s.name + ": " + rt::to_string(r->status) + " " + r->exception + " " +
                     r->message);
   }
 }

@@ -126,7 +126,11 @@ class MissionRun {
   bool bad_input_ = false;
   std::set<std::string> down_;  // modules whose process is gone (or going)
   std::map<std::string, std::vector<int>> pids_;
-  std::vector<int64_t> stop_requests_;  // client ids of the stop request and Disable
+  struct StopRequest {
+    int64_t id;        // the client's
+    std::string name;  // "base.Stop", for messages
+  };
+  std::vector<StopRequest> stop_requests_;  // the stop request and Disable
   std::optional<double> stop_requests_deadline_;
 };
 

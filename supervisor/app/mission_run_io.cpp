@@ -109,6 +109,9 @@ void MissionRun::pump(int timeout_ms) {
 
 void MissionRun::service() {
   for (const auto& e : launcher_.poll()) on_launcher_event(e);
+  // After a gap in this loop (the supervisor stopped or starved), the status
+  // posters that came meanwhile are read before anyone is judged silent.
+  if (liveness_.turn(wall_s())) pump(0);
   for (const auto& s : liveness_.check(wall_s())) on_silence(s);
 }
 
@@ -193,7 +196,7 @@ void MissionRun::apply(const std::vector<mission::Action>& actions) {
                 return;
               }
               console_.line("task " + r.task + ": " + r.request.module + "." + r.request.service +
-                            " " + r.request.args.dump() +
+                            " " + dump_json(r.request.args) +
                             (r.attempt > 1 ? " (attempt " + std::to_string(r.attempt) + ")" : ""));
             },
             [&](const mission::AbortRequest& a) {

@@ -1,6 +1,10 @@
 // MissionRun's reports: the progress line while it runs, summary.json and
 // the last lines at the end.
+#include <unistd.h>
+
+#include <cerrno>
 #include <cstdio>
+#include <cstring>
 #include <deque>
 #include <filesystem>
 #include <fstream>
@@ -11,6 +15,24 @@
 namespace hibre::supervisor {
 namespace {
 namespace fs = std::filesystem;
+
+// Writes `text` to a temporary file beside `path`, then renames it: a
+// reader (or a full disk) sees the whole file or none, never a torn one.
+bool write_atomically(const fs::path& path, const std::string& text, std::string* error) {
+  const fs::path tmp = path.string() + ".tmp";
+  std::FILE* f = std::fopen(tmp.c_str(), "wb");
+  bool ok = f != nullptr;
+  errno = 0;
+  if (ok) ok = std::fwrite(text.data(), 1, text.size(), f) == text.size();
+  if (ok) ok = std::fflush(f) == 0 && ::fsync(::fileno(f)) == 0;
+  const int write_errno = errno;
+  if (f != nullptr && std::fclose(f) != 0 && ok) ok = false;
+  if (ok && std::rename(tmp.c_str(), path.c_str()) == 0) return true;
+  *error = std::strerror(write_errno != 0 ? write_errno : errno != 0 ? errno : EIO);
+  std::remove(tmp.c_str());
+  return false;
+}
+
 }  // namespace
 
 void MissionRun::show_progress() {
@@ -74,14 +96,16 @@ int MissionRun::write_summary() {
   in.log_file = "run.lcmlog";
   in.log_events = recorder_->events();
   in.log_channels = recorder_->channels();
+  if (recorder_->failed()) {
+    in.log_error = "writing it failed (" + recorder_->error() + ")";
+    in.log_lost = recorder_->lost();
+  }
 
   const nlohmann::json summary = make_summary(in);
   const fs::path path = fs::path(config_.out_dir) / "summary.json";
-  {
-    std::ofstream out(path);
-    out << summary.dump(2) << '\n';
-  }
-  const bool success = summary["success"].get<bool>();
+  std::string write_error;
+  const bool written = write_atomically(path, dump_json(summary, 2) + "\n", &write_error);
+  const bool success = summary["success"].get<bool>() && written;
   std::string figures;
   char buf[256];
   if (!summary["sim_time_s"].is_null() && !summary["real_time_factor"].is_null()) {
@@ -100,8 +124,19 @@ int MissionRun::write_summary() {
   console_.line(std::string(success ? "SUCCESS" : "FAILURE") + ": outcome " + in.outcome +
                 (figures.empty() ? "" : "; " + figures));
   for (const auto& f : summary["failed_criteria"]) console_.line("  failed: " + f.get<std::string>());
-  console_.line("log " + recorder_->path() + " (" + std::to_string(recorder_->events()) +
-                " messages); summary " + path.string());
+  if (recorder_->failed()) {
+    console_.line("ERROR: the log is incomplete: writing it failed (" + recorder_->error() +
+                  "); it holds the first " + std::to_string(recorder_->events()) + " messages, " +
+                  std::to_string(recorder_->lost()) + " were lost");
+  }
+  if (written) {
+    console_.line("log " + recorder_->path() + " (" + std::to_string(recorder_->events()) +
+                  " messages); summary " + path.string());
+  } else {
+    console_.line("ERROR: the summary is lost: cannot write " + path.string() + " (" +
+                  write_error + "); log " + recorder_->path() + " (" +
+                  std::to_string(recorder_->events()) + " messages)");
+  }
   if (bad_input_) return kBadInput;
   return success ? kSuccess : kFailure;
 }

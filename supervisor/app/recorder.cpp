@@ -1,8 +1,12 @@
 #include "app/recorder.hpp"
 
 #include <poll.h>
+#include <stdio_ext.h>
+#include <unistd.h>
 
+#include <cerrno>
 #include <cstdio>
+#include <cstring>
 #include <stdexcept>
 
 namespace hibre::supervisor {
@@ -28,6 +32,10 @@ int Recorder::drain() {
 }
 
 void Recorder::on_message(const lcm::ReceiveBuffer* rbuf, const std::string& channel) {
+  if (failed_) {
+    ++lost_;
+    return;
+  }
   if (!log_) return;
   lcm::LogEvent e;
   e.eventnum = events_;
@@ -35,8 +43,10 @@ void Recorder::on_message(const lcm::ReceiveBuffer* rbuf, const std::string& cha
   e.channel = channel;
   e.datalen = static_cast<int32_t>(rbuf->data_size);
   e.data = rbuf->data;
+  errno = 0;
   if (log_->writeEvent(&e) != 0) {
-    failed_ = true;
+    ++events_;  // counted, then taken back with the rest of the unflushed ones
+    fail(errno != 0 ? errno : EIO);
     return;
   }
   ++events_;
@@ -46,9 +56,32 @@ void Recorder::on_message(const lcm::ReceiveBuffer* rbuf, const std::string& cha
 }
 
 void Recorder::flush() {
-  if (!log_) return;
-  std::fflush(log_->getFilePtr());
+  if (!log_ || failed_) return;
+  FILE* f = log_->getFilePtr();
+  errno = 0;
+  if (std::fflush(f) != 0) {
+    fail(errno != 0 ? errno : EIO);
+    return;
+  }
   unflushed_ = 0;
+  good_offset_ = std::ftell(f);
+  good_events_ = events_;
+  good_bytes_ = bytes_;
+  good_channels_ = channels_;
+}
+
+void Recorder::fail(int error) {
+  failed_ = true;
+  error_ = std::strerror(error);
+  FILE* f = log_->getFilePtr();
+  // What stdio still holds would be written at close, after the cut: drop it.
+  __fpurge(f);
+  if (::ftruncate(::fileno(f), good_offset_) != 0)
+    error_ += std::string("; cutting the log back failed too: ") + std::strerror(errno);
+  lost_ += events_ - good_events_;
+  events_ = good_events_;
+  bytes_ = good_bytes_;
+  channels_ = good_channels_;
 }
 
 void Recorder::close() {

@@ -13,6 +13,11 @@
 // The file is flushed often (every kFlushEvery events and on flush()), so
 // that a crash loses at most the last few, and is closed by close() or the
 // destructor: after SIGINT/SIGTERM the supervisor closes it before exiting.
+//
+// A write that fails (a full disk) ends the recording: the file is cut back
+// to the end of the last whole flushed message, so that it stays readable
+// to its end, and every message from there on is counted as lost. events()
+// and channels() then describe what the file holds.
 #include <cstdint>
 #include <map>
 #include <memory>
@@ -47,9 +52,12 @@ class Recorder {
   int64_t bytes() const { return bytes_; }
   const std::map<std::string, int64_t>& channels() const { return channels_; }
   bool failed() const { return failed_; }  // a write failed (disk full...)
+  const std::string& error() const { return error_; }  // why, when failed()
+  int64_t lost() const { return lost_; }  // messages not in the file because of it
 
  private:
   void on_message(const lcm::ReceiveBuffer* rbuf, const std::string& channel);
+  void fail(int error);  // a write failed: cut back to the last whole message, stop
 
   std::string path_;
   lcm::LCM lcm_;
@@ -58,7 +66,13 @@ class Recorder {
   int64_t bytes_ = 0;
   int64_t unflushed_ = 0;
   bool failed_ = false;
+  std::string error_;
+  int64_t lost_ = 0;
   std::map<std::string, int64_t> channels_;
+  // What the file held at the last successful flush.
+  long good_offset_ = 0;
+  int64_t good_events_ = 0, good_bytes_ = 0;
+  std::map<std::string, int64_t> good_channels_;
 };
 
 }  // namespace hibre::supervisor

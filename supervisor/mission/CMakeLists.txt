@@ -10,7 +10,7 @@ add_library(hibre_mission STATIC
   sequencer.cpp)
 # Included as "mission/mission.hpp".
 target_include_directories(hibre_mission PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/..)
-target_link_libraries(hibre_mission PUBLIC yaml-cpp nlohmann_json::nlohmann_json)
+target_link_libraries(hibre_mission PUBLIC hibre_strict_yaml yaml-cpp nlohmann_json::nlohmann_json)
 hibre_warnings(hibre_mission)
 
 add_subdirectory(test)

@@ -71,4 +71,10 @@ struct Mission {
   const ModuleSpec* module(const std::string& module_name) const;  // null if absent
 };
 
+// Tasks that must agree: the servo's desired points (`s_star_px`) are one
+// per dot the tracker tracks (`n_dots`), when both are in the mission, and
+// never none. Throws MissionError at the servo's task, a bad argument, so
+// that `check` refuses what the servo would refuse only at run time.
+void check_point_counts(const Mission& m);
+
 }  // namespace hibre::mission

@@ -8,6 +8,7 @@
 
 #include "mission/yaml_fields.hpp"
 #include "mission/yaml_json.hpp"
+#include "strict_yaml/load.hpp"
 
 namespace hibre::mission {
 namespace {
@@ -242,12 +243,9 @@ std::vector<YAML::Node> list(const YamlFields& f, const std::string& key) {
 }  // namespace
 
 Mission parse_mission_text(const std::string& yaml, const std::string& file) {
-  YAML::Node root;
-  try {
-    root = YAML::Load(yaml);
-  } catch (const YAML::ParserException& e) {
-    throw MissionError({file, e.mark.line + 1, e.mark.column + 1}, "not valid YAML: " + e.msg);
-  }
+  // Bounded (size, aliases, depth) before anything walks it: `args` and
+  // `parameters` are expanded into JSON.
+  const YAML::Node root = strict_yaml::load_text(yaml, file);
   if (!root.IsDefined() || root.IsNull()) throw MissionError({file, 0, 0}, "the file is empty");
   YamlFields f(root, file, "the mission",
                {"name", "description", "world", "clock", "timeout_s", "seed", "modules", "tasks",
@@ -300,15 +298,19 @@ Mission parse_mission_text(const std::string& yaml, const std::string& file) {
     m.stop = Request{"base", "Stop", nlohmann::json::object()};
   }
   m.success = parse_success(f.get("success"), file);
+  check_point_counts(m);
   return m;
 }
 
 Mission parse_mission_file(const std::string& path) {
-  std::ifstream in(path);
-  if (!in) throw MissionError({path, 0, 0}, "cannot read the mission file");
-  std::stringstream text;
-  text << in.rdbuf();
-  return parse_mission_text(text.str(), path);
+  std::string text;
+  try {
+    text = strict_yaml::read_file(path);
+  } catch (const MissionError& e) {
+    if (e.message() == "cannot read the file") throw MissionError({path, 0, 0}, "cannot read the mission file");
+    throw;
+  }
+  return parse_mission_text(text, path);
 }
 
 std::string find_mission(const std::string& name_or_path, const std::string& missions_dir) {

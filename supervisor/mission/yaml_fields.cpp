@@ -60,9 +60,7 @@ size_t edit_distance(const std::string& a, const std::string& b) {
 }  // namespace
 
 SourceLocation location(const YAML::Node& node, const std::string& file) {
-  const YAML::Mark m = node.Mark();
-  if (m.is_null()) return {file, 0, 0};
-  return {file, m.line + 1, m.column + 1};
+  return strict_yaml::mark_of(node, file);
 }
 
 std::string as_string(const YAML::Node& node, const std::string& file, const std::string& what) {

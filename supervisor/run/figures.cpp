@@ -4,6 +4,11 @@
 #include <cmath>
 
 namespace hibre::supervisor {
+namespace {
+// What the simulator writes for "no obstacle in the world" (an infinite
+// clearance; sim/app/truth_message.cpp): not a distance to report.
+constexpr double kNoObstacle = 1e9;
+}  // namespace
 
 void FigureMeter::add_truth(const TruthSample& s) {
   if (last_ && s.utime <= last_->utime) return;
@@ -21,7 +26,7 @@ void FigureMeter::add_truth(const TruthSample& s) {
     f_.first_collision_utime = s.utime;
     f_.first_collision_with = s.collided_with;
   }
-  if (std::isfinite(s.min_clearance))
+  if (std::isfinite(s.min_clearance) && s.min_clearance < kNoObstacle)
     f_.min_clearance_m = f_.min_clearance_m ? std::min(*f_.min_clearance_m, s.min_clearance)
                                             : s.min_clearance;
   f_.last_utime = s.utime;

@@ -46,7 +46,7 @@ std::optional<double> feature_error_px(const Pixels& dots, const Pixels& desired
 struct Figures {
   int64_t samples = 0;
   double path_length_m = 0;
-  std::optional<double> min_clearance_m;
+  std::optional<double> min_clearance_m;  // none when the world has no obstacle
   int64_t collisions = 0;  // touches: times the footprint went from free to touching
   std::string first_collision_with;
   std::optional<int64_t> first_collision_utime;

@@ -6,6 +6,7 @@
 #include "hibre/lcmschema/encoder.hpp"
 #include "mission/mission_error.hpp"
 #include "mission/yaml_fields.hpp"
+#include "run/summary.hpp"
 
 namespace hibre::supervisor {
 namespace {
@@ -107,7 +108,7 @@ void InterfaceBook::check_parameters(const mission::ModuleSpec& m, const std::st
     const std::string type = spec->value("type", "");
     if (!has_type(value, type))
       throw MissionError(m.where, what + ".parameters." + name + ": must be of type " + type +
-                                      ", got " + value.dump());
+                                      ", got " + dump_json(value));
   }
 }
 

@@ -1,5 +1,6 @@
 #include "run/liveness.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <stdexcept>
 
@@ -22,6 +23,21 @@ bool Liveness::heard(const std::string& module, double now) {
   const bool first = !it->second.last;
   if (!it->second.last || now > *it->second.last) it->second.last = now;
   return first;
+}
+
+bool Liveness::turn(double now) {
+  const bool gap = last_turn_ && now - *last_turn_ > kMaxLoopGapS;
+  if (gap) {
+    // The supervisor was deaf: move every clock on by that time (never past
+    // now: a module heard since, on the re-read, stays heard at now).
+    const double deaf = now - *last_turn_ - kMaxLoopGapS;
+    for (auto& [name, w] : watch_) {
+      w.since = std::min(now, w.since + deaf);
+      if (w.last) w.last = std::min(now, *w.last + deaf);
+    }
+  }
+  if (!last_turn_ || now > *last_turn_) last_turn_ = now;
+  return gap;
 }
 
 std::vector<Silence> Liveness::check(double now) {

@@ -6,6 +6,13 @@
 // for longer than `dead_after_s` is declared dead, once; one that was never
 // heard within `startup_s` of its start did not come up.
 //
+// Silence is the module's, not the supervisor's: the supervisor's loop
+// calls turn() on every turn, and a gap between two turns longer than
+// kMaxLoopGapS (the supervisor was stopped, SIGSTOP, or starved) is time
+// when nothing could be heard; all of it beyond kMaxLoopGapS is counted as
+// no one's silence. (After such a gap the loop reads the bus again before
+// it calls check().)
+//
 // Pure: time is an input (seconds of a monotonic clock), so that the rules
 // are tested without waiting.
 #include <map>
@@ -23,6 +30,8 @@ struct Silence {
 
 class Liveness {
  public:
+  static constexpr double kMaxLoopGapS = 0.05;  // a turn of the loop takes at most ~5 ms
+
   explicit Liveness(double dead_after_s = 0.5, double startup_s = 15.0);
 
   double dead_after_s() const { return dead_after_s_; }
@@ -35,6 +44,10 @@ class Liveness {
   // A sign of life. Returns true when it makes the module ready (the first
   // one since expect()); signs from modules not watched are ignored.
   bool heard(const std::string& module, double now);
+
+  // A turn of the supervisor's loop at `now`. Returns true when it comes
+  // after a gap (then the time beyond kMaxLoopGapS was not counted).
+  bool turn(double now);
 
   // The modules that have just gone silent for too long (or never came up),
   // each reported once; they are no longer watched afterwards.
@@ -56,6 +69,7 @@ class Liveness {
   double dead_after_s_;
   double startup_s_;
   std::map<std::string, Watch> watch_;
+  std::optional<double> last_turn_;
 };
 
 }  // namespace hibre::supervisor

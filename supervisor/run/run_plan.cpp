@@ -7,6 +7,7 @@
 #include <sstream>
 
 #include "mission/mission_error.hpp"
+#include "run/summary.hpp"
 
 namespace hibre::supervisor {
 namespace {
@@ -124,7 +125,7 @@ RunPlan plan_run(const mission::Mission& m, const RunSettings& settings) {
     if (launch.lockstep) members.push_back(spec.name);
     if (!is_sim) {
       p.argv.insert(p.argv.end(), {"--name", spec.name, "--clock", clock});
-      if (!spec.parameters.empty()) p.argv.insert(p.argv.end(), {"--params", spec.parameters.dump()});
+      if (!spec.parameters.empty()) p.argv.insert(p.argv.end(), {"--params", dump_json(spec.parameters)});
     }
     plan.modules.push_back(std::move(launch));
   }
@@ -147,7 +148,7 @@ RunPlan plan_run(const mission::Mission& m, const RunSettings& settings) {
     auto& argv = launch.process.argv;
     argv.insert(argv.end(), {"--world", settings.world_file, "--clock", clock});
     if (lockstep) argv.insert(argv.end(), {"--modules", join(members, ",")});
-    argv.insert(argv.end(), {"--params", params.dump()});
+    argv.insert(argv.end(), {"--params", dump_json(params)});
     // Stopping the sim may wait for one lockstep step to time out.
     launch.process.stop_grace = std::chrono::milliseconds(4000);
     plan.modules.push_back(std::move(launch));

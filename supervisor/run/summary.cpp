@@ -1,6 +1,7 @@
 #include "run/summary.hpp"
 
 #include <cmath>
+#include <limits>
 
 namespace hibre::supervisor {
 namespace {
@@ -39,7 +40,10 @@ mission::RunFigures run_figures(const SummaryInput& in) {
   r.collisions = in.figures.collisions;
   r.sim_time_s = in.sim_time_s.value_or(0);
   if (in.has_truth) {
-    r.min_clearance_m = in.figures.min_clearance_m;
+    // No clearance measured with a truth: nothing to approach, so any
+    // minimum clearance is kept (the summary says null, not 1e9).
+    r.min_clearance_m =
+        in.figures.min_clearance_m.value_or(std::numeric_limits<double>::infinity());
     r.features_out_of_view_frames = in.figures.features_out_of_view_frames;
     r.final_distance_from_start_m = in.figures.final_distance_from_start_m;
   }
@@ -49,8 +53,11 @@ mission::RunFigures run_figures(const SummaryInput& in) {
 
 json make_summary(const SummaryInput& in) {
   const mission::Mission& m = *in.mission;
-  const std::vector<std::string> failed =
-      mission::failed_criteria(m.success, run_figures(in));
+  std::vector<std::string> failed = mission::failed_criteria(m.success, run_figures(in));
+  // A run whose record is lost cannot be shown to have succeeded.
+  if (!in.log_error.empty())
+    failed.push_back("the log is incomplete: " + in.log_error + "; " +
+                     std::to_string(in.log_lost) + " message(s) lost");
   const Figures& f = in.figures;
   json s;
   s["mission"] = m.name;
@@ -103,8 +110,19 @@ json make_summary(const SummaryInput& in) {
                        {"last_exit", mr.last_exit},
                        {"log", mr.log}});
   s["modules"] = std::move(modules);
-  s["log"] = {{"file", in.log_file}, {"events", in.log_events}, {"channels", in.log_channels}};
+  s["log"] = {{"file", in.log_file},
+              {"events", in.log_events},
+              {"channels", in.log_channels},
+              {"complete", in.log_error.empty()}};
+  if (!in.log_error.empty()) {
+    s["log"]["error"] = in.log_error;
+    s["log"]["lost"] = in.log_lost;
+  }
   return s;
+}
+
+std::string dump_json(const nlohmann::json& j, int indent) {
+  return j.dump(indent, ' ', false, nlohmann::json::error_handler_t::replace);
 }
 
 }  // namespace hibre::supervisor

@@ -59,6 +59,10 @@ struct SummaryInput {
   std::string log_file;  // relative to the run folder
   int64_t log_events = 0;
   std::map<std::string, int64_t> log_channels;  // messages per channel
+  // Why the log could not be written whole (a full disk), empty when it was;
+  // then log_lost messages are missing from its end and the run is no success.
+  std::string log_error;
+  int64_t log_lost = 0;
 };
 
 // The figures as the success criteria read them.
@@ -67,5 +71,12 @@ mission::RunFigures run_figures(const SummaryInput& in);
 // The whole summary, with `success` and `failed_criteria` from the
 // mission's success criteria.
 nlohmann::json make_summary(const SummaryInput& in);
+
+// JSON text of `j` whatever bytes its strings hold: texts come from files,
+// paths and processes (a module's log quoted into a message) and need not
+// be UTF-8, which nlohmann refuses to write (type_error.316); invalid
+// sequences are written as U+FFFD. Every JSON the supervisor writes goes
+// through it.
+std::string dump_json(const nlohmann::json& j, int indent = -1);
 
 }  // namespace hibre::supervisor

@@ -65,7 +65,7 @@ tasks:
 class MalformedMissions(Tmp):
     CASES = [
         # (what, replace this, with this, line, words in the message)
-        ("YAML syntax", "tasks:\n", "tasks: [\n", 11, "not valid YAML"),
+        ("YAML syntax", "tasks:\n", "tasks: [\n", 11, "YAML syntax error"),
         ("unknown key", "timeout_s: 60", "timout_s: 60", 3, "unknown key 'timout_s'"),
         ("unknown module", "module: base", "module: bsae", 12, "did you mean 'base'"),
         ("unknown service", "service: SetVelocity", "service: SetVelocty", 11,

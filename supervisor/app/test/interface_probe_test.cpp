@@ -43,9 +43,19 @@ TEST(InterfaceProbe, FailuresSayWhat) {
   EXPECT_NE(error_of(sh("exit 3")).find("exited with code 3"), std::string::npos);
   EXPECT_NE(error_of(sh("echo not json")).find("did not print an interface"), std::string::npos);
   EXPECT_NE(error_of(sh("echo '[1, 2]'")).find("did not print an interface"), std::string::npos);
-  EXPECT_NE(error_of({"/nonexistent/hibre-thing"}).find("exited with code 127"), std::string::npos);
+  EXPECT_NE(error_of({"/nonexistent/hibre-thing"}).find("cannot run /nonexistent/hibre-thing: No such file"),
+            std::string::npos);
   EXPECT_NE(error_of(sh("kill -9 $$")).find("killed by signal 9"), std::string::npos);
   EXPECT_NE(error_of({}).find("no command"), std::string::npos);
+}
+
+TEST(InterfaceProbe, ACommandLineTooLongIsReportedAsSuch) {
+  // One argument over the kernel's limit per argument (MAX_ARG_STRLEN):
+  // exec fails with E2BIG, which is no fault of the program.
+  std::vector<std::string> argv = {"/bin/true", "--params", std::string(200000, 'x')};
+  const std::string e = error_of(argv);
+  EXPECT_NE(e.find("Argument list too long: its command line is too long"), std::string::npos) << e;
+  EXPECT_EQ(e.find("exited with code 127"), std::string::npos) << e;
 }
 
 TEST(InterfaceProbe, AProgramThatDoesNotEndIsKilledAtTheTimeout) {

@@ -96,7 +96,7 @@ const BrokenCase kCases[] = {
     {"stop naming an unknown module", "success:", "stop: {module: arm, service: Stop}\nsuccess:",
      "stop: {module: arm", "'arm' is not in the module list"},
     {"not valid YAML", "    binary: hibre-servo", "    binary: hibre: servo", "hibre: servo",
-     "not valid YAML"},
+     "YAML syntax error"},
     {"task is not a map", "  - module: base\n    service: SetVelocity\n    timeout_s: 3.5",
      "  - base.SetVelocity", "  - base.SetVelocity", "expected a map"},
 };
@@ -142,6 +142,52 @@ TEST(MissionErrorsFile, EmptyAndMissingFiles) {
     EXPECT_EQ(e.where().file, "/no/such/mission.yaml");
     EXPECT_NE(e.message().find("cannot read"), std::string::npos);
   }
+}
+
+TEST(MissionErrorsFile, ABillionLaughsIsRefusedWhenTheFileIsRead) {
+  std::string laughs = "      l0: &l0 [lol, lol, lol, lol, lol, lol, lol, lol, lol, lol]\n";
+  for (int i = 1; i < 9; ++i) {
+    const std::string p = "*l" + std::to_string(i - 1);
+    laughs += "      l" + std::to_string(i) + ": &l" + std::to_string(i) + " [" + p;
+    for (int k = 1; k < 10; ++k) laughs += ", " + p;
+    laughs += "]\n";
+  }
+  const std::string text = "world: w\ntimeout_s: 5\nmodules: [{name: sim, binary: s}]\n"
+                           "tasks:\n  - module: sim\n    service: S\n    timeout_s: 1\n"
+                           "    args:\n" + laughs;
+  std::string message;
+  EXPECT_EQ(error_line(text, &message), 13) << message;  // l4: the first over the bound
+  EXPECT_NE(message.find("tasks[0].args.l4["), std::string::npos) << message;
+  EXPECT_NE(message.find("expands to more than 100000 nodes"), std::string::npos) << message;
+}
+
+const char* kServo = R"(world: w
+timeout_s: 5
+modules: [{name: tracker, binary: t}, {name: servo, binary: s}]
+tasks:
+  - {module: tracker, service: Track, args: {n_dots: 4}, timeout_s: 1}
+  - module: servo
+    service: GotoObject
+    args: {s_star_px: POINTS}
+    timeout_s: 1
+)";
+
+TEST(MissionErrorsFile, DesiredPointsAreOnePerTrackedDot) {
+  const std::string square = "[[1, 2], [3, 4], [5, 6], [7, 8]]";
+  EXPECT_EQ(error_line(replaced(kServo, "POINTS", square)), -1);
+  std::string message;
+  EXPECT_EQ(error_line(replaced(kServo, "POINTS", "[]"), &message), 6);
+  EXPECT_NE(message.find("tasks[1].args.s_star_px: bad argument: no desired point"),
+            std::string::npos)
+      << message;
+  EXPECT_EQ(error_line(replaced(kServo, "POINTS", "[[1, 2], [3, 4], [5, 6]]"), &message), 6);
+  EXPECT_NE(message.find("3 desired points, but tasks[0] (tracker.Track) tracks 4 dots"),
+            std::string::npos)
+      << message;
+  // Without a tracker task, any number of points is the servo's business.
+  const std::string alone = replaced(replaced(kServo, "POINTS", "[[1, 2]]"),
+                                     "  - {module: tracker, service: Track, args: {n_dots: 4}, timeout_s: 1}\n", "");
+  EXPECT_EQ(error_line(alone, &message), -1) << message;
 }
 
 }  // namespace

@@ -46,6 +46,18 @@ TEST(FigureMeter, PathLengthOfASquareIsItsPerimeter) {
   EXPECT_EQ(*f.min_clearance_m, 1.0);
 }
 
+TEST(FigureMeter, TheSimulatorsNoObstacleIsNoClearance) {
+  // hibre-sim writes 1e9 when the world has nothing to approach.
+  FigureMeter m;
+  TruthSample s = at(1, 0, 0);
+  s.min_clearance = 1e9;
+  m.add_truth(s);
+  s.utime = 2;
+  m.add_truth(s);
+  EXPECT_FALSE(m.figures().min_clearance_m.has_value());
+  EXPECT_EQ(m.figures().samples, 2);
+}
+
 TEST(FigureMeter, ADiagonalGivesItsLengthAndDistance) {
   FigureMeter m;
   m.add_truth(at(1, 0, 0));

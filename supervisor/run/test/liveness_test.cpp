@@ -82,5 +82,52 @@ TEST(Liveness, BadLimitsAreRefused) {
   EXPECT_EQ(Liveness().dead_after_s(), 0.5);
 }
 
+// The supervisor stopped for 5 s (SIGSTOP): its modules were not silent,
+// it was deaf. Only the supervisor's own turns tell the two apart.
+void turn_every_5ms(Liveness& l, double from, double to) {
+  for (double t = from; t <= to; t += 0.005) l.turn(t);
+}
+
+TEST(Liveness, AGapInTheSupervisorsLoopIsNoOnesSilence) {
+  Liveness l(0.5, 10);
+  l.expect("servo", 0.0);
+  turn_every_5ms(l, 0.0, 1.0);
+  l.heard("servo", 1.0);
+  EXPECT_TRUE(l.turn(6.0)) << "5 s without a turn is a gap";
+  EXPECT_TRUE(l.check(6.0).empty()) << "servo was heard 0.05 s of listening ago";
+  l.heard("servo", 6.001);  // its poster, read again after the gap
+  turn_every_5ms(l, 6.005, 6.4);
+  EXPECT_TRUE(l.check(6.4).empty());
+}
+
+TEST(Liveness, ASilenceBeforeTheGapStillCounts) {
+  Liveness l(0.5, 10);
+  l.expect("servo", 0.0);
+  l.heard("servo", 0.0);
+  turn_every_5ms(l, 0.0, 0.4);  // hung since 0.0: 0.4 s of silence heard
+  EXPECT_TRUE(l.turn(5.4));     // then 5 s of deafness
+  EXPECT_TRUE(l.check(5.4).empty()) << "0.45 s of silence heard so far";
+  turn_every_5ms(l, 5.405, 5.5);
+  const auto dead = l.check(5.5);
+  ASSERT_EQ(dead.size(), 1u) << "0.55 s of silence heard: dead, however long the gap";
+  EXPECT_NEAR(dead[0].silent_s, 0.55, 0.01);
+}
+
+TEST(Liveness, ASlowLoopDoesNotHideAHungModule) {
+  // Turns of 60 ms: only the 10 ms beyond kMaxLoopGapS of each are not counted.
+  Liveness l(0.5, 10);
+  l.expect("base", 0.0);
+  l.heard("base", 0.0);
+  double t = 0;
+  bool dead = false;
+  while (t < 2.0 && !dead) {
+    t += 0.06;
+    l.turn(t);
+    dead = !l.check(t).empty();
+  }
+  EXPECT_TRUE(dead);
+  EXPECT_LT(t, 0.7);
+}
+
 }  // namespace
 }  // namespace hibre::supervisor

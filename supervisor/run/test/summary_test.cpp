@@ -168,5 +168,38 @@ TEST(TaskClock, ATaskNotEndedHasNoDuration) {
   EXPECT_FALSE(c.duration(7));
 }
 
+TEST(Summary, ALogThatCouldNotBeWrittenWholeIsNoSuccess) {
+  Fixture f;
+  f.in.log_error = "writing it failed (No space left on device)";
+  f.in.log_lost = 60000;
+  const nlohmann::json s = make_summary(f.in);
+  EXPECT_EQ(s["success"], false);
+  EXPECT_EQ(s["outcome"], "reached") << "what the mission did is still said";
+  ASSERT_EQ(s["failed_criteria"].size(), 1u);
+  EXPECT_NE(s["failed_criteria"][0].get<std::string>().find("the log is incomplete"),
+            std::string::npos);
+  EXPECT_EQ(s["log"]["complete"], false);
+  EXPECT_EQ(s["log"]["lost"], 60000);
+  EXPECT_EQ(make_summary(Fixture().in)["log"]["complete"], true);
+}
+
+TEST(Summary, AWorldWithoutObstaclesHasNoClearanceAndMeetsAClearanceCriterion) {
+  Fixture f;
+  f.in.figures.min_clearance_m.reset();  // FigureMeter: only the sim's 1e9 came
+  const nlohmann::json s = make_summary(f.in);
+  EXPECT_TRUE(s["min_clearance_m"].is_null());
+  EXPECT_EQ(s["success"], true) << s["failed_criteria"];
+}
+
+TEST(Summary, TextThatIsNotUtf8IsWrittenWithReplacementCharacters) {
+  Fixture f;
+  f.in.message = "sim.log ends with: \xff\xfe\x01garbage";
+  f.in.world_file = "/w/\xc3(.yaml";
+  const std::string text = dump_json(make_summary(f.in), 2);
+  const nlohmann::json back = nlohmann::json::parse(text);
+  EXPECT_EQ(back["message"], "sim.log ends with: \xEF\xBF\xBD\xEF\xBF\xBD\x01garbage");
+  EXPECT_EQ(back["world"], "/w/\xEF\xBF\xBD(.yaml");
+}
+
 }  // namespace
 }  // namespace hibre::supervisor

@@ -1,0 +1,17 @@
+# Strict YAML on yaml-cpp, shared by every file format of hibre (robot
+# presets, world files, missions): one error type ("file:line:col: what"),
+# bounded loading (file size, alias expansion, depth), and the text helpers
+# that keep hostile bytes out of messages and JSON.
+add_library(hibre_strict_yaml STATIC
+  error.cpp
+  load.cpp
+  text.cpp)
+# Included as "strict_yaml/<name>.hpp".
+target_include_directories(hibre_strict_yaml PUBLIC ${PROJECT_SOURCE_DIR}/libs)
+target_link_libraries(hibre_strict_yaml PUBLIC yaml-cpp)
+hibre_warnings(hibre_strict_yaml)
+
+hibre_gtest(hibre_strict_yaml_test
+  test/load_test.cpp
+  test/text_test.cpp)
+target_link_libraries(hibre_strict_yaml_test PRIVATE hibre_strict_yaml)
