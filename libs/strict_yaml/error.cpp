@@ -1,5 +1,7 @@
 #include "strict_yaml/error.hpp"
 
+#include "strict_yaml/text.hpp"
+
 namespace hibre::strict_yaml {
 
 std::string Mark::str() const {
@@ -19,7 +21,9 @@ Mark mark_of(const YAML::Node& node, const std::string& file) {
 }
 
 Error::Error(Mark where, const std::string& message)
-    : std::runtime_error(where.str() + ": " + message),
+    // what() is a C string: a NUL quoted from the file would end it there,
+    // so the bytes that are not printable are written escaped.
+    : std::runtime_error(printable(where.str() + ": " + message)),
       where_(std::move(where)),
       message_(message) {}
 

@@ -1,7 +1,10 @@
 #pragma once
 // The one error of a file that cannot be read: what is wrong and where, as
 // "file:line:col: what" (line and column 1-based, as editors count; a
-// position that is not known is left out, e.g. "file: what").
+// position that is not known is left out, e.g. "file: what"). what() has
+// the bytes that are not printable escaped (strict_yaml::printable: a NUL
+// in a quoted value would otherwise cut the message short); message() is
+// the text as given.
 #include <stdexcept>
 #include <string>
 

@@ -34,8 +34,8 @@ class ExpandingMissions(Tmp):
         out = self.path("out")
         code, err = run(mission, "--out", out)
         self.assertEqual(code, 2, err)
-        self.assertRegex(err, re.escape(mission) + r":\d+:\d+: the document expands to more than "
-                         r"100000 nodes")
+        self.assertRegex(err, re.escape(mission) + r":19:7: tasks\[0\]\.args\.l4\[.*\]: the document "
+                         r"expands to more than 100000 nodes")
         self.assertFalse(os.path.exists(out))
 
     def test_a_billion_laughs_in_parameters_is_refused_at_its_line(self):

@@ -3,6 +3,7 @@
 
 #include <string>
 
+#include "strict_yaml/error.hpp"
 #include "strict_yaml/text.hpp"
 
 namespace {
@@ -30,6 +31,11 @@ TEST(StrictYamlText, PrintableEscapesNulAndControlBytes) {
   EXPECT_EQ(printable(std::string("track\0x", 7)), "track\\x00x");
   EXPECT_EQ(printable("a\x1b[2Jb\x7f"), "a\\x1b[2Jb\\x7f");
   EXPECT_EQ(printable("line\n\ttab"), "line\n\ttab");
+}
+
+TEST(StrictYamlText, AnErrorQuotingANulByteSaysItAll) {
+  const hibre::strict_yaml::Error e({"m.yaml", 3, 9}, std::string("name: 'track\0er' is not valid", 29));
+  EXPECT_EQ(std::string(e.what()), "m.yaml:3:9: name: 'track\\x00er' is not valid");
 }
 
 }  // namespace
