@@ -63,14 +63,8 @@ int MissionRun::run(const std::atomic<int>& signals) {
     // A broken invariant of the supervisor itself: still stop the robot and
     // the processes, and say what happened in the summary.
     console_.line(std::string("INTERNAL ERROR: ") + e.what());
-    if (outcome_.empty()) {
-      outcome_ = "supervisor_error";
-      message_ = e.what();
-      mission_wall_end_ = wall_s();
-      sim_end_ = sim_now_s();
-      measuring_ = false;
-      stop_robot(outcome_);
-    }
+    if (state_.end("supervisor_error", e.what(), wall_s(), sim_now_s()))
+      stop_robot(state_.outcome());
   }
   console_.end_progress();
   finish_stop_requests();
@@ -82,7 +76,7 @@ bool MissionRun::start_modules() {
   for (const auto& m : config_.plan.modules) {
     try {
       const pid_t pid = launcher_.start(m.process);
-      pids_[m.name].push_back(pid);
+      state_.started(m.name, pid);
       liveness_.expect(m.name, wall_s());
       std::string cmd;
       for (const auto& a : m.process.argv) cmd += (cmd.empty() ? "" : " ") + a;
@@ -99,7 +93,7 @@ bool MissionRun::wait_until_ready() {
   for (;;) {
     pump(5);
     service();
-    if (!outcome_.empty()) return false;
+    if (state_.ended()) return false;
     if (signals_->load() > signals_seen_) {
       signals_seen_ = signals_->load();
       fail_startup(mission::outcome::aborted, "interrupted by a signal while starting");
@@ -130,10 +124,7 @@ void MissionRun::start_mission() {
     tick_replies_.clear();
     now = static_cast<double>(acted_->utime) * 1e-6;
   }
-  phase_ = Phase::running;
-  mission_wall_start_ = wall_s();
-  sim_start_ = sim_now_s();
-  measuring_ = true;
+  state_.begin(wall_s(), sim_now_s());
   if (truth_) meter_.add_truth(*truth_);
   char buf[96];
   std::snprintf(buf, sizeof buf, "every module is up after %.2f s; the mission starts", wall_s());
@@ -146,7 +137,7 @@ void MissionRun::start_mission() {
 }
 
 void MissionRun::run_mission() {
-  while (phase_ == Phase::running && !seq_.finished()) {
+  while (state_.phase() == Phase::running && !seq_.finished()) {
     if (signals_->load() > signals_seen_) {
       signals_seen_ = signals_->load();
       handle(mission::AbortMission{"interrupted by a signal (SIGINT or SIGTERM)"});
@@ -187,15 +178,7 @@ void MissionRun::act(const std::vector<mission::Event>& replies, double now) {
   for (const auto& e : replies) handle(e);
   // Under the wall clock, time has moved on while the events were handled.
   if (seq_.started() && !seq_.finished()) apply(seq_.advance(follower_ ? now : seq_now()));
-  const Figures& f = meter_.figures();
-  if (measuring_ && !collision_reported_ && f.first_collision_utime) {
-    collision_reported_ = true;
-    char buf[160];
-    std::snprintf(buf, sizeof buf, "the robot touched %s at t = %.3f s (simulator's truth)",
-                  f.first_collision_with.empty() ? "an obstacle" : f.first_collision_with.c_str(),
-                  static_cast<double>(*f.first_collision_utime) * 1e-6);
-    handle(mission::AbortMission{buf, mission::outcome::collision});
-  }
+  if (auto abort = state_.collision(meter_.figures())) handle(*abort);
 }
 
 // A request sent at tick T must reach its module before tick T+1 for the
@@ -209,13 +192,8 @@ void MissionRun::wait_for_delivery() {
 }
 
 void MissionRun::stop_robot(const std::string& outcome) {
-  std::vector<mission::Request> requests;
-  if (mission_.stop) requests.push_back(*mission_.stop);
-  // A mission that cannot go on also disables the base, so that nothing
-  // drives it until someone enables it again.
-  if (outcome != mission::outcome::reached && mission_.module("base") &&
-      config_.book->service("base", "Disable"))
-    requests.push_back({"base", "Disable", nlohmann::json::object()});
+  const auto requests = RunState::stop_requests(mission_, outcome,
+                                                config_.book->service("base", "Disable") != nullptr);
   for (const auto& r : requests) {
     if (!alive(r.module)) {
       console_.line("cannot send " + r.module + "." + r.service + ": " + r.module + " is not running");
@@ -256,7 +234,7 @@ void MissionRun::finish_stop_requests() {
 }
 
 void MissionRun::stop_processes() {
-  phase_ = Phase::stopping;
+  state_.stopping();
   for (const auto& m : config_.plan.modules) liveness_.forget(m.name);
   auto hurry = [&] {
     if (signals_->load() <= signals_seen_) return;

@@ -30,6 +30,7 @@
 #include "run/liveness.hpp"
 #include "run/lockstep_follower.hpp"
 #include "run/run_plan.hpp"
+#include "run/run_state.hpp"
 #include "run/summary.hpp"
 
 namespace hibre::supervisor {
@@ -65,8 +66,6 @@ class MissionRun {
   int run(const std::atomic<int>& signals);
 
  private:
-  enum class Phase { starting, running, stopping };
-
   // mission_run.cpp: the phases
   bool start_modules();
   bool wait_until_ready();
@@ -114,18 +113,11 @@ class MissionRun {
   const std::atomic<int>* signals_ = nullptr;
   int signals_seen_ = 0;
 
-  Phase phase_ = Phase::starting;
+  using Phase = RunState::Phase;
+  RunState state_;  // what happened, what to do next (the decisions)
   Clock::time_point start_ = Clock::now();
-  std::optional<double> mission_wall_start_, mission_wall_end_;
-  std::optional<double> sim_start_, sim_end_;  // simulated seconds
-  std::optional<Tick> acted_;                  // the last tick acted on (lockstep)
-  std::optional<TruthSample> truth_;           // the latest ground truth
-  bool measuring_ = false;
-  bool collision_reported_ = false;
-  std::string outcome_, message_;
-  bool bad_input_ = false;
-  std::set<std::string> down_;  // modules whose process is gone (or going)
-  std::map<std::string, std::vector<int>> pids_;
+  std::optional<Tick> acted_;         // the last tick acted on (lockstep)
+  std::optional<TruthSample> truth_;  // the latest ground truth
   struct StopRequest {
     int64_t id;        // the client's
     std::string name;  // "base.Stop", for messages

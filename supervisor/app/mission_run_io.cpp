@@ -62,18 +62,18 @@ void MissionRun::subscribe() {
       if (st.pid != launcher_.info(name).pid) return;
       if (!liveness_.heard(name, wall_s())) return;
       console_.line(name + " is up (pid " + std::to_string(st.pid) + ", " + st.clock + " clock)");
-      if (phase_ == Phase::running) handle(mission::ModuleReady{name});
+      if (state_.phase() == Phase::running) handle(mission::ModuleReady{name});
     });
   }
   bus_.subscribe(kTruthChannel, [this](const rt::Message& msg) {
     hibre::ground_truth_t t{};
     if (!rt::decode(msg.data, msg.size, t)) return;
     truth_ = to_sample(t);
-    if (measuring_) meter_.add_truth(*truth_);
+    if (state_.measuring()) meter_.add_truth(*truth_);
   });
   bus_.subscribe(kCameraChannel, [this](const rt::Message& msg) {
     // Only the stamp is needed: read it in place rather than copy a frame.
-    if (!measuring_ || msg.size < 16 || read_be64(msg.data) != hibre::image_t::getHash()) return;
+    if (!state_.measuring() || msg.size < 16 || read_be64(msg.data) != hibre::image_t::getHash()) return;
     meter_.add_camera_frame(read_be64(msg.data + 8));
   });
   if (!follower_) return;
@@ -120,32 +120,28 @@ void MissionRun::on_launcher_event(const launcher::Event& e) {
   switch (e.kind) {
     case K::exited: {
       if (e.expected) return;
-      down_.insert(e.name);
+      const bool starting = state_.phase() == Phase::starting;
+      const RunState::ExitVerdict v =
+          state_.exited(e.name, e.status, starting ? log_tail(e.name) : std::string());
       liveness_.forget(e.name);
       if (follower_) follower_->leave(e.name);
       link_.forget_module(e.name);
       console_.line(e.message + (e.will_restart ? "" : "; not restarted"));
-      if (phase_ == Phase::starting) {
-        const bool refused = e.status && !e.status->signaled && e.status->code == 2;
-        fail_startup(mission::outcome::module_failed,
-                     "module '" + e.name + "' " + (e.status ? e.status->describe() : "ended") +
-                         " while starting" + log_tail(e.name),
-                     refused);
-      } else if (phase_ == Phase::running) {
+      if (v.kind == RunState::ExitVerdict::Kind::startup_failed)
+        fail_startup(mission::outcome::module_failed, v.message, v.bad_input);
+      else if (v.kind == RunState::ExitVerdict::Kind::dead)
         handle(mission::ModuleDead{e.name, e.will_restart});
-      }
       return;
     }
     case K::restarted:
-      pids_[e.name].push_back(e.pid);
-      down_.erase(e.name);
+      state_.restarted(e.name, e.pid);
       liveness_.expect(e.name, wall_s());
       if (follower_) follower_->join(e.name);
       console_.line(e.message);
       return;
     case K::gave_up:
       console_.line(e.message);
-      if (phase_ == Phase::running) handle(mission::ModuleDead{e.name, false});
+      if (state_.phase() == Phase::running) handle(mission::ModuleDead{e.name, false});
       return;
     case K::killed:
     case K::restart_scheduled:
@@ -156,7 +152,7 @@ void MissionRun::on_launcher_event(const launcher::Event& e) {
 }
 
 void MissionRun::on_silence(const Silence& s) {
-  if (phase_ == Phase::stopping) return;
+  if (state_.phase() == Phase::stopping) return;
   char buf[200];
   if (s.never_heard) {
     std::snprintf(buf, sizeof buf, "%s did not publish its status within %.1f s of its start",
@@ -205,11 +201,7 @@ void MissionRun::apply(const std::vector<mission::Action>& actions) {
             },
             [&](const mission::StopRobot&) {},  // sent with Finish, once the outcome is known
             [&](const mission::Finish& f) {
-              outcome_ = f.outcome;
-              message_ = f.message;
-              mission_wall_end_ = wall_s();
-              sim_end_ = sim_now_s();
-              measuring_ = false;
+              if (!state_.end(f.outcome, f.message, wall_s(), sim_now_s())) return;
               console_.end_progress();
               console_.line("mission ended: " + f.outcome + " (" + f.message + ")");
               stop_robot(f.outcome);
@@ -228,7 +220,7 @@ void MissionRun::publish_ack(int64_t tick) {
 }
 
 bool MissionRun::alive(const std::string& module) const {
-  return down_.count(module) == 0 && launcher_.has(module) &&
+  return !state_.down(module) && launcher_.has(module) &&
          launcher_.info(module).state == launcher::ProcessState::running;
 }
 
@@ -252,11 +244,7 @@ std::optional<double> MissionRun::sim_now_s() const {
 
 void MissionRun::fail_startup(const std::string& outcome, const std::string& message,
                               bool bad_input) {
-  if (!outcome_.empty()) return;
-  outcome_ = outcome;
-  message_ = message;
-  bad_input_ = bad_input_ || bad_input;
-  phase_ = Phase::stopping;
+  if (!state_.fail_startup(outcome, message, bad_input)) return;
   console_.end_progress();
   console_.line("the mission cannot start: " + message);
 }

@@ -37,7 +37,7 @@ bool write_atomically(const fs::path& path, const std::string& text, std::string
 
 void MissionRun::show_progress() {
   Progress p;
-  p.phase = phase_ == Phase::running ? "running" : "stopping";
+  p.phase = state_.phase() == Phase::running ? "running" : "stopping";
   if (const mission::TaskRecord* r = seq_.current()) {
     p.task = r->name;
     p.attempt = r->attempts;
@@ -45,9 +45,9 @@ void MissionRun::show_progress() {
     for (size_t i = 0; i < seq_.records().size(); ++i)
       if (&seq_.records()[i] == r) p.task_index = static_cast<int>(i) + 1;
   }
-  if (auto now = sim_now_s(); now && sim_start_) p.sim_s = *now - *sim_start_;
-  p.wall_s = mission_wall_start_ ? wall_s() - *mission_wall_start_ : 0;
-  for (const auto& m : down_) p.note += (p.note.empty() ? "" : ", ") + m + " down";
+  if (auto now = sim_now_s(); now && state_.sim_start()) p.sim_s = *now - *state_.sim_start();
+  p.wall_s = state_.wall_start() ? wall_s() - *state_.wall_start() : 0;
+  for (const auto& m : state_.down_modules()) p.note += (p.note.empty() ? "" : ", ") + m + " down";
   console_.progress(progress_line(p));
 }
 
@@ -73,20 +73,21 @@ int MissionRun::write_summary() {
   in.clock = config_.plan.lockstep ? "sim" : "wall";
   in.seed = config_.plan.seed;
   in.world_file = config_.world_file;
-  in.outcome = outcome_.empty() ? std::string(mission::outcome::aborted) : outcome_;
-  in.message = message_;
+  in.outcome = state_.ended() ? state_.outcome() : std::string(mission::outcome::aborted);
+  in.message = state_.message();
   in.tasks = &seq_.records();
   in.task_clock = &task_clock_;
   in.figures = meter_.figures();
   in.has_truth = meter_.figures().samples > 0;
-  if (sim_start_ && sim_end_) in.sim_time_s = *sim_end_ - *sim_start_;
-  if (mission_wall_start_)
-    in.wall_time_s = mission_wall_end_.value_or(wall_s()) - *mission_wall_start_;
-  in.startup_wall_s = mission_wall_start_.value_or(wall_s());
+  if (state_.sim_start() && state_.sim_end())
+    in.sim_time_s = *state_.sim_end() - *state_.sim_start();
+  if (state_.wall_start())
+    in.wall_time_s = state_.wall_end().value_or(wall_s()) - *state_.wall_start();
+  in.startup_wall_s = state_.wall_start().value_or(wall_s());
   for (const auto& p : launcher_.processes()) {
     ModuleReport r;
     r.name = p.name;
-    for (int pid : pids_[p.name]) r.pids.push_back(pid);
+    r.pids = state_.pids(p.name);
     r.restarts = p.restarts;
     r.state = launcher::to_string(p.state);
     r.last_exit = p.last_exit ? p.last_exit->describe() : "";
@@ -137,8 +138,7 @@ int MissionRun::write_summary() {
                   write_error + "); log " + recorder_->path() + " (" +
                   std::to_string(recorder_->events()) + " messages)");
   }
-  if (bad_input_) return kBadInput;
-  return success ? kSuccess : kFailure;
+  return state_.exit_code(success);
 }
 
 }  // namespace hibre::supervisor

@@ -1,0 +1,96 @@
+#include "run/run_state.hpp"
+
+#include <cstdio>
+
+namespace hibre::supervisor {
+
+void RunState::started(const std::string& module, int pid) { pids_[module].push_back(pid); }
+
+void RunState::restarted(const std::string& module, int pid) {
+  pids_[module].push_back(pid);
+  down_.erase(module);
+}
+
+RunState::ExitVerdict RunState::exited(const std::string& module,
+                                       const std::optional<launcher::ExitStatus>& status,
+                                       const std::string& log_tail) {
+  down_.insert(module);
+  ExitVerdict v;
+  switch (phase_) {
+    case Phase::starting:
+      v.kind = ExitVerdict::Kind::startup_failed;
+      // Exit code 2 before its first status: the module refused its input.
+      v.bad_input = status && !status->signaled && status->code == 2;
+      v.message = "module '" + module + "' " + (status ? status->describe() : "ended") +
+                  " while starting" + log_tail;
+      return v;
+    case Phase::running:
+      v.kind = ExitVerdict::Kind::dead;
+      return v;
+    case Phase::stopping:
+      return v;
+  }
+  return v;
+}
+
+std::vector<int> RunState::pids(const std::string& module) const {
+  auto it = pids_.find(module);
+  return it == pids_.end() ? std::vector<int>{} : it->second;
+}
+
+void RunState::begin(double wall_s, std::optional<double> sim_s) {
+  phase_ = Phase::running;
+  wall_start_ = wall_s;
+  sim_start_ = sim_s;
+  measuring_ = true;
+}
+
+bool RunState::end(const std::string& outcome, const std::string& message, double wall_s,
+                   std::optional<double> sim_s) {
+  if (ended()) return false;
+  outcome_ = outcome;
+  message_ = message;
+  wall_end_ = wall_s;
+  sim_end_ = sim_s;
+  measuring_ = false;
+  return true;
+}
+
+bool RunState::fail_startup(const std::string& outcome, const std::string& message,
+                            bool bad_input) {
+  if (ended()) return false;
+  outcome_ = outcome;
+  message_ = message;
+  bad_input_ = bad_input_ || bad_input;
+  phase_ = Phase::stopping;
+  return true;
+}
+
+std::optional<mission::AbortMission> RunState::collision(const Figures& f) {
+  if (!measuring_ || collision_reported_ || !f.first_collision_utime) return std::nullopt;
+  collision_reported_ = true;
+  char buf[160];
+  std::snprintf(buf, sizeof buf, "the robot touched %s at t = %.3f s (simulator's truth)",
+                f.first_collision_with.empty() ? "an obstacle" : f.first_collision_with.c_str(),
+                static_cast<double>(*f.first_collision_utime) * 1e-6);
+  return mission::AbortMission{buf, mission::outcome::collision};
+}
+
+std::vector<mission::Request> RunState::stop_requests(const mission::Mission& m,
+                                                      const std::string& outcome,
+                                                      bool base_can_disable) {
+  std::vector<mission::Request> requests;
+  if (m.stop) requests.push_back(*m.stop);
+  // A mission that cannot go on also disables the base, so that nothing
+  // drives it until someone enables it again.
+  if (outcome != mission::outcome::reached && m.module("base") && base_can_disable)
+    requests.push_back({"base", "Disable", nlohmann::json::object()});
+  return requests;
+}
+
+int RunState::exit_code(bool success) const {
+  if (bad_input_) return 2;
+  return success ? 0 : 1;
+}
+
+}  // namespace hibre::supervisor

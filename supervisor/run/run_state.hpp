@@ -1,0 +1,95 @@
+#pragma once
+// What a run is at each moment and what it must do next, given what the
+// supervisor's I/O loop saw (processes started and ended, the mission's
+// start and end, the ground truth's figures) and the times it read: the
+// decisions of app/MissionRun, without LCM, processes or a clock, so that
+// they are tested with made-up events (test/run_state_test.cpp).
+//
+// The rules: a run ends once (the first end wins: a collision after a
+// Finish, or a second signal, changes nothing); a module that exits while
+// starting fails the start, as bad input when it refused its parameters
+// (exit code 2 before its first status); one that exits while running is
+// dead for the sequencer, restarted or not; one that exits while stopping
+// was asked to. The robot is stopped with the mission's stop request, and
+// Disabled too when the mission did not reach its goal.
+#include <map>
+#include <optional>
+#include <set>
+#include <string>
+#include <vector>
+
+#include "launcher/exit_status.hpp"
+#include "mission/mission.hpp"
+#include "mission/sequencer.hpp"
+#include "run/figures.hpp"
+
+namespace hibre::supervisor {
+
+class RunState {
+ public:
+  enum class Phase { starting, running, stopping };
+
+  // What a process's unexpected end means.
+  struct ExitVerdict {
+    enum class Kind { startup_failed, dead, nothing } kind = Kind::nothing;
+    std::string message;     // for startup_failed: why the mission cannot start
+    bool bad_input = false;  // startup_failed because it refused its parameters
+  };
+
+  Phase phase() const { return phase_; }
+
+  // Processes (pids in the order they ran, restarts included).
+  void started(const std::string& module, int pid);
+  void restarted(const std::string& module, int pid);
+  // An end the launcher did not expect. `log_tail` is quoted in the message.
+  ExitVerdict exited(const std::string& module, const std::optional<launcher::ExitStatus>& status,
+                     const std::string& log_tail);
+  bool down(const std::string& module) const { return down_.count(module) != 0; }
+  const std::set<std::string>& down_modules() const { return down_; }
+  std::vector<int> pids(const std::string& module) const;
+
+  // The mission's span.
+  void begin(double wall_s, std::optional<double> sim_s);
+  bool measuring() const { return measuring_; }
+  // Ends the mission (outcome, why) at these times; false when it had ended
+  // already (then nothing changes and nothing more is to be done).
+  bool end(const std::string& outcome, const std::string& message, double wall_s,
+           std::optional<double> sim_s);
+  // The mission cannot start; false when it had already ended.
+  bool fail_startup(const std::string& outcome, const std::string& message, bool bad_input);
+  void stopping() { phase_ = Phase::stopping; }
+  bool ended() const { return !outcome_.empty(); }
+
+  // The first collision in the truth, while measuring: an AbortMission for
+  // the sequencer, once.
+  std::optional<mission::AbortMission> collision(const Figures& f);
+
+  // The requests that stop the robot at the end of a mission that ended
+  // with `outcome`. `base_can_disable`: the base has a Disable service.
+  static std::vector<mission::Request> stop_requests(const mission::Mission& m,
+                                                     const std::string& outcome,
+                                                     bool base_can_disable);
+
+  // `hibre run`'s exit status (RunExit: 0, 1, 2) once the summary says
+  // whether the run succeeded.
+  int exit_code(bool success) const;
+
+  const std::string& outcome() const { return outcome_; }  // empty until the end
+  const std::string& message() const { return message_; }
+  std::optional<double> wall_start() const { return wall_start_; }
+  std::optional<double> wall_end() const { return wall_end_; }
+  std::optional<double> sim_start() const { return sim_start_; }
+  std::optional<double> sim_end() const { return sim_end_; }
+
+ private:
+  Phase phase_ = Phase::starting;
+  std::string outcome_, message_;
+  bool bad_input_ = false;
+  bool measuring_ = false;
+  bool collision_reported_ = false;
+  std::optional<double> wall_start_, wall_end_, sim_start_, sim_end_;
+  std::set<std::string> down_;
+  std::map<std::string, std::vector<int>> pids_;
+};
+
+}  // namespace hibre::supervisor

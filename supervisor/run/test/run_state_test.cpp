@@ -1,0 +1,102 @@
+// RunState with made-up events: what a run is and what it does next.
+#include "run/run_state.hpp"
+
+#include <gtest/gtest.h>
+
+#include "mission/mission_parser.hpp"
+
+namespace hibre::supervisor {
+namespace {
+
+using Kind = RunState::ExitVerdict::Kind;
+using launcher::ExitStatus;
+
+const char* kMission = R"(world: empty_room
+timeout_s: 60
+modules:
+  - {name: sim, binary: hibre-sim}
+  - {name: base, binary: hibre-base}
+tasks:
+  - {name: a, module: base, service: SetVelocity, timeout_s: 6}
+)";
+
+TEST(RunState, AModuleRefusingItsParametersWhileStartingIsBadInput) {
+  RunState s;
+  s.started("base", 10);
+  const auto v = s.exited("base", ExitStatus::exited(2), "; base.log ends with: bad speed");
+  EXPECT_EQ(v.kind, Kind::startup_failed);
+  EXPECT_TRUE(v.bad_input);
+  EXPECT_EQ(v.message, "module 'base' exited with code 2 while starting; base.log ends with: bad speed");
+  EXPECT_TRUE(s.down("base"));
+  EXPECT_TRUE(s.fail_startup("module_failed", v.message, v.bad_input));
+  EXPECT_EQ(s.phase(), RunState::Phase::stopping);
+  EXPECT_EQ(s.exit_code(false), 2);
+}
+
+TEST(RunState, ACrashWhileStartingIsAFailureNotBadInput) {
+  RunState s;
+  const auto v = s.exited("sim", ExitStatus::killed(11), "");
+  EXPECT_EQ(v.kind, Kind::startup_failed);
+  EXPECT_FALSE(v.bad_input);
+  s.fail_startup("module_failed", v.message, v.bad_input);
+  EXPECT_EQ(s.exit_code(false), 1);
+}
+
+TEST(RunState, AnExitWhileRunningIsADeathAndARestartBringsItBack) {
+  RunState s;
+  s.started("base", 10);
+  s.begin(1.0, 0.0);
+  EXPECT_EQ(s.exited("base", ExitStatus::killed(9), "").kind, Kind::dead);
+  EXPECT_TRUE(s.down("base"));
+  s.restarted("base", 11);
+  EXPECT_FALSE(s.down("base"));
+  EXPECT_EQ(s.pids("base"), (std::vector<int>{10, 11}));
+  s.stopping();
+  EXPECT_EQ(s.exited("base", ExitStatus::exited(1), "").kind, Kind::nothing);
+}
+
+TEST(RunState, ARunEndsOnceAndTheFirstEndWins) {
+  RunState s;
+  s.begin(1.5, 0.25);
+  EXPECT_TRUE(s.measuring());
+  EXPECT_TRUE(s.end("reached", "all tasks done", 3.0, 10.25));
+  EXPECT_FALSE(s.measuring());
+  EXPECT_FALSE(s.end("supervisor_error", "late", 4.0, 11.0));
+  EXPECT_FALSE(s.fail_startup("aborted", "late", true));
+  EXPECT_EQ(s.outcome(), "reached");
+  EXPECT_EQ(*s.wall_end(), 3.0);
+  EXPECT_EQ(*s.sim_end() - *s.sim_start(), 10.0);
+  EXPECT_EQ(s.exit_code(true), 0);
+}
+
+TEST(RunState, TheFirstCollisionAbortsOnceAndOnlyWhileMeasuring) {
+  RunState s;
+  Figures f;
+  f.first_collision_utime = 2500000;
+  f.first_collision_with = "walls[2]";
+  EXPECT_FALSE(s.collision(f)) << "not measuring yet";
+  s.begin(0, 0.0);
+  const auto a = s.collision(f);
+  ASSERT_TRUE(a);
+  EXPECT_EQ(a->outcome, "collision");
+  EXPECT_EQ(a->reason, "the robot touched walls[2] at t = 2.500 s (simulator's truth)");
+  EXPECT_FALSE(s.collision(f)) << "once";
+}
+
+TEST(RunState, TheRobotIsStoppedAndDisabledUnlessTheGoalWasReached) {
+  const mission::Mission m = mission::parse_mission_text(kMission, "m.yaml");
+  auto names = [](const std::vector<mission::Request>& rs) {
+    std::string out;
+    for (const auto& r : rs) out += (out.empty() ? "" : " ") + r.module + "." + r.service;
+    return out;
+  };
+  EXPECT_EQ(names(RunState::stop_requests(m, "reached", true)), "base.Stop");
+  EXPECT_EQ(names(RunState::stop_requests(m, "timeout", true)), "base.Stop base.Disable");
+  EXPECT_EQ(names(RunState::stop_requests(m, "timeout", false)), "base.Stop");
+  mission::Mission none = m;
+  none.stop.reset();
+  EXPECT_EQ(names(RunState::stop_requests(none, "collision", true)), "base.Disable");
+}
+
+}  // namespace
+}  // namespace hibre::supervisor
