@@ -4,14 +4,17 @@
 # that keep hostile bytes out of messages and JSON.
 add_library(hibre_strict_yaml STATIC
   error.cpp
+  fields.cpp
   load.cpp
+  strict_map.cpp
   text.cpp)
 # Included as "strict_yaml/<name>.hpp".
 target_include_directories(hibre_strict_yaml PUBLIC ${PROJECT_SOURCE_DIR}/libs)
-target_link_libraries(hibre_strict_yaml PUBLIC yaml-cpp)
+target_link_libraries(hibre_strict_yaml PUBLIC yaml-cpp Eigen3::Eigen)
 hibre_warnings(hibre_strict_yaml)
 
 hibre_gtest(hibre_strict_yaml_test
   test/load_test.cpp
+  test/strict_map_test.cpp
   test/text_test.cpp)
 target_link_libraries(hibre_strict_yaml_test PRIVATE hibre_strict_yaml)

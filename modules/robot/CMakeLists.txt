@@ -1,7 +1,6 @@
 # The robot model of the paper's Section V: geometry and limits (YAML presets),
 # base kinematics (eq. 13) and the camera Jacobian (eq. 14-15). A pure core.
 add_library(hibre_robot STATIC
-  strict_yaml.cpp
   geometry.cpp
   geometry_yaml.cpp
   kinematics.cpp)

@@ -4,7 +4,6 @@ add_library(hibre_mission STATIC
   mission.cpp
   exception_policy.cpp
   success_criteria.cpp
-  yaml_fields.cpp
   yaml_json.cpp
   mission_parser.cpp
   sequencer.cpp)

@@ -1,4 +1,4 @@
-#include "mission/yaml_fields.hpp"
+#include "strict_yaml/fields.hpp"
 
 #include <algorithm>
 #include <cerrno>
@@ -6,7 +6,7 @@
 #include <cstdlib>
 #include <set>
 
-namespace hibre::mission {
+namespace hibre::strict_yaml {
 namespace {
 
 const char* type_name(const YAML::Node& node) {
@@ -27,7 +27,7 @@ const char* type_name(const YAML::Node& node) {
 
 [[noreturn]] void fail_at(const YAML::Node& node, const std::string& file,
                           const std::string& message) {
-  throw MissionError(location(node, file), message);
+  throw Error(location(node, file), message);
 }
 
 // A plain scalar (not quoted): numbers and booleans are written plain.
@@ -59,9 +59,7 @@ size_t edit_distance(const std::string& a, const std::string& b) {
 
 }  // namespace
 
-SourceLocation location(const YAML::Node& node, const std::string& file) {
-  return strict_yaml::mark_of(node, file);
-}
+Mark location(const YAML::Node& node, const std::string& file) { return mark_of(node, file); }
 
 std::string as_string(const YAML::Node& node, const std::string& file, const std::string& what) {
   if (!node.IsScalar()) fail_at(node, file, what + ": expected a string, got " + type_name(node));
@@ -157,7 +155,7 @@ YAML::Node YamlFields::required(const std::string& key) const {
 
 std::string YamlFields::name(const std::string& key) const { return what_ + "." + key; }
 
-SourceLocation YamlFields::where(const std::string& key) const {
+Mark YamlFields::where(const std::string& key) const {
   // A null value's own mark points past it; its key's mark is where it was written.
   for (auto it = map_.begin(); it != map_.end(); ++it) {
     if (it->first.Scalar() != key) continue;
@@ -167,7 +165,7 @@ SourceLocation YamlFields::where(const std::string& key) const {
 }
 
 void YamlFields::fail(const std::string& key, const std::string& message) const {
-  throw MissionError(where(key), message);
+  throw Error(where(key), message);
 }
 
 std::string YamlFields::string(const std::string& key) const {
@@ -206,4 +204,4 @@ std::optional<double> YamlFields::optional_positive(const std::string& key) cons
   return positive(key);
 }
 
-}  // namespace hibre::mission
+}  // namespace hibre::strict_yaml

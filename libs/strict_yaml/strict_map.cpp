@@ -1,12 +1,13 @@
-#include "robot/strict_yaml.hpp"
+#include "strict_yaml/strict_map.hpp"
 
+#include "strict_yaml/fields.hpp"
 #include "strict_yaml/load.hpp"
 
 #include <cmath>
 #include <sstream>
 #include <utility>
 
-namespace hibre::robot {
+namespace hibre::strict_yaml {
 
 namespace {
 
@@ -30,8 +31,8 @@ int line_of(const YAML::Node& node) {
 
 YAML::Node load_yaml_file(const std::string& path) {
   try {
-    return strict_yaml::load_file(path);
-  } catch (const strict_yaml::Error& e) {
+    return load_file(path);
+  } catch (const Error& e) {
     throw FileError(path, e.where().line, e.message());
   }
 }
@@ -221,10 +222,13 @@ void StrictMap::finish() const {
     if (!read_.count(key)) {
       std::string known;
       for (const auto& k : read_) known += (known.empty() ? "" : ", ") + k;
+      const std::string hint = nearest(key, {read_.begin(), read_.end()});
       throw FileError(file_, line_of(kv.first),
-                      "unknown key '" + path_of(key) + "' (known keys here: " + known + ")");
+                      "unknown key '" + path_of(key) + "'" +
+                          (hint.empty() ? "" : " (did you mean '" + hint + "'?)") +
+                          " (known keys here: " + known + ")");
     }
   }
 }
 
-}  // namespace hibre::robot
+}  // namespace hibre::strict_yaml
