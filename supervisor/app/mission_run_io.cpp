@@ -152,26 +152,17 @@ void MissionRun::on_launcher_event(const launcher::Event& e) {
 }
 
 void MissionRun::on_silence(const Silence& s) {
-  if (state_.phase() == Phase::stopping) return;
-  char buf[200];
-  if (s.never_heard) {
-    std::snprintf(buf, sizeof buf, "%s did not publish its status within %.1f s of its start",
-                  s.module.c_str(), s.silent_s);
-  } else {
-    std::snprintf(buf, sizeof buf, "%s published no status for %.3f s: declared dead",
-                  s.module.c_str(), s.silent_s);
+  const bool known = launcher_.has(s.module);
+  const launcher::ProcessInfo p = known ? launcher_.info(s.module) : launcher::ProcessInfo{};
+  const bool running = known && p.state == launcher::ProcessState::running;
+  const RunState::SilenceVerdict v = state_.silence(s, running);
+  if (v.message.empty()) return;
+  if (v.kill) {
+    ::kill(-p.pid, SIGKILL);
+    console_.line(v.message + "; SIGKILL sent to pid " + std::to_string(p.pid));
+    return;
   }
-  // Its process may still run (hung): kill it, so that the launcher reports
-  // its end and applies its restart policy like for any other death.
-  if (launcher_.has(s.module)) {
-    const launcher::ProcessInfo p = launcher_.info(s.module);
-    if (p.state == launcher::ProcessState::running) {
-      ::kill(-p.pid, SIGKILL);
-      console_.line(std::string(buf) + "; SIGKILL sent to pid " + std::to_string(p.pid));
-      return;
-    }
-  }
-  console_.line(buf);
+  console_.line(v.message);
 }
 
 void MissionRun::handle(const mission::Event& e) {

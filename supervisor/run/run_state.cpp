@@ -33,6 +33,22 @@ RunState::ExitVerdict RunState::exited(const std::string& module,
   return v;
 }
 
+RunState::SilenceVerdict RunState::silence(const Silence& s, bool process_running) const {
+  SilenceVerdict v;
+  if (phase_ == Phase::stopping) return v;
+  char buf[200];
+  if (s.never_heard) {
+    std::snprintf(buf, sizeof buf, "%s did not publish its status within %.1f s of its start",
+                  s.module.c_str(), s.silent_s);
+  } else {
+    std::snprintf(buf, sizeof buf, "%s published no status for %.3f s: declared dead",
+                  s.module.c_str(), s.silent_s);
+  }
+  v.message = buf;
+  v.kill = process_running;
+  return v;
+}
+
 std::vector<int> RunState::pids(const std::string& module) const {
   auto it = pids_.find(module);
   return it == pids_.end() ? std::vector<int>{} : it->second;

@@ -22,6 +22,7 @@
 #include "mission/mission.hpp"
 #include "mission/sequencer.hpp"
 #include "run/figures.hpp"
+#include "run/liveness.hpp"
 
 namespace hibre::supervisor {
 
@@ -44,6 +45,16 @@ class RunState {
   // An end the launcher did not expect. `log_tail` is quoted in the message.
   ExitVerdict exited(const std::string& module, const std::optional<launcher::ExitStatus>& status,
                      const std::string& log_tail);
+  // A module gone silent (Liveness): what to say, and whether to SIGKILL
+  // it. A process that still runs is hung: killed, so that the launcher
+  // reports its end and applies its restart policy as for any death. While
+  // stopping, silences are expected and mean nothing (empty message).
+  struct SilenceVerdict {
+    std::string message;
+    bool kill = false;
+  };
+  SilenceVerdict silence(const Silence& s, bool process_running) const;
+
   bool down(const std::string& module) const { return down_.count(module) != 0; }
   const std::set<std::string>& down_modules() const { return down_; }
   std::vector<int> pids(const std::string& module) const;

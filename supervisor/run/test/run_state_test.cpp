@@ -83,6 +83,21 @@ TEST(RunState, TheFirstCollisionAbortsOnceAndOnlyWhileMeasuring) {
   EXPECT_FALSE(s.collision(f)) << "once";
 }
 
+TEST(RunState, AHungModuleIsKilledAndAGoneOneOnlyReported) {
+  RunState s;
+  s.begin(0, 0.0);
+  const auto hung = s.silence({"servo", false, 0.5123}, true);
+  EXPECT_EQ(hung.message, "servo published no status for 0.512 s: declared dead");
+  EXPECT_TRUE(hung.kill);
+  const auto gone = s.silence({"servo", false, 0.6}, false);
+  EXPECT_FALSE(gone.kill);
+  const auto never = s.silence({"tracker", true, 15.0}, true);
+  EXPECT_EQ(never.message, "tracker did not publish its status within 15.0 s of its start");
+  s.stopping();
+  EXPECT_TRUE(s.silence({"servo", false, 3.0}, true).message.empty()) << "expected while stopping";
+  EXPECT_FALSE(s.silence({"servo", false, 3.0}, true).kill);
+}
+
 TEST(RunState, TheRobotIsStoppedAndDisabledUnlessTheGoalWasReached) {
   const mission::Mission m = mission::parse_mission_text(kMission, "m.yaml");
   auto names = [](const std::vector<mission::Request>& rs) {
