@@ -75,7 +75,9 @@ BAD_WORLDS = [
     ("wall with from == to", ROBOT + "walls:\n  - {from: [2, 2], to: [2, 2], thickness: 0.1,"
      " height: 1.0, gray: 200}\n", "from"),
     ("empty file", "", "w.yaml"),
-    ("100 MB file", None, "larger than"),
+    # The bound of every strict YAML file (8 MiB), or the loader's own for
+    # worlds (1 MB) where it has one: either refuses it unread.
+    ("100 MB file", None, ("is larger than", "MB: a world file may have at most")),
 ]
 
 
@@ -102,7 +104,8 @@ class BadWorlds(Tmp):
                 code, err = run(GOOD_MISSION(self), "--world", world, "--out", out)
                 self.assertEqual(code, 2, err)
                 self.assertIn(world, err)
-                self.assertIn(words, err)
+                alternatives = words if isinstance(words, tuple) else (words,)
+                self.assertTrue(any(w in err for w in alternatives), err)
                 self.assertNotIn("started", err)
                 self.assertFalse(os.path.exists(out), "no run folder for a refused world")
                 code, err = check(GOOD_MISSION(self), "--world", world)
