@@ -1,6 +1,10 @@
 // MissionRun's reports: the progress line while it runs, summary.json and
 // the last lines at the end.
+#include <unistd.h>
+
+#include <cerrno>
 #include <cstdio>
+#include <cstring>
 #include <deque>
 #include <filesystem>
 #include <fstream>
@@ -11,11 +15,29 @@
 namespace hibre::supervisor {
 namespace {
 namespace fs = std::filesystem;
+
+// Writes `text` to a temporary file beside `path`, then renames it: a
+// reader (or a full disk) sees the whole file or none, never a torn one.
+bool write_atomically(const fs::path& path, const std::string& text, std::string* error) {
+  const fs::path tmp = path.string() + ".tmp";
+  std::FILE* f = std::fopen(tmp.c_str(), "wb");
+  bool ok = f != nullptr;
+  errno = 0;
+  if (ok) ok = std::fwrite(text.data(), 1, text.size(), f) == text.size();
+  if (ok) ok = std::fflush(f) == 0 && ::fsync(::fileno(f)) == 0;
+  const int write_errno = errno;
+  if (f != nullptr && std::fclose(f) != 0 && ok) ok = false;
+  if (ok && std::rename(tmp.c_str(), path.c_str()) == 0) return true;
+  *error = std::strerror(write_errno != 0 ? write_errno : errno != 0 ? errno : EIO);
+  std::remove(tmp.c_str());
+  return false;
+}
+
 }  // namespace
 
 void MissionRun::show_progress() {
   Progress p;
-  p.phase = phase_ == Phase::running ? "running" : "stopping";
+  p.phase = state_.phase() == Phase::running ? "running" : "stopping";
   if (const mission::TaskRecord* r = seq_.current()) {
     p.task = r->name;
     p.attempt = r->attempts;
@@ -23,9 +45,9 @@ void MissionRun::show_progress() {
     for (size_t i = 0; i < seq_.records().size(); ++i)
       if (&seq_.records()[i] == r) p.task_index = static_cast<int>(i) + 1;
   }
-  if (auto now = sim_now_s(); now && sim_start_) p.sim_s = *now - *sim_start_;
-  p.wall_s = mission_wall_start_ ? wall_s() - *mission_wall_start_ : 0;
-  for (const auto& m : down_) p.note += (p.note.empty() ? "" : ", ") + m + " down";
+  if (auto now = sim_now_s(); now && state_.sim_start()) p.sim_s = *now - *state_.sim_start();
+  p.wall_s = state_.wall_start() ? wall_s() - *state_.wall_start() : 0;
+  for (const auto& m : state_.down_modules()) p.note += (p.note.empty() ? "" : ", ") + m + " down";
   console_.progress(progress_line(p));
 }
 
@@ -51,20 +73,21 @@ int MissionRun::write_summary() {
   in.clock = config_.plan.lockstep ? "sim" : "wall";
   in.seed = config_.plan.seed;
   in.world_file = config_.world_file;
-  in.outcome = outcome_.empty() ? std::string(mission::outcome::aborted) : outcome_;
-  in.message = message_;
+  in.outcome = state_.ended() ? state_.outcome() : std::string(mission::outcome::aborted);
+  in.message = state_.message();
   in.tasks = &seq_.records();
   in.task_clock = &task_clock_;
   in.figures = meter_.figures();
   in.has_truth = meter_.figures().samples > 0;
-  if (sim_start_ && sim_end_) in.sim_time_s = *sim_end_ - *sim_start_;
-  if (mission_wall_start_)
-    in.wall_time_s = mission_wall_end_.value_or(wall_s()) - *mission_wall_start_;
-  in.startup_wall_s = mission_wall_start_.value_or(wall_s());
+  if (state_.sim_start() && state_.sim_end())
+    in.sim_time_s = *state_.sim_end() - *state_.sim_start();
+  if (state_.wall_start())
+    in.wall_time_s = state_.wall_end().value_or(wall_s()) - *state_.wall_start();
+  in.startup_wall_s = state_.wall_start().value_or(wall_s());
   for (const auto& p : launcher_.processes()) {
     ModuleReport r;
     r.name = p.name;
-    for (int pid : pids_[p.name]) r.pids.push_back(pid);
+    r.pids = state_.pids(p.name);
     r.restarts = p.restarts;
     r.state = launcher::to_string(p.state);
     r.last_exit = p.last_exit ? p.last_exit->describe() : "";
@@ -74,14 +97,16 @@ int MissionRun::write_summary() {
   in.log_file = "run.lcmlog";
   in.log_events = recorder_->events();
   in.log_channels = recorder_->channels();
+  if (recorder_->failed()) {
+    in.log_error = "writing it failed (" + recorder_->error() + ")";
+    in.log_lost = recorder_->lost();
+  }
 
   const nlohmann::json summary = make_summary(in);
   const fs::path path = fs::path(config_.out_dir) / "summary.json";
-  {
-    std::ofstream out(path);
-    out << summary.dump(2) << '\n';
-  }
-  const bool success = summary["success"].get<bool>();
+  std::string write_error;
+  const bool written = write_atomically(path, dump_json(summary, 2) + "\n", &write_error);
+  const bool success = summary["success"].get<bool>() && written;
   std::string figures;
   char buf[256];
   if (!summary["sim_time_s"].is_null() && !summary["real_time_factor"].is_null()) {
@@ -100,10 +125,20 @@ int MissionRun::write_summary() {
   console_.line(std::string(success ? "SUCCESS" : "FAILURE") + ": outcome " + in.outcome +
                 (figures.empty() ? "" : "; " + figures));
   for (const auto& f : summary["failed_criteria"]) console_.line("  failed: " + f.get<std::string>());
-  console_.line("log " + recorder_->path() + " (" + std::to_string(recorder_->events()) +
-                " messages); summary " + path.string());
-  if (bad_input_) return kBadInput;
-  return success ? kSuccess : kFailure;
+  if (recorder_->failed()) {
+    console_.line("ERROR: the log is incomplete: writing it failed (" + recorder_->error() +
+                  "); it holds the first " + std::to_string(recorder_->events()) + " messages, " +
+                  std::to_string(recorder_->lost()) + " were lost");
+  }
+  if (written) {
+    console_.line("log " + recorder_->path() + " (" + std::to_string(recorder_->events()) +
+                  " messages); summary " + path.string());
+  } else {
+    console_.line("ERROR: the summary is lost: cannot write " + path.string() + " (" +
+                  write_error + "); log " + recorder_->path() + " (" +
+                  std::to_string(recorder_->events()) + " messages)");
+  }
+  return state_.exit_code(success);
 }
 
 }  // namespace hibre::supervisor

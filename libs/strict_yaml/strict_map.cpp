@@ -1,18 +1,15 @@
-#include "robot/strict_yaml.hpp"
+#include "strict_yaml/strict_map.hpp"
+
+#include "strict_yaml/fields.hpp"
+#include "strict_yaml/load.hpp"
 
 #include <cmath>
 #include <sstream>
 #include <utility>
 
-namespace hibre::robot {
+namespace hibre::strict_yaml {
 
 namespace {
-
-std::string format(const std::string& file, int line, const std::string& message) {
-  std::ostringstream s;
-  s << file << ":" << line << ": " << message;
-  return s.str();
-}
 
 const char* type_name(const YAML::Node& n) {
   switch (n.Type()) {
@@ -26,9 +23,6 @@ const char* type_name(const YAML::Node& n) {
 
 }  // namespace
 
-FileError::FileError(const std::string& file, int line, const std::string& message)
-    : std::runtime_error(format(file, line, message)), file_(file), line_(line), message_(message) {}
-
 int line_of(const YAML::Node& node) {
   if (!node.IsDefined()) return 0;
   const YAML::Mark m = node.Mark();
@@ -37,11 +31,9 @@ int line_of(const YAML::Node& node) {
 
 YAML::Node load_yaml_file(const std::string& path) {
   try {
-    return YAML::LoadFile(path);
-  } catch (const YAML::BadFile&) {
-    throw FileError(path, 0, "cannot open file");
-  } catch (const YAML::ParserException& e) {
-    throw FileError(path, e.mark.is_null() ? 0 : e.mark.line + 1, "YAML syntax error: " + e.msg);
+    return load_file(path);
+  } catch (const Error& e) {
+    throw FileError(path, e.where().line, e.message());
   }
 }
 
@@ -230,10 +222,13 @@ void StrictMap::finish() const {
     if (!read_.count(key)) {
       std::string known;
       for (const auto& k : read_) known += (known.empty() ? "" : ", ") + k;
+      const std::string hint = nearest(key, {read_.begin(), read_.end()});
       throw FileError(file_, line_of(kv.first),
-                      "unknown key '" + path_of(key) + "' (known keys here: " + known + ")");
+                      "unknown key '" + path_of(key) + "'" +
+                          (hint.empty() ? "" : " (did you mean '" + hint + "'?)") +
+                          " (known keys here: " + known + ")");
     }
   }
 }
 
-}  // namespace hibre::robot
+}  // namespace hibre::strict_yaml
