@@ -1,0 +1,236 @@
+#include "avoid/avoid.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <stdexcept>
+
+namespace hibre::avoid {
+
+namespace {
+double wrap(double a) { return std::remainder(a, 2 * M_PI); }
+double sign(double x) { return x < 0 ? -1.0 : 1.0; }
+
+Vec2 goal_in_base(const robot::BasePose& odom, const Vec2& goal) {
+  const double c = std::cos(odom.theta), s = std::sin(odom.theta);
+  const Vec2 d = goal - Vec2(odom.x, odom.y);
+  return {c * d.x() + s * d.y(), -s * d.x() + c * d.y()};
+}
+}  // namespace
+
+const char* mode_name(Mode m) {
+  switch (m) {
+    case Mode::idle: return "idle";
+    case Mode::repulse: return "repulse";
+    case Mode::goal: return "goal";
+    case Mode::follow_left: return "follow_left";
+    case Mode::follow_right: return "follow_right";
+    case Mode::back_up: return "back_up";
+    case Mode::arrived: return "arrived";
+  }
+  return "?";
+}
+
+Avoid::Avoid(const Config& config, const Robot& robot)
+    : config_(config), robot_(robot), outline_(robot.geometry.footprint) {
+  validate(config_);
+  validate(robot_);
+}
+
+void Avoid::reset() {
+  state_ = AvoidState{};
+  started_ = false;
+}
+
+Output Avoid::step(const Input& in) {
+  if (!std::isfinite(in.time) || !std::isfinite(in.odom.x) || !std::isfinite(in.odom.y) ||
+      !std::isfinite(in.odom.theta))
+    throw std::invalid_argument("avoid: time and odometry pose must be finite");
+  if (in.goal && !in.goal->allFinite()) throw std::invalid_argument("avoid: the goal must be finite");
+  if (started_ && in.time < last_time_)
+    throw std::invalid_argument("avoid: time went back from " + std::to_string(last_time_) + " to " +
+                                std::to_string(in.time));
+  scan_pts_.clear();
+  scan_points(in.scan, robot_.laser, scan_pts_);
+  started_ = true;
+  last_time_ = in.time;
+
+  const double fov_min = in.scan.angle_min;
+  const double fov_max = in.scan.angle_min + std::max(0, in.scan.n - 1) * in.scan.angle_increment;
+  state_.memory.update(in.odom, scan_pts_, robot_.laser, fov_min, fov_max, config_.memory_radius,
+                       config_.memory_max);
+  all_pts_ = scan_pts_;
+  state_.memory.recalled(in.odom, all_pts_);
+
+  // Extended field: weigh points by the direction of motion (backward while backing up).
+  const double motion = state_.mode == Mode::back_up ? M_PI : 0.0;
+  const Repulsion rep = repulsion(all_pts_, outline_, config_, motion);
+  Output out;
+  out.active = rep.any;
+  out.force = rep.force;
+  out.has_nearest = rep.seen;
+  out.nearest_range = rep.nearest;
+  out.nearest_bearing = rep.nearest_bearing;
+  if (in.goal) {
+    goal_mode(in, all_pts_, rep, out);
+  } else {
+    repulse_mode(rep, out);
+  }
+  state_.mode = out.mode;
+  out.q_rep = robot::to_wheels(robot_.geometry, {out.v, out.omega, 0});
+  return out;
+}
+
+void Avoid::repulse_mode(const Repulsion& rep, Output& out) {
+  if (!rep.any) {
+    out.mode = Mode::idle;
+    return;
+  }
+  out.mode = Mode::repulse;
+  const Vec2 f = rep.force;
+  // Head-on, the force has no lateral part and the robot would only stop (and
+  // freeze against whatever pulls it forward): turn it around the obstacle,
+  // on the side the force last clearly pointed to (hysteresis).
+  if (std::abs(f.y()) > 0.2 * f.norm()) state_.tangent_sign = f.y() < 0 ? -1 : 1;
+  const double tangential = state_.tangent_sign * std::max(0.0, -f.x());
+  out.v = std::clamp(f.x(), -config_.v_max, config_.v_max);
+  out.omega = std::clamp(config_.turn_gain * (f.y() + tangential), -config_.omega_max, config_.omega_max);
+}
+
+double Avoid::follow_heading(int side, const Repulsion& rep) const {
+  const int k_n = config_.directions;
+  // From the wall's bearing, turn away from it (clockwise for a wall on the
+  // left) to the first heading open for follow_distance: that heading skirts
+  // the wall, and wraps around its end when the wall falls behind.
+  const double wall = rep.seen && rep.nearest < config_.influence_distance ? rep.nearest_bearing
+                                                                            : side * M_PI / 2;
+  const int start = direction_index(wall, k_n);
+  for (int i = 0; i < k_n; ++i) {
+    const int k = (((start - side * i) % k_n) + k_n) % k_n;
+    if (open_[static_cast<size_t>(k)] >= config_.follow_distance) return direction_angle(k, k_n);
+  }
+  return 0;
+}
+
+void Avoid::goal_mode(const Input& in, const std::vector<Vec2>& pts, const Repulsion& rep, Output& out) {
+  const Config& c = config_;
+  AvoidState& s = state_;
+  const Vec2 g = goal_in_base(in.odom, *in.goal);
+  const double dist = g.norm(), gamma = std::atan2(g.y(), g.x());
+  if (dist <= c.goal_tolerance) {
+    out.mode = Mode::arrived;
+    s.monitoring = false;
+    return;
+  }
+  // Progress monitor: the time since the goal last got progress_distance closer.
+  if (!s.monitoring || dist < s.best_distance - c.progress_distance) {
+    s.best_distance = dist;
+    s.best_time = in.time;
+    s.monitoring = true;
+  }
+  open_distances(pts, c.pass_radius, c.directions, c.lookahead, open_);
+  // Out of the laser's view only the short memory speaks: no farther than it.
+  const double blind = std::max(0.0, c.memory_radius - c.pass_radius);
+  for (int k = 0; k < c.directions; ++k) {
+    if (std::abs(wrap(direction_angle(k, c.directions) - robot_.laser.yaw)) > M_PI / 2)
+      open_[static_cast<size_t>(k)] = std::min(open_[static_cast<size_t>(k)], blind);
+  }
+  const double need = std::min(c.lookahead, dist);
+  const bool goal_open = open_[static_cast<size_t>(direction_index(gamma, c.directions))] >= need;
+
+  Mode mode = s.mode;
+  if (mode != Mode::goal && mode != Mode::follow_left && mode != Mode::follow_right && mode != Mode::back_up)
+    mode = Mode::goal;
+  if (mode == Mode::back_up && in.time - s.back_up_since > c.back_up_time) mode = s.before_back_up;
+  if (mode == Mode::goal && in.time - s.best_time > c.progress_window) {
+    // A trap: follow the boundary, starting on alternate sides trap after trap.
+    mode = s.traps % 2 == 0 ? Mode::follow_right : Mode::follow_left;
+    ++s.traps;
+    s.hit_distance = dist;
+    s.follow_since = in.time;
+  }
+  if ((mode == Mode::follow_left || mode == Mode::follow_right)) {
+    if (dist < s.hit_distance - c.leave_margin && goal_open) {
+      mode = Mode::goal;
+      s.best_distance = dist;
+      s.best_time = in.time;
+    } else if (in.time - s.follow_since > c.follow_max) {
+      mode = mode == Mode::follow_left ? Mode::follow_right : Mode::follow_left;
+      s.follow_since = in.time;
+    }
+  }
+
+  double phi = 0;
+  if (mode == Mode::follow_left || mode == Mode::follow_right) {
+    phi = follow_heading(mode == Mode::follow_left ? 1 : -1, rep);
+  } else {
+    // VFH+'s choice among the open headings: near the goal's bearing, near the
+    // current heading, near the last choice (which stops flip-flops between two
+    // gaps); if none is open far enough, the most open one.
+    const double prev = s.has_previous ? wrap(s.previous_heading - in.odom.theta) : gamma;
+    double best = 1e18, most_open = -1, most_open_phi = 0;
+    bool found = false;
+    for (int k = 0; k < c.directions; ++k) {
+      const double a = direction_angle(k, c.directions), o = open_[static_cast<size_t>(k)];
+      const double cost = c.cost_goal * std::abs(wrap(a - gamma)) + c.cost_heading * std::abs(a) +
+                          c.cost_previous * std::abs(wrap(a - prev));
+      if (o >= need && cost < best) best = cost, phi = a, found = true;
+      if (o > most_open + 1e-9) most_open = o, most_open_phi = a;
+    }
+    if (!found) phi = most_open_phi;
+  }
+  s.previous_heading = in.odom.theta + phi;
+  s.has_previous = true;
+  out.heading = phi;
+
+  if (mode == Mode::back_up) {
+    if (back_up(pts, rep, out)) return;
+    mode = s.before_back_up;
+  }
+  out.mode = mode;
+  if (drive_toward(phi, pts, rep, out)) return;
+  // Nothing forward or in place is safe: back up, or stand still.
+  s.before_back_up = mode;
+  s.back_up_since = in.time;
+  if (back_up(pts, rep, out)) return;
+  out.v = out.omega = 0;
+}
+
+bool Avoid::drive_toward(double phi, const std::vector<Vec2>& pts, const Repulsion& rep, Output& out) {
+  const Config& c = config_;
+  // The attractive pull along phi, bent by the repulsion (the potential
+  // field's sum), gives the heading error to steer.
+  const Vec2 f = Vec2(std::cos(phi), std::sin(phi)) + c.repulsion_weight * rep.force / c.v_max;
+  const double psi = std::atan2(f.y(), f.x());
+  const double omega = std::clamp(c.turn_gain * psi, -c.omega_max, c.omega_max);
+  double v = std::abs(psi) > 1.2 ? 0.0 : c.v_max * std::cos(psi);
+  const double ahead = open_[static_cast<size_t>(direction_index(0, c.directions))];
+  v = std::min(v, std::sqrt(2 * c.accel * std::max(0.0, ahead - c.margin)));
+  if (rep.seen) v *= std::clamp((rep.nearest - c.margin) / c.slow_distance, 0.3, 1.0);
+  const double tries[][2] = {{v, omega}, {0.5 * v, omega}, {0.25 * v, omega}, {0, omega},
+                             {0, sign(psi) * c.omega_max}};
+  for (const auto& t : tries) {
+    if (time_to_contact(pts, outline_, t[0], t[1], c.margin, c.horizon) > c.horizon) {
+      out.v = t[0];
+      out.omega = t[1];
+      return true;
+    }
+  }
+  return false;
+}
+
+bool Avoid::back_up(const std::vector<Vec2>& pts, const Repulsion& rep, Output& out) {
+  const Config& c = config_;
+  // Reversing while turning the nose away from the nearest point opens the way ahead.
+  const double turn = rep.seen ? -sign(rep.nearest_bearing) * 0.5 * c.omega_max : 0.0;
+  for (double w : {turn, 0.0}) {
+    if (time_to_contact(pts, outline_, -c.v_back, w, c.margin, 0.5 * c.horizon) > 0.5 * c.horizon) {
+      out.v = -c.v_back;
+      out.omega = w;
+      out.mode = Mode::back_up;
+      return true;
+    }
+  }
+  return false;
+}
+
+}  // namespace hibre::avoid

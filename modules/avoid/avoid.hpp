@@ -1,0 +1,101 @@
+#pragma once
+// AVOID, the paper's obstacle-avoidance module (Section III, after Khatib and
+// Chatila 1995), as a pure core: from the latest scan, the odometry pose and
+// the time, the repulsive force, the nearest obstacle and the base's
+// repulsive velocities q_r^rep; with a goal, a goal-directed mode that drives
+// there on its own. No LCM, no clock: time and pose are inputs, and all state
+// (mode, hysteresis, progress monitor, point memory) is in AvoidState.
+//
+// Modes (README.md says why each exists):
+//  - idle: no obstacle within the influence distance, no goal: q_rep = 0.
+//  - repulse: no goal; q_rep pushes away from what is near, with a
+//    tangential term so that a head-on obstacle makes the robot turn, not stop.
+//  - goal: the attractive potential pulls toward the goal along the open
+//    heading nearest to it (VFH+'s polar choice), bent by the repulsion.
+//  - follow_left / follow_right: the progress monitor saw no progress, so the
+//    robot follows the obstacle's boundary (wall on that side) until it is
+//    closer to the goal than where it met it and the goal's heading is open.
+//  - back_up: nothing ahead is safe; the robot reverses, if that is safe.
+//  - arrived: within goal_tolerance of the goal.
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "avoid/config.hpp"
+#include "avoid/field.hpp"
+#include "avoid/points.hpp"
+#include "robot/kinematics.hpp"
+
+namespace hibre::avoid {
+
+enum class Mode { idle, repulse, goal, follow_left, follow_right, back_up, arrived };
+const char* mode_name(Mode m);
+
+struct Input {
+  double time = 0;                 // s, any origin, never going back
+  robot::BasePose odom;            // the base in the odometry frame
+  ScanView scan;                   // the latest scan
+  std::optional<Vec2> goal;        // in the odometry frame: goal mode
+};
+
+struct Output {
+  bool active = false;        // an obstacle is within the influence distance
+  Vec2 force{0, 0};           // the repulsive force (m/s, base frame)
+  bool has_nearest = false;
+  double nearest_range = 0;   // footprint to the nearest obstacle point (m)
+  double nearest_bearing = 0; // its bearing from C (rad, base frame)
+  double v = 0, omega = 0;    // the base's velocities (m/s, rad/s)
+  robot::WheelCommand q_rep;  // the same as wheel speeds (q_pl = 0)
+  Mode mode = Mode::idle;
+  double heading = 0;         // the heading the goal mode steers to (rad, base frame)
+};
+
+// Everything a step remembers, visible so tests and logs can see it.
+struct AvoidState {
+  Mode mode = Mode::idle;
+  int tangent_sign = 1;          // repulse: which way a head-on obstacle is turned around
+  double previous_heading = 0;   // goal: last chosen heading, in the odometry frame
+  bool has_previous = false;
+  double best_distance = 0;      // progress monitor: closest to the goal so far ...
+  double best_time = 0;          // ... and when it got (progress_distance) closer
+  bool monitoring = false;
+  double hit_distance = 0;       // follow: goal distance when the wall was met
+  double follow_since = 0;
+  int traps = 0;                 // how many times a follow started (alternates the side)
+  double back_up_since = 0;
+  Mode before_back_up = Mode::goal;
+  PointMemory memory;
+};
+
+class Avoid {
+ public:
+  // Throws std::invalid_argument (validate) for a bad config or robot.
+  Avoid(const Config& config, const Robot& robot);
+
+  // One control step. Throws std::invalid_argument for an unusable scan, a
+  // pose or goal that is not finite, or a time that went back.
+  Output step(const Input& in);
+
+  const AvoidState& state() const { return state_; }
+  void reset();  // forgets modes, monitor and memory
+  const Config& config() const { return config_; }
+
+ private:
+  void goal_mode(const Input& in, const std::vector<Vec2>& pts, const Repulsion& rep, Output& out);
+  void repulse_mode(const Repulsion& rep, Output& out);
+  // Picks the safe command closest to heading psi (base frame); false if none.
+  bool drive_toward(double psi, const std::vector<Vec2>& pts, const Repulsion& rep, Output& out);
+  bool back_up(const std::vector<Vec2>& pts, const Repulsion& rep, Output& out);
+  double follow_heading(int side, const Repulsion& rep) const;
+
+  Config config_;
+  Robot robot_;
+  Outline outline_;
+  AvoidState state_;
+  double last_time_ = 0;
+  bool started_ = false;
+  std::vector<Vec2> scan_pts_, all_pts_;
+  std::vector<double> open_;
+};
+
+}  // namespace hibre::avoid

@@ -1,0 +1,73 @@
+#pragma once
+// AVOID's parameters: the repulsive potential field (Khatib 1986, extended by
+// Khatib and Chatila 1995), the goal mode's attractive potential, and the
+// escapes that keep a potential field out of its known traps (Koren and
+// Borenstein 1991): see README.md for why each one is there.
+#include <string>
+
+#include "robot/geometry.hpp"
+
+namespace hibre::avoid {
+
+// Where the laser sits on the base (base frame B of robot/geometry.hpp).
+struct LaserMount {
+  double x = 0, y = 0, yaw = 0;
+};
+
+struct Config {
+  // Repulsive field. An obstacle point at distance d from the footprint pushes
+  // with eta (1/d - 1/d0) / d^2 (the FIRAS function's gradient) while d < d0.
+  double influence_distance = 0.8;  // d0 (m), from the footprint's outline
+  double gain = 0.004;              // eta (m^3/s): the force is in m/s
+  double force_max = 1.5;           // |F_rep| cap (m/s)
+  int sectors = 36;                 // the nearest point per sector around C counts once
+  double turn_gain = 2.0;           // omega per unit of lateral force or heading error (1/s)
+
+  // Speeds of the commands AVOID makes (the base limits them again).
+  double v_max = 1.0;      // m/s
+  double omega_max = 2.0;  // rad/s
+  double v_back = 0.25;    // backing-up speed (m/s)
+  double accel = 1.5;      // m/s^2: speed allowed by the free distance, v = sqrt(2 a d)
+
+  // Safety: a command is checked by sweeping the footprint, grown by margin,
+  // along its arc for `horizon` seconds against the obstacle points.
+  double margin = 0.04;    // m
+  double horizon = 0.6;    // s
+  double slow_distance = 0.35;  // footprint clearance (m) below which the speed scales down
+
+  // Goal mode.
+  double goal_tolerance = 0.2;   // m: arrived
+  double lookahead = 2.0;        // m: a direction is open if a disc passes this far (or to the goal)
+  double pass_radius = 0.25;     // m: the disc (half the width, plus a margin)
+  int directions = 72;           // candidate headings over a full turn
+  double cost_goal = 5.0;        // VFH+ costs: off the goal's bearing,
+  double cost_heading = 1.5;     // off the current heading,
+  double cost_previous = 2.0;    // off the previous choice (hysteresis); the goal's
+                                 // weight exceeds the two others', so that in the open
+                                 // the goal wins (VFH+'s rule)
+  double repulsion_weight = 0.5; // how much the repulsive force bends the chosen heading
+
+  // Escapes.
+  double progress_distance = 0.3;  // m: the goal must get this much closer ...
+  double progress_window = 6.0;    // s: ... within this time, or the robot follows a wall
+  double follow_distance = 0.5;    // m: open distance the wall-follower keeps ahead
+  double follow_max = 25.0;        // s: then it swaps sides
+  double leave_margin = 0.3;       // m: leaves the wall this much closer than it met it
+  double back_up_time = 1.5;       // s: longest back-up
+
+  // Short memory of obstacle points out of the laser's view (m around C).
+  double memory_radius = 1.2;
+  int memory_max = 600;
+};
+
+// Throws std::invalid_argument naming the first bad field.
+void validate(const Config& c);
+
+// The robot: footprint (for distances), wheels (for q_r^rep), and the laser's pose.
+struct Robot {
+  robot::Geometry geometry;
+  LaserMount laser;
+};
+void validate(const Robot& r);
+
+}  // namespace hibre::avoid

@@ -1,0 +1,116 @@
+#include "avoid/field.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+namespace hibre::avoid {
+
+namespace {
+// Distances below this are taken as this: a point on the outline must push
+// hard, not infinitely.
+constexpr double kMinDistance = 0.02;
+}  // namespace
+
+Repulsion repulsion(const std::vector<Vec2>& points, const Outline& outline, const Config& c, double motion) {
+  Repulsion r;
+  const int s = c.sectors;
+  // Fixed-size scratch for the common sector counts: no allocation per scan.
+  constexpr int kMaxSectors = 720;
+  double best[kMaxSectors];
+  Vec2 away[kMaxSectors];
+  double bearing[kMaxSectors];
+  std::fill(best, best + s, 1e18);
+  double nearest = 1e18;
+  for (const auto& p : points) {
+    Vec2 a;
+    const double d = outline.distance(p, &a);
+    const double b = std::atan2(p.y(), p.x());
+    if (d < nearest) {
+      nearest = d;
+      r.nearest_bearing = b;
+      r.nearest_point = p;
+    }
+    if (d >= c.influence_distance) continue;
+    // Sectors centred on the heading, and rounding half away from zero, so
+    // that a scene symmetric about the heading gives a symmetric force.
+    const int id = static_cast<int>(std::lround(b / (2 * M_PI) * s));
+    const int k = ((id % s) + s) % s;
+    if (d < best[k]) best[k] = d, away[k] = a, bearing[k] = b;
+  }
+  r.seen = nearest < 1e18;
+  r.nearest = r.seen ? nearest : 0;
+  const double inv0 = 1 / c.influence_distance;
+  for (int k = 0; k < s; ++k) {
+    if (best[k] >= c.influence_distance) continue;
+    r.any = true;
+    const double d = std::max(best[k], kMinDistance);
+    const double w = 0.5 * (1 + std::cos(bearing[k] - motion));
+    r.force -= w * c.gain * (1 / d - inv0) / (d * d) * away[k];
+  }
+  const double n = r.force.norm();
+  if (n > c.force_max) r.force *= c.force_max / n;
+  return r;
+}
+
+int direction_index(double angle, int directions) {
+  const double a = std::remainder(angle, 2 * M_PI);  // [-pi, pi]
+  int k = static_cast<int>(std::lround((a + M_PI) / (2 * M_PI) * directions));
+  return ((k % directions) + directions) % directions;
+}
+
+void open_distances(const std::vector<Vec2>& points, double radius, int directions, double max_distance,
+                    std::vector<double>& out) {
+  out.assign(static_cast<size_t>(directions), max_distance);
+  const double step = 2 * M_PI / directions;
+  const double reach = max_distance + radius;
+  for (const auto& p : points) {
+    const double d = p.norm();
+    if (d > reach) continue;
+    const double b = std::atan2(p.y(), p.x());
+    // Headings whose swept disc can meet p lie within asin(R/d) of its bearing
+    // (all of the half-plane toward it once p is inside the disc); half a step
+    // more so that no bin centre in between is skipped.
+    const double half = (d > radius ? std::asin(radius / d) : M_PI / 2) + step / 2;
+    const int k0 = static_cast<int>(std::floor((b - half + M_PI) / step));
+    const int k1 = static_cast<int>(std::ceil((b + half + M_PI) / step));
+    for (int kk = k0; kk <= k1; ++kk) {
+      const int k = ((kk % directions) + directions) % directions;
+      const double phi = direction_angle(k, directions);
+      const double along = d * std::cos(phi - b), across = d * std::sin(phi - b);
+      if (along <= 0 || std::abs(across) >= radius) continue;
+      const double t = std::max(0.0, along - std::sqrt(radius * radius - across * across));
+      if (t < out[k]) out[k] = t;
+    }
+  }
+}
+
+double time_to_contact(const std::vector<Vec2>& points, const Outline& outline, double v, double omega,
+                       double margin, double horizon, double step) {
+  // Only points the grown footprint can reach within the horizon matter.
+  const double reach = std::abs(v) * horizon + outline.bounding_radius() + margin;
+  const double reach2 = reach * reach;
+  thread_local std::vector<Vec2> near;
+  near.clear();
+  for (const auto& p : points) {
+    if (p.squaredNorm() <= reach2) near.push_back(p);
+  }
+  if (near.empty()) return horizon + 1;
+  for (double t = 0; t <= horizon + 1e-9; t += step) {
+    // The pose after t on the arc (exact for constant v, omega).
+    const double th = omega * t;
+    double x, y;
+    if (std::abs(omega) < 1e-9) {
+      x = v * t, y = 0;
+    } else {
+      x = v / omega * std::sin(th), y = v / omega * (1 - std::cos(th));
+    }
+    const double c = std::cos(th), s = std::sin(th);
+    for (const auto& p : near) {
+      const Vec2 q(c * (p.x() - x) + s * (p.y() - y), -s * (p.x() - x) + c * (p.y() - y));
+      if (outline.distance(q) < margin) return t;
+    }
+  }
+  return horizon + 1;
+}
+
+}  // namespace hibre::avoid

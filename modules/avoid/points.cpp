@@ -1,0 +1,139 @@
+#include "avoid/points.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <stdexcept>
+
+namespace hibre::avoid {
+
+namespace {
+double point_segment(const Vec2& p, const Vec2& a, const Vec2& b, Vec2* foot) {
+  const Vec2 ab = b - a;
+  const double len2 = ab.squaredNorm();
+  const double t = len2 > 0 ? std::clamp((p - a).dot(ab) / len2, 0.0, 1.0) : 0.0;
+  *foot = a + t * ab;
+  return (p - *foot).norm();
+}
+
+Vec2 to_base(const robot::BasePose& odom, const Vec2& w) {
+  const double c = std::cos(odom.theta), s = std::sin(odom.theta);
+  const Vec2 d = w - Vec2(odom.x, odom.y);
+  return {c * d.x() + s * d.y(), -s * d.x() + c * d.y()};
+}
+
+Vec2 to_odom(const robot::BasePose& odom, const Vec2& b) {
+  const double c = std::cos(odom.theta), s = std::sin(odom.theta);
+  return {odom.x + c * b.x() - s * b.y(), odom.y + s * b.x() + c * b.y()};
+}
+}  // namespace
+
+Outline::Outline(const robot::Footprint& f) {
+  if (f.is_circle()) {
+    radius_ = f.radius;
+    bounding_radius_ = half_width_ = front_ = f.radius;
+    back_ = -f.radius;
+    return;
+  }
+  polygon_ = f.polygon;
+  front_ = -1e9, back_ = 1e9;
+  for (const auto& v : polygon_) {
+    bounding_radius_ = std::max(bounding_radius_, v.norm());
+    half_width_ = std::max(half_width_, std::abs(v.y()));
+    front_ = std::max(front_, v.x());
+    back_ = std::min(back_, v.x());
+  }
+}
+
+bool Outline::contains(const Vec2& p) const {
+  if (radius_ > 0) return p.norm() <= radius_;
+  bool in = false;  // even-odd rule
+  for (size_t i = 0, j = polygon_.size() - 1; i < polygon_.size(); j = i++) {
+    const Vec2 &a = polygon_[i], &b = polygon_[j];
+    if ((a.y() > p.y()) != (b.y() > p.y()) &&
+        p.x() < (b.x() - a.x()) * (p.y() - a.y()) / (b.y() - a.y()) + a.x())
+      in = !in;
+  }
+  return in;
+}
+
+double Outline::distance(const Vec2& p, Vec2* away) const {
+  if (radius_ > 0) {
+    const double n = p.norm();
+    if (away) *away = n > 1e-12 ? Vec2(p / n) : Vec2(1, 0);
+    return std::max(0.0, n - radius_);
+  }
+  double best = 1e18;
+  Vec2 best_foot(0, 0);
+  for (size_t i = 0, j = polygon_.size() - 1; i < polygon_.size(); j = i++) {
+    Vec2 foot;
+    const double d = point_segment(p, polygon_[j], polygon_[i], &foot);
+    if (d < best) best = d, best_foot = foot;
+  }
+  const bool inside = contains(p);
+  if (away) {
+    // Inside, the way out is toward the nearest edge, away from the point.
+    const Vec2 d = inside ? Vec2(best_foot - p) : Vec2(p - best_foot);
+    *away = d.norm() > 1e-12 ? Vec2(d / d.norm()) : Vec2(p.norm() > 1e-12 ? Vec2(p / p.norm()) : Vec2(1, 0));
+  }
+  return inside ? 0.0 : best;
+}
+
+void scan_points(const ScanView& scan, const LaserMount& mount, std::vector<Vec2>& out) {
+  if (scan.n < 0 || (scan.n > 0 && scan.ranges == nullptr))
+    throw std::invalid_argument("avoid: a scan with n = " + std::to_string(scan.n) + " and no ranges");
+  if (!std::isfinite(scan.angle_min) || !std::isfinite(scan.angle_increment) ||
+      !std::isfinite(scan.range_max) || scan.range_max <= 0)
+    throw std::invalid_argument("avoid: a scan's angle_min, angle_increment and range_max must be finite "
+                                "(range_max > 0)");
+  const double c0 = std::cos(mount.yaw), s0 = std::sin(mount.yaw);
+  // A hit at range_max is the laser saying "nothing"; keep a hair of slack for float ranges.
+  const double no_hit = scan.range_max - 1e-3;
+  for (int i = 0; i < scan.n; ++i) {
+    if (scan.valid && !scan.valid[i]) continue;
+    const double r = scan.ranges[i];
+    if (!(r > 0) || !std::isfinite(r) || r >= no_hit) continue;
+    const double a = scan.angle_min + i * scan.angle_increment;
+    const double lx = r * std::cos(a), ly = r * std::sin(a);
+    out.emplace_back(mount.x + c0 * lx - s0 * ly, mount.y + s0 * lx + c0 * ly);
+  }
+}
+
+void PointMemory::update(const robot::BasePose& odom, const std::vector<Vec2>& scan_base,
+                         const LaserMount& mount, double fov_min, double fov_max, double radius,
+                         int max_points) {
+  std::vector<Vec2> kept;
+  std::vector<uint8_t> recent;
+  kept.reserve(points_.size() + scan_base.size());
+  const double r2 = radius * radius;
+  for (const auto& w : points_) {
+    const Vec2 b = to_base(odom, w);
+    if (b.squaredNorm() > r2) continue;
+    // Bearing in the laser frame: inside the field of view, the new scan decides.
+    const Vec2 l = b - Vec2(mount.x, mount.y);
+    const double bearing = std::remainder(std::atan2(l.y(), l.x()) - mount.yaw, 2 * M_PI);
+    if (bearing >= fov_min && bearing <= fov_max) continue;
+    kept.push_back(w);
+    recent.push_back(0);
+  }
+  for (const auto& b : scan_base) {
+    if (b.squaredNorm() > r2) continue;
+    kept.push_back(to_odom(odom, b));
+    recent.push_back(1);
+  }
+  // Too many: drop the oldest (they come first).
+  if (static_cast<int>(kept.size()) > max_points) {
+    const size_t drop = kept.size() - static_cast<size_t>(max_points);
+    kept.erase(kept.begin(), kept.begin() + static_cast<long>(drop));
+    recent.erase(recent.begin(), recent.begin() + static_cast<long>(drop));
+  }
+  points_ = std::move(kept);
+  recent_ = std::move(recent);
+}
+
+void PointMemory::recalled(const robot::BasePose& odom, std::vector<Vec2>& out) const {
+  for (size_t i = 0; i < points_.size(); ++i) {
+    if (!recent_[i]) out.push_back(to_base(odom, points_[i]));
+  }
+}
+
+}  // namespace hibre::avoid

@@ -1,0 +1,188 @@
+// The AVOID core: modes, outputs, the escapes' state machine, bad input.
+// Closed-loop behaviour in the simulator is tested in bench/barn/test.
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include "avoid/avoid.hpp"
+#include "scan_builder.hpp"
+
+namespace hibre::avoid {
+namespace {
+
+Robot jackal_like() {
+  Robot r;
+  r.geometry.wheel_radius = 0.1;
+  r.geometry.half_axle = 0.19;
+  r.geometry.footprint.polygon = {{-0.254, -0.215}, {0.254, -0.215}, {0.254, 0.215}, {-0.254, 0.215}};
+  r.laser = {0.12, 0, 0};
+  return r;
+}
+
+Input at(double t, const test::ScanBuilder& s, robot::BasePose pose = {}) {
+  Input in;
+  in.time = t;
+  in.odom = pose;
+  in.scan = s.view();
+  return in;
+}
+
+TEST(Avoid, NothingNearNoGoalIsIdle) {
+  Avoid a(Config{}, jackal_like());
+  test::ScanBuilder s;
+  s.point(3, 0);  // beyond the influence distance
+  const Output o = a.step(at(0, s));
+  EXPECT_EQ(o.mode, Mode::idle);
+  EXPECT_FALSE(o.active);
+  EXPECT_EQ(o.v, 0);
+  EXPECT_EQ(o.q_rep.q_ri, 0);
+  EXPECT_TRUE(o.has_nearest);
+  EXPECT_NEAR(o.nearest_range, 3.12 - 0.254, 1e-5);
+}
+
+TEST(Avoid, HeadOnObstacleTurnsTheRobotInsteadOfFreezingIt) {
+  Avoid a(Config{}, jackal_like());
+  test::ScanBuilder s;
+  s.point(0.5, 0);  // 0.366 m ahead of the front
+  const Output o = a.step(at(0, s));
+  EXPECT_EQ(o.mode, Mode::repulse);
+  EXPECT_TRUE(o.active);
+  EXPECT_LT(o.force.x(), 0);
+  EXPECT_NEAR(o.force.y(), 0, 1e-9);
+  EXPECT_LT(o.v, 0);      // away from it ...
+  EXPECT_NE(o.omega, 0);  // ... and around it: the tangential term
+  EXPECT_NEAR(o.nearest_bearing, 0, 1e-9);
+  // q_rep is the same motion as wheel speeds (v + DY w) / r, (v - DY w) / r.
+  EXPECT_NEAR(o.q_rep.q_ri, (o.v + 0.19 * o.omega) / 0.1, 1e-9);
+  EXPECT_NEAR(o.q_rep.q_le, (o.v - 0.19 * o.omega) / 0.1, 1e-9);
+}
+
+TEST(Avoid, ObstacleFrontLeftTurnsRightAndTheSideSticks) {
+  Avoid a(Config{}, jackal_like());
+  test::ScanBuilder s;
+  s.point(0.5, 0.3);
+  const Output o = a.step(at(0, s));
+  EXPECT_LT(o.omega, 0);
+  EXPECT_EQ(a.state().tangent_sign, -1);
+  // Then dead ahead: it keeps turning the same way (hysteresis), no flip.
+  test::ScanBuilder ahead;
+  ahead.point(0.5, 0);
+  EXPECT_LT(a.step(at(0.1, ahead)).omega, 0);
+}
+
+TEST(Avoid, GoalModeDrivesToTheGoalAndArrives) {
+  Avoid a(Config{}, jackal_like());
+  test::ScanBuilder empty;
+  Input in = at(0, empty);
+  in.goal = Vec2(5, 0);
+  Output o = a.step(in);
+  EXPECT_EQ(o.mode, Mode::goal);
+  EXPECT_GT(o.v, 0.5);
+  EXPECT_NEAR(o.omega, 0, 1e-9);
+  in.goal = Vec2(0, 5);  // to the left: turns left on the spot first
+  in.time = 0.1;
+  o = a.step(in);
+  EXPECT_GT(o.omega, 0);
+  EXPECT_EQ(o.v, 0);
+  in.goal = Vec2(0.1, 0.05);
+  in.time = 0.2;
+  o = a.step(in);
+  EXPECT_EQ(o.mode, Mode::arrived);
+  EXPECT_EQ(o.v, 0);
+  EXPECT_EQ(o.omega, 0);
+}
+
+TEST(Avoid, GoalInTheOdometryFrame) {
+  Avoid a(Config{}, jackal_like());
+  test::ScanBuilder empty;
+  Input in = at(0, empty, {1, 1, M_PI / 2});
+  in.goal = Vec2(1, 4);  // straight ahead of a robot facing +y
+  const Output o = a.step(in);
+  EXPECT_GT(o.v, 0.5);
+  EXPECT_NEAR(o.heading, 0, 1e-9);
+}
+
+TEST(Avoid, TwoPostsTooCloseForTheRobotItGoesAround) {
+  // The local minimum: posts 0.3 m apart straight toward the goal; a 0.43 m
+  // wide robot cannot pass, the field's sum points back at the goal's line.
+  Avoid a(Config{}, jackal_like());
+  test::ScanBuilder s;
+  s.point(1.0, 0.15).point(1.0, -0.15);
+  Input in = at(0, s);
+  in.goal = Vec2(5, 0);
+  const Output o = a.step(in);
+  EXPECT_EQ(o.mode, Mode::goal);
+  EXPECT_GT(std::abs(o.heading), 0.2);  // a heading past the posts, not between them
+  EXPECT_NE(o.omega, 0);
+}
+
+TEST(Avoid, WallAheadWithoutProgressStartsFollowingIt) {
+  Config c;
+  Avoid a(c, jackal_like());
+  test::ScanBuilder s;
+  s.wall_across(0.6);  // a long wall 0.35 m ahead of the front, goal behind it
+  Input in = at(0, s);
+  in.goal = Vec2(4, 0);
+  Mode mode = Mode::idle;
+  // The robot is held in place (nothing moves it here): no progress.
+  for (double t = 0; t <= c.progress_window + 0.5; t += 0.1) {
+    in.time = t;
+    mode = a.step(in).mode;
+    if (t < c.progress_window - 0.1) {
+      EXPECT_NE(mode, Mode::follow_right) << t;
+    }
+  }
+  EXPECT_EQ(mode, Mode::follow_right);
+  EXPECT_EQ(a.state().traps, 1);
+  EXPECT_NEAR(a.state().hit_distance, 4, 1e-9);
+}
+
+TEST(Avoid, BoxedInItBacksUp) {
+  Avoid a(Config{}, jackal_like());
+  test::ScanBuilder s;
+  // Posts hugging the front and both front corners: no turn and no forward move is safe.
+  s.wall_across(0.42).wall_along(0.26).wall_along(-0.26);
+  Input in = at(0, s);
+  in.goal = Vec2(4, 0.5);
+  const Output o = a.step(in);
+  EXPECT_EQ(o.mode, Mode::back_up);
+  EXPECT_LT(o.v, 0);
+}
+
+TEST(Avoid, BadInputIsAnErrorNotACrash) {
+  Avoid a(Config{}, jackal_like());
+  test::ScanBuilder s;
+  Input in = at(1, s);
+  a.step(in);
+  in.time = 0.5;
+  EXPECT_THROW(a.step(in), std::invalid_argument);  // time went back
+  in.time = 2;
+  in.odom.x = NAN;
+  EXPECT_THROW(a.step(in), std::invalid_argument);
+  in.odom.x = 0;
+  in.goal = Vec2(NAN, 0);
+  EXPECT_THROW(a.step(in), std::invalid_argument);
+  Config bad;
+  bad.influence_distance = -1;
+  EXPECT_THROW(Avoid(bad, jackal_like()), std::invalid_argument);
+  bad = Config{};
+  bad.directions = 3;
+  EXPECT_THROW(Avoid(bad, jackal_like()), std::invalid_argument);
+}
+
+TEST(Avoid, DeterministicGivenItsInputs) {
+  Avoid a(Config{}, jackal_like()), b(Config{}, jackal_like());
+  test::ScanBuilder s;
+  s.point(0.9, 0.2).wall_along(0.8);
+  for (int i = 0; i < 20; ++i) {
+    Input in = at(0.1 * i, s, {0.01 * i, 0, 0.02 * i});
+    in.goal = Vec2(4, 1);
+    const Output oa = a.step(in), ob = b.step(in);
+    EXPECT_EQ(oa.v, ob.v);
+    EXPECT_EQ(oa.omega, ob.omega);
+    EXPECT_EQ(oa.mode, ob.mode);
+  }
+}
+
+}  // namespace
+}  // namespace hibre::avoid
