@@ -21,3 +21,14 @@ add_executable(hibre-bench-servo bench_servo_main.cpp)
 target_link_libraries(hibre-bench-servo PRIVATE hibre_servo_bench hibre_tracker_bench
                       hibre_bench_report CLI11::CLI11)
 hibre_warnings(hibre-bench-servo)
+
+# BARN in process: the AVOID core driving the simulator core (bench/barn).
+if(EXISTS ${PROJECT_SOURCE_DIR}/sim/app/simulator.hpp AND EXISTS ${PROJECT_SOURCE_DIR}/modules/avoid/avoid.hpp)
+  add_subdirectory(barn)
+  add_executable(hibre-bench-barn-core bench_barn_main.cpp)
+  target_link_libraries(hibre-bench-barn-core PRIVATE hibre_barn hibre_barn_bench hibre_bench_report
+                        CLI11::CLI11 Threads::Threads)
+  target_compile_definitions(hibre-bench-barn-core PRIVATE
+    HIBRE_BARN_DATA_DIR="${PROJECT_SOURCE_DIR}/sim/worlds/barn")
+  hibre_warnings(hibre-bench-barn-core)
+endif()
