@@ -97,6 +97,8 @@ int main(int argc, char** argv) {
   app.add_flag("--paths", paths_only, "only compare our reference path lengths with BARN's");
   app.add_flag("--timing", timing, "time each avoid step");
   app.add_flag("--verbose", verbose, "one line per trial");
+  int trace_world = -1;
+  app.add_option("--trace", trace_world, "print every avoid step of world W's first trial (and nothing else)");
   app.add_option("--json", json, "write the figures as JSON to this file");
   CLI11_PARSE(app, argc, argv);
   try {
@@ -132,6 +134,18 @@ int main(int argc, char** argv) {
       set_name = "worlds " + which;
     }
     const robot::Geometry jackal = robot::load_preset("jackal");
+    if (trace_world >= 0) {
+      const auto it = std::find_if(cases.begin(), cases.end(), [&](const auto& c) { return c.grid.index == trace_world; });
+      if (it == cases.end()) throw std::invalid_argument("--trace: world " + std::to_string(trace_world) + " not in the set");
+      std::printf("time x y theta v omega mode\n");
+      const barn::TrialResult r = barn::run_trial(it->grid, it->path_length, jackal, protocol, barn::TrialConfig{}, seed,
+                                                  false, [](const barn::TraceRow& t) {
+        std::printf("%.3f %.3f %.3f %.3f %.3f %.3f %s\n", t.time, t.truth.x, t.truth.y, t.truth.theta, t.v,
+                    t.omega, avoid::mode_name(t.mode));
+      });
+      std::printf("# %s at %.1f s %s\n", barn::outcome_name(r.outcome), r.time, r.collided_with.c_str());
+      return 0;
+    }
     const barn::Summary s =
         barn::evaluate(cases, trials, seed, threads, jackal, protocol, barn::TrialConfig{}, timing);
     if (verbose) {

@@ -1,6 +1,6 @@
 #include "barn/trial.hpp"
 
-#include <chrono>
+#include <ctime>
 #include <cmath>
 #include <random>
 
@@ -28,11 +28,18 @@ world::World barn_world(const world::BarnGrid& grid, const robot::Geometry& robo
   return w;
 }
 
+double thread_cpu_us() {
+  timespec ts{};
+  clock_gettime(CLOCK_THREAD_CPUTIME_ID, &ts);
+  return static_cast<double>(ts.tv_sec) * 1e6 + static_cast<double>(ts.tv_nsec) * 1e-3;
+}
+
 double uniform(std::mt19937& rng) { return (rng() >> 8) * (1.0 / 16777216.0) * 2 - 1; }  // [-1, 1)
 }  // namespace
 
 TrialResult run_trial(const world::BarnGrid& grid, double path_length, const robot::Geometry& robot,
-                      const Protocol& protocol, const TrialConfig& config, uint32_t seed, bool measure_avoid) {
+                      const Protocol& protocol, const TrialConfig& config, uint32_t seed, bool measure_avoid,
+                      const std::function<void(const TraceRow&)>& trace) {
   // The start jitter: the robot is placed off the nominal start, but believes
   // it is on it (its odometry starts there), as a robot set down by hand.
   std::mt19937 rng(seed * 2654435761u + 17);
@@ -41,7 +48,7 @@ TrialResult run_trial(const world::BarnGrid& grid, double path_length, const rob
                               protocol.start_heading + config.start_jitter * uniform(rng)};
   const robot::BasePose nominal{protocol.start.x(), protocol.start.y(), protocol.start_heading};
   TrialResult r = run_goal(barn_world(grid, robot, start, config.containment), protocol.goal, nominal, path_length,
-                           protocol, config, seed, measure_avoid);
+                           protocol, config, seed, measure_avoid, trace);
   r.world = grid.index;
   return r;
 }
@@ -98,11 +105,11 @@ TrialResult run_goal(world::World w, const Eigen::Vector2d& world_goal, const ro
         in.scan = {scan.ranges.data(), scan.valid.data(), static_cast<int>(scan.ranges.size()), scan.angle_min,
                    scan.angle_increment, scan.range_max};
         in.goal = goal;
-        const auto t0 = std::chrono::steady_clock::now();
+        // The thread's CPU time, not the wall clock: on a loaded machine the
+        // wall clock also counts the time other processes had the core.
+        const double t0 = measure_avoid ? thread_cpu_us() : 0;
         const avoid::Output out = avoid.step(in);
-        if (measure_avoid)
-          result.avoid_us.push_back(
-              std::chrono::duration<double, std::micro>(std::chrono::steady_clock::now() - t0).count());
+        if (measure_avoid) result.avoid_us.push_back(thread_cpu_us() - t0);
         wanted = out.q_rep;
         const bool following = out.mode == avoid::Mode::follow_left || out.mode == avoid::Mode::follow_right;
         const bool was = last_mode == avoid::Mode::follow_left || last_mode == avoid::Mode::follow_right;

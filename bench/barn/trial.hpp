@@ -63,6 +63,6 @@ TrialResult run_goal(world::World world, const Eigen::Vector2d& goal, const robo
 // the world's L for the score. measure_avoid: time each avoid step.
 TrialResult run_trial(const world::BarnGrid& grid, double path_length, const robot::Geometry& robot,
                       const Protocol& protocol, const TrialConfig& config, uint32_t seed,
-                      bool measure_avoid = false);
+                      bool measure_avoid = false, const std::function<void(const TraceRow&)>& trace = {});
 
 }  // namespace hibre::barn

@@ -50,7 +50,7 @@ Output Avoid::step(const Input& in) {
     throw std::invalid_argument("avoid: time went back from " + std::to_string(last_time_) + " to " +
                                 std::to_string(in.time));
   scan_pts_.clear();
-  scan_points(in.scan, robot_.laser, scan_pts_);
+  scan_points(in.scan, robot_.laser, beams_, scan_pts_);
   started_ = true;
   last_time_ = in.time;
 

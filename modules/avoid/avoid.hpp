@@ -95,6 +95,7 @@ class Avoid {
   double last_time_ = 0;
   bool started_ = false;
   std::vector<Vec2> scan_pts_, all_pts_;
+  BeamTable beams_;
   std::vector<double> open_;
 };
 

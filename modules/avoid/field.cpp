@@ -62,6 +62,14 @@ void open_distances(const std::vector<Vec2>& points, double radius, int directio
                     std::vector<double>& out) {
   out.assign(static_cast<size_t>(directions), max_distance);
   const double step = 2 * M_PI / directions;
+  // Unit vectors of the headings: along and across are then dot and cross
+  // products, no trigonometry per point and heading.
+  thread_local std::vector<Vec2> unit;
+  if (static_cast<int>(unit.size()) != directions) {
+    unit.resize(static_cast<size_t>(directions));
+    for (int k = 0; k < directions; ++k)
+      unit[static_cast<size_t>(k)] = {std::cos(direction_angle(k, directions)), std::sin(direction_angle(k, directions))};
+  }
   const double reach = max_distance + radius;
   for (const auto& p : points) {
     const double d = p.norm();
@@ -75,8 +83,8 @@ void open_distances(const std::vector<Vec2>& points, double radius, int directio
     const int k1 = static_cast<int>(std::ceil((b + half + M_PI) / step));
     for (int kk = k0; kk <= k1; ++kk) {
       const int k = ((kk % directions) + directions) % directions;
-      const double phi = direction_angle(k, directions);
-      const double along = d * std::cos(phi - b), across = d * std::sin(phi - b);
+      const Vec2& u = unit[static_cast<size_t>(k)];
+      const double along = u.dot(p), across = u.x() * p.y() - u.y() * p.x();
       if (along <= 0 || std::abs(across) >= radius) continue;
       const double t = std::max(0.0, along - std::sqrt(radius * radius - across * across));
       if (t < out[k]) out[k] = t;
@@ -95,6 +103,12 @@ double time_to_contact(const std::vector<Vec2>& points, const Outline& outline, 
     if (p.squaredNorm() <= reach2) near.push_back(p);
   }
   if (near.empty()) return horizon + 1;
+  // Steps short enough that the footprint moves at most 3 cm or 0.08 rad in
+  // one (no post slips between two checks), and no shorter than needed.
+  step = std::min(step, std::min(0.03 / std::max(std::abs(v), 1e-9), 0.08 / std::max(std::abs(omega), 1e-9)));
+  step = std::max(step, horizon / 64);
+  const double reject = outline.bounding_radius() + margin;
+  const double reject2 = reject * reject;
   for (double t = 0; t <= horizon + 1e-9; t += step) {
     // The pose after t on the arc (exact for constant v, omega).
     const double th = omega * t;
@@ -106,7 +120,9 @@ double time_to_contact(const std::vector<Vec2>& points, const Outline& outline, 
     }
     const double c = std::cos(th), s = std::sin(th);
     for (const auto& p : near) {
-      const Vec2 q(c * (p.x() - x) + s * (p.y() - y), -s * (p.x() - x) + c * (p.y() - y));
+      const double dx = p.x() - x, dy = p.y() - y;
+      if (dx * dx + dy * dy > reject2) continue;  // beyond the grown footprint's circle
+      const Vec2 q(c * dx + s * dy, -s * dx + c * dy);
       if (outline.distance(q) < margin) return t;
     }
   }

@@ -15,14 +15,13 @@ double point_segment(const Vec2& p, const Vec2& a, const Vec2& b, Vec2* foot) {
   return (p - *foot).norm();
 }
 
-Vec2 to_base(const robot::BasePose& odom, const Vec2& w) {
-  const double c = std::cos(odom.theta), s = std::sin(odom.theta);
+// c, s: cos and sin of odom.theta.
+Vec2 to_base(const robot::BasePose& odom, double c, double s, const Vec2& w) {
   const Vec2 d = w - Vec2(odom.x, odom.y);
   return {c * d.x() + s * d.y(), -s * d.x() + c * d.y()};
 }
 
-Vec2 to_odom(const robot::BasePose& odom, const Vec2& b) {
-  const double c = std::cos(odom.theta), s = std::sin(odom.theta);
+Vec2 to_odom(const robot::BasePose& odom, double c, double s, const Vec2& b) {
   return {odom.x + c * b.x() - s * b.y(), odom.y + s * b.x() + c * b.y()};
 }
 }  // namespace
@@ -79,45 +78,78 @@ double Outline::distance(const Vec2& p, Vec2* away) const {
 }
 
 void scan_points(const ScanView& scan, const LaserMount& mount, std::vector<Vec2>& out) {
+  BeamTable table;
+  scan_points(scan, mount, table, out);
+}
+
+void scan_points(const ScanView& scan, const LaserMount& mount, BeamTable& table, std::vector<Vec2>& out) {
   if (scan.n < 0 || (scan.n > 0 && scan.ranges == nullptr))
     throw std::invalid_argument("avoid: a scan with n = " + std::to_string(scan.n) + " and no ranges");
   if (!std::isfinite(scan.angle_min) || !std::isfinite(scan.angle_increment) ||
       !std::isfinite(scan.range_max) || scan.range_max <= 0)
     throw std::invalid_argument("avoid: a scan's angle_min, angle_increment and range_max must be finite "
                                 "(range_max > 0)");
-  const double c0 = std::cos(mount.yaw), s0 = std::sin(mount.yaw);
+  if (table.n != scan.n || table.angle_min != scan.angle_min || table.angle_increment != scan.angle_increment ||
+      table.yaw != mount.yaw) {
+    table = {scan.n, scan.angle_min, scan.angle_increment, mount.yaw, {}, {}};
+    for (int i = 0; i < scan.n; ++i) {
+      const double a = mount.yaw + scan.angle_min + i * scan.angle_increment;
+      table.cos.push_back(std::cos(a));
+      table.sin.push_back(std::sin(a));
+    }
+  }
   // A hit at range_max is the laser saying "nothing"; keep a hair of slack for float ranges.
   const double no_hit = scan.range_max - 1e-3;
   for (int i = 0; i < scan.n; ++i) {
     if (scan.valid && !scan.valid[i]) continue;
     const double r = scan.ranges[i];
     if (!(r > 0) || !std::isfinite(r) || r >= no_hit) continue;
-    const double a = scan.angle_min + i * scan.angle_increment;
-    const double lx = r * std::cos(a), ly = r * std::sin(a);
-    out.emplace_back(mount.x + c0 * lx - s0 * ly, mount.y + s0 * lx + c0 * ly);
+    out.emplace_back(mount.x + r * table.cos[static_cast<size_t>(i)], mount.y + r * table.sin[static_cast<size_t>(i)]);
   }
+}
+
+bool PointMemory::first_in_cell(const Vec2& w) {
+  const int64_t ix = static_cast<int64_t>(std::floor(w.x() / 0.04)), iy = static_cast<int64_t>(std::floor(w.y() / 0.04));
+  const int64_t key = (ix << 32) ^ (iy & 0xffffffff);
+  static_assert((kTable & (kTable - 1)) == 0, "a power of two");
+  size_t i = static_cast<size_t>((static_cast<uint64_t>(key) * 0x9E3779B97F4A7C15ull) >> 40) & (kTable - 1);
+  for (int probe = 0; probe < kTable; ++probe, i = (i + 1) & (kTable - 1)) {
+    int64_t& slot = cells_[i];
+    if (slot == std::numeric_limits<int64_t>::min()) {
+      slot = key;
+      return true;
+    }
+    if (slot == key) return false;
+  }
+  return false;  // full: drop
 }
 
 void PointMemory::update(const robot::BasePose& odom, const std::vector<Vec2>& scan_base,
                          const LaserMount& mount, double fov_min, double fov_max, double radius,
                          int max_points) {
-  std::vector<Vec2> kept;
-  std::vector<uint8_t> recent;
-  kept.reserve(points_.size() + scan_base.size());
+  kept_.clear();
+  kept_recent_.clear();
+  std::vector<Vec2>& kept = kept_;
+  std::vector<uint8_t>& recent = kept_recent_;
   const double r2 = radius * radius;
+  const double c = std::cos(odom.theta), s = std::sin(odom.theta);
+  std::fill(cells_.begin(), cells_.end(), std::numeric_limits<int64_t>::min());
   for (const auto& w : points_) {
-    const Vec2 b = to_base(odom, w);
+    const Vec2 b = to_base(odom, c, s, w);
     if (b.squaredNorm() > r2) continue;
     // Bearing in the laser frame: inside the field of view, the new scan decides.
     const Vec2 l = b - Vec2(mount.x, mount.y);
     const double bearing = std::remainder(std::atan2(l.y(), l.x()) - mount.yaw, 2 * M_PI);
     if (bearing >= fov_min && bearing <= fov_max) continue;
+    if (!first_in_cell(w)) continue;
     kept.push_back(w);
     recent.push_back(0);
   }
   for (const auto& b : scan_base) {
     if (b.squaredNorm() > r2) continue;
-    kept.push_back(to_odom(odom, b));
+    const Vec2 w = to_odom(odom, c, s, b);
+    if (!first_in_cell(w)) continue;
+    kept.push_back(w);
     recent.push_back(1);
   }
   // Too many: drop the oldest (they come first).
@@ -126,13 +158,14 @@ void PointMemory::update(const robot::BasePose& odom, const std::vector<Vec2>& s
     kept.erase(kept.begin(), kept.begin() + static_cast<long>(drop));
     recent.erase(recent.begin(), recent.begin() + static_cast<long>(drop));
   }
-  points_ = std::move(kept);
-  recent_ = std::move(recent);
+  points_.swap(kept);
+  recent_.swap(recent);
 }
 
 void PointMemory::recalled(const robot::BasePose& odom, std::vector<Vec2>& out) const {
+  const double c = std::cos(odom.theta), s = std::sin(odom.theta);
   for (size_t i = 0; i < points_.size(); ++i) {
-    if (!recent_[i]) out.push_back(to_base(odom, points_[i]));
+    if (!recent_[i]) out.push_back(to_base(odom, c, s, points_[i]));
   }
 }
 

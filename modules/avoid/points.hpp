@@ -4,6 +4,7 @@
 // longer sees (a 180-degree laser cannot see the flank a turning rectangle
 // sweeps), plus the footprint's distance to a point.
 #include <cstdint>
+#include <limits>
 #include <vector>
 
 #include <Eigen/Core>
@@ -44,9 +45,18 @@ class Outline {
   double bounding_radius_ = 0, half_width_ = 0, front_ = 0, back_ = 0;
 };
 
+// The beams' unit directions in the base frame, computed once per scan
+// geometry (every scan of a laser has the same), not once per scan.
+struct BeamTable {
+  int n = -1;
+  double angle_min = 0, angle_increment = 0, yaw = 0;
+  std::vector<double> cos, sin;
+};
+
 // Valid hits of a scan in the base frame, appended to `out`. Throws
 // std::invalid_argument for a scan whose angles or size are unusable.
 void scan_points(const ScanView& scan, const LaserMount& mount, std::vector<Vec2>& out);
+void scan_points(const ScanView& scan, const LaserMount& mount, BeamTable& table, std::vector<Vec2>& out);
 
 // Points kept in the odometry frame from earlier scans, within a radius of the
 // robot, and only where the current scan does not look (there it is the truth).
@@ -64,6 +74,14 @@ class PointMemory {
  private:
   std::vector<Vec2> points_;     // odometry frame
   std::vector<uint8_t> recent_;  // 1: came from the latest scan (already in it)
+  std::vector<Vec2> kept_;       // scratch, reused
+  std::vector<uint8_t> kept_recent_;
+  // One point per 4 cm cell of the odometry frame: a flank seen by 40 scans a
+  // second would otherwise be remembered 40 times a second. Open addressing
+  // in a fixed table, cleared per update (no allocation).
+  static constexpr int kTable = 4096;
+  std::vector<int64_t> cells_ = std::vector<int64_t>(kTable);
+  bool first_in_cell(const Vec2& odom_point);
 };
 
 }  // namespace hibre::avoid
