@@ -135,7 +135,9 @@ void Avoid::goal_mode(const Input& in, const std::vector<Vec2>& pts, const Repul
       open_[static_cast<size_t>(k)] = std::min(open_[static_cast<size_t>(k)], blind);
   }
   const double need = std::min(c.lookahead, dist);
-  const bool goal_open = open_[static_cast<size_t>(direction_index(gamma, c.directions))] >= need;
+  const bool goal_open =
+      open_[static_cast<size_t>(direction_index(gamma, c.directions))] >= std::min(need, c.leave_open);
+  const Vec2 here(in.odom.x, in.odom.y);
 
   Mode mode = s.mode;
   if (mode != Mode::goal && mode != Mode::follow_left && mode != Mode::follow_right && mode != Mode::back_up)
@@ -146,6 +148,8 @@ void Avoid::goal_mode(const Input& in, const std::vector<Vec2>& pts, const Repul
     mode = s.traps % 2 == 0 ? Mode::follow_right : Mode::follow_left;
     ++s.traps;
     s.hit_distance = dist;
+    s.hit_point = here;
+    s.left_hit = false;
     s.follow_since = in.time;
   }
   if ((mode == Mode::follow_left || mode == Mode::follow_right)) {
@@ -153,9 +157,16 @@ void Avoid::goal_mode(const Input& in, const std::vector<Vec2>& pts, const Repul
       mode = Mode::goal;
       s.best_distance = dist;
       s.best_time = in.time;
-    } else if (in.time - s.follow_since > c.follow_max) {
-      mode = mode == Mode::follow_left ? Mode::follow_right : Mode::follow_left;
-      s.follow_since = in.time;
+    } else {
+      // Around the obstacle and back where it was met (Bug's loop), or too
+      // long on one side: the other side.
+      const double from_hit = (here - s.hit_point).norm();
+      if (from_hit > 2.5 * c.loop_radius) s.left_hit = true;
+      if ((s.left_hit && from_hit < c.loop_radius) || in.time - s.follow_since > c.follow_max) {
+        mode = mode == Mode::follow_left ? Mode::follow_right : Mode::follow_left;
+        s.follow_since = in.time;
+        s.left_hit = false;
+      }
     }
   }
 
@@ -165,15 +176,17 @@ void Avoid::goal_mode(const Input& in, const std::vector<Vec2>& pts, const Repul
   } else {
     // VFH+'s choice among the open headings: near the goal's bearing, near the
     // current heading, near the last choice (which stops flip-flops between two
-    // gaps); if none is open far enough, the most open one.
+    // gaps), and open far (in clutter nothing is open to the lookahead, and a
+    // gap half as deep is still the way); if none is open min_open, the most open.
     const double prev = s.has_previous ? wrap(s.previous_heading - in.odom.theta) : gamma;
     double best = 1e18, most_open = -1, most_open_phi = 0;
     bool found = false;
     for (int k = 0; k < c.directions; ++k) {
       const double a = direction_angle(k, c.directions), o = open_[static_cast<size_t>(k)];
       const double cost = c.cost_goal * std::abs(wrap(a - gamma)) + c.cost_heading * std::abs(a) +
-                          c.cost_previous * std::abs(wrap(a - prev));
-      if (o >= need && cost < best) best = cost, phi = a, found = true;
+                          c.cost_previous * std::abs(wrap(a - prev)) +
+                          c.cost_open * std::max(0.0, need - o) / need;
+      if (o >= std::min(need, c.min_open) && cost < best) best = cost, phi = a, found = true;
       if (o > most_open + 1e-9) most_open = o, most_open_phi = a;
     }
     if (!found) phi = most_open_phi;

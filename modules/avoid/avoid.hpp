@@ -59,7 +59,9 @@ struct AvoidState {
   double best_distance = 0;      // progress monitor: closest to the goal so far ...
   double best_time = 0;          // ... and when it got (progress_distance) closer
   bool monitoring = false;
-  double hit_distance = 0;       // follow: goal distance when the wall was met
+  double hit_distance = 0;       // follow: goal distance when the wall was met,
+  Vec2 hit_point{0, 0};          // where (odometry frame),
+  bool left_hit = false;         // and whether it has been left since
   double follow_since = 0;
   int traps = 0;                 // how many times a follow started (alternates the side)
   double back_up_since = 0;

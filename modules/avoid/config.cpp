@@ -45,6 +45,10 @@ void validate(const Config& c) {
   non_negative(c.cost_heading, "cost_heading");
   non_negative(c.cost_previous, "cost_previous");
   non_negative(c.repulsion_weight, "repulsion_weight");
+  non_negative(c.cost_open, "cost_open");
+  positive(c.min_open, "min_open");
+  positive(c.leave_open, "leave_open");
+  positive(c.loop_radius, "loop_radius");
   positive(c.progress_distance, "progress_distance");
   positive(c.progress_window, "progress_window");
   positive(c.follow_distance, "follow_distance");

@@ -45,6 +45,8 @@ struct Config {
   double cost_previous = 2.0;    // off the previous choice (hysteresis); the goal's
                                  // weight exceeds the two others', so that in the open
                                  // the goal wins (VFH+'s rule)
+  double cost_open = 4.0;        // and short of the lookahead (per fraction of it missing)
+  double min_open = 2.0;         // m: a heading must be open this far (or to the goal) to be chosen
   double repulsion_weight = 0.5; // how much the repulsive force bends the chosen heading
 
   // Escapes.
@@ -52,7 +54,9 @@ struct Config {
   double progress_window = 6.0;    // s: ... within this time, or the robot follows a wall
   double follow_distance = 0.5;    // m: open distance the wall-follower keeps ahead
   double follow_max = 25.0;        // s: then it swaps sides
-  double leave_margin = 0.3;       // m: leaves the wall this much closer than it met it
+  double leave_margin = 0.3;       // m: leaves the wall this much closer than it met it ...
+  double leave_open = 1.0;         // m: ... with the goal's heading open this far
+  double loop_radius = 0.4;        // m: back this near where it met the wall: a full loop
   double back_up_time = 1.5;       // s: longest back-up
 
   // Short memory of obstacle points out of the laser's view (m around C).
