@@ -62,6 +62,31 @@ void path_agreement(const std::vector<world::BarnGrid>& grids, const barn::Proto
   report.add({"reference path L: worlds without a path", static_cast<double>(missing), "worlds", {}, "", "0"});
 }
 
+// --set name=value for the avoid parameters one tunes (on the 250 non-evaluation
+// worlds or generated ones, never on the 50).
+void set_parameter(avoid::Config& c, const std::string& assignment) {
+  const auto eq = assignment.find('=');
+  if (eq == std::string::npos) throw std::invalid_argument("--set needs name=value, got '" + assignment + "'");
+  const std::string name = assignment.substr(0, eq);
+  const double v = std::stod(assignment.substr(eq + 1));
+  const std::pair<const char*, double*> table[] = {
+      {"influence_distance", &c.influence_distance}, {"gain", &c.gain}, {"v_max", &c.v_max},
+      {"omega_max", &c.omega_max}, {"margin", &c.margin}, {"horizon", &c.horizon},
+      {"slow_distance", &c.slow_distance}, {"lookahead", &c.lookahead}, {"pass_radius", &c.pass_radius},
+      {"cost_goal", &c.cost_goal}, {"cost_heading", &c.cost_heading}, {"cost_previous", &c.cost_previous},
+      {"cost_open", &c.cost_open}, {"min_open", &c.min_open}, {"repulsion_weight", &c.repulsion_weight},
+      {"progress_window", &c.progress_window}, {"follow_distance", &c.follow_distance},
+      {"follow_max", &c.follow_max}, {"leave_open", &c.leave_open}, {"turn_gain", &c.turn_gain}};
+  for (const auto& [key, field] : table) {
+    if (name == key) {
+      *field = v;
+      avoid::validate(c);
+      return;
+    }
+  }
+  throw std::invalid_argument("--set: no tunable avoid parameter '" + name + "'");
+}
+
 void add_summary(const std::string& name, const barn::Summary& s, bench::Report& report) {
   report.add({name + ": trials", static_cast<double>(s.trials), "", {}, "", ""});
   report.add({name + ": success", s.success, "rate", {}, "", ">= 0.90 (move_base DWA 0.88)"});
@@ -98,6 +123,8 @@ int main(int argc, char** argv) {
   app.add_flag("--timing", timing, "time each avoid step");
   app.add_flag("--verbose", verbose, "one line per trial");
   int trace_world = -1;
+  std::vector<std::string> settings;
+  app.add_option("--set", settings, "avoid parameter name=value (repeatable)");
   app.add_option("--trace", trace_world, "print every avoid step of world W's first trial (and nothing else)");
   app.add_option("--json", json, "write the figures as JSON to this file");
   CLI11_PARSE(app, argc, argv);
@@ -134,20 +161,22 @@ int main(int argc, char** argv) {
       set_name = "worlds " + which;
     }
     const robot::Geometry jackal = robot::load_preset("jackal");
+    barn::TrialConfig trial;
+    for (const auto& a : settings) set_parameter(trial.avoid, a);
     if (trace_world >= 0) {
       const auto it = std::find_if(cases.begin(), cases.end(), [&](const auto& c) { return c.grid.index == trace_world; });
       if (it == cases.end()) throw std::invalid_argument("--trace: world " + std::to_string(trace_world) + " not in the set");
-      std::printf("time x y theta v omega mode\n");
-      const barn::TrialResult r = barn::run_trial(it->grid, it->path_length, jackal, protocol, barn::TrialConfig{}, seed,
+      std::printf("time x y theta v omega mode heading nearest\n");
+      const barn::TrialResult r = barn::run_trial(it->grid, it->path_length, jackal, protocol, trial, seed,
                                                   false, [](const barn::TraceRow& t) {
-        std::printf("%.3f %.3f %.3f %.3f %.3f %.3f %s\n", t.time, t.truth.x, t.truth.y, t.truth.theta, t.v,
-                    t.omega, avoid::mode_name(t.mode));
+        std::printf("%.3f %.3f %.3f %.3f %.3f %.3f %s %.3f %.3f\n", t.time, t.truth.x, t.truth.y, t.truth.theta, t.v,
+                    t.omega, avoid::mode_name(t.mode), t.heading, t.nearest);
       });
       std::printf("# %s at %.1f s %s\n", barn::outcome_name(r.outcome), r.time, r.collided_with.c_str());
       return 0;
     }
     const barn::Summary s =
-        barn::evaluate(cases, trials, seed, threads, jackal, protocol, barn::TrialConfig{}, timing);
+        barn::evaluate(cases, trials, seed, threads, jackal, protocol, trial, timing);
     if (verbose) {
       for (const auto& r : s.results)
         std::printf("world %3d seed %u: %-9s t %6.1f s score %.3f d %.2f m follows %d back-ups %d %s\n", r.world,

@@ -116,7 +116,7 @@ TrialResult run_goal(world::World w, const Eigen::Vector2d& world_goal, const ro
         if (following && !was) ++result.follows;
         if (out.mode == avoid::Mode::back_up) ++result.back_ups;
         last_mode = out.mode;
-        if (trace) trace({t, simulator.state().pose(), out.v, out.omega, out.mode});
+        if (trace) trace({t, simulator.state().pose(), out.v, out.omega, out.mode, out.heading, out.nearest_range});
       }
     }
     if (simulator.steps() % base_every == 0) {

@@ -49,6 +49,8 @@ struct TraceRow {
   robot::BasePose truth;
   double v = 0, omega = 0;  // avoid's command (before the base's limits)
   avoid::Mode mode = avoid::Mode::idle;
+  double heading = 0;        // the heading chosen (base frame)
+  double nearest = 0;        // footprint to the nearest point (m)
 };
 
 // Drives `world` from its start to `goal` (world frame) with the protocol's

@@ -128,10 +128,13 @@ void Avoid::goal_mode(const Input& in, const std::vector<Vec2>& pts, const Repul
     s.monitoring = true;
   }
   open_distances(pts, c.pass_radius, c.directions, c.lookahead, open_);
-  // Out of the laser's view only the short memory speaks: no farther than it.
+  // Where the laser does not see the whole swept disc, only the short memory
+  // speaks: no farther than it. Near the edge of a 180-degree view the disc's
+  // flank is unseen, and a heading there looks open until the robot turns to
+  // it, sees it is not, and turns back: the flip-flop this cap prevents.
   const double blind = std::max(0.0, c.memory_radius - c.pass_radius);
   for (int k = 0; k < c.directions; ++k) {
-    if (std::abs(wrap(direction_angle(k, c.directions) - robot_.laser.yaw)) > M_PI / 2)
+    if (std::abs(wrap(direction_angle(k, c.directions) - robot_.laser.yaw)) > c.seen_half_angle)
       open_[static_cast<size_t>(k)] = std::min(open_[static_cast<size_t>(k)], blind);
   }
   const double need = std::min(c.lookahead, dist);
@@ -174,22 +177,26 @@ void Avoid::goal_mode(const Input& in, const std::vector<Vec2>& pts, const Repul
   if (mode == Mode::follow_left || mode == Mode::follow_right) {
     phi = follow_heading(mode == Mode::follow_left ? 1 : -1, rep);
   } else {
-    // VFH+'s choice among the open headings: near the goal's bearing, near the
-    // current heading, near the last choice (which stops flip-flops between two
-    // gaps), and open far (in clutter nothing is open to the lookahead, and a
-    // gap half as deep is still the way); if none is open min_open, the most open.
+    // VFH+'s choice among the headings open to the lookahead (or the goal):
+    // near the goal's bearing, near the current heading, near the last choice
+    // (which stops flip-flops between two gaps). In clutter none may be open
+    // that far: then the cheapest open min_open, the cost also counting how
+    // short it falls (the hysteresis terms still hold the choice); last, the
+    // most open heading.
     const double prev = s.has_previous ? wrap(s.previous_heading - in.odom.theta) : gamma;
-    double best = 1e18, most_open = -1, most_open_phi = 0;
-    bool found = false;
+    double best = 1e18, fallback = 1e18, fallback_phi = 0, most_open = -1, most_open_phi = 0;
+    bool found = false, found_fallback = false;
     for (int k = 0; k < c.directions; ++k) {
       const double a = direction_angle(k, c.directions), o = open_[static_cast<size_t>(k)];
       const double cost = c.cost_goal * std::abs(wrap(a - gamma)) + c.cost_heading * std::abs(a) +
-                          c.cost_previous * std::abs(wrap(a - prev)) +
-                          c.cost_open * std::max(0.0, need - o) / need;
-      if (o >= std::min(need, c.min_open) && cost < best) best = cost, phi = a, found = true;
+                          c.cost_previous * std::abs(wrap(a - prev));
+      if (o >= need && cost < best) best = cost, phi = a, found = true;
+      const double short_cost = cost + c.cost_open * std::max(0.0, need - o) / need;
+      if (o >= std::min(need, c.min_open) && short_cost < fallback)
+        fallback = short_cost, fallback_phi = a, found_fallback = true;
       if (o > most_open + 1e-9) most_open = o, most_open_phi = a;
     }
-    if (!found) phi = most_open_phi;
+    if (!found) phi = found_fallback ? fallback_phi : most_open_phi;
   }
   s.previous_heading = in.odom.theta + phi;
   s.has_previous = true;

@@ -47,6 +47,7 @@ void validate(const Config& c) {
   non_negative(c.repulsion_weight, "repulsion_weight");
   non_negative(c.cost_open, "cost_open");
   positive(c.min_open, "min_open");
+  positive(c.seen_half_angle, "seen_half_angle");
   positive(c.leave_open, "leave_open");
   positive(c.loop_radius, "loop_radius");
   positive(c.progress_distance, "progress_distance");

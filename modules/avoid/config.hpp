@@ -46,7 +46,10 @@ struct Config {
                                  // weight exceeds the two others', so that in the open
                                  // the goal wins (VFH+'s rule)
   double cost_open = 4.0;        // and short of the lookahead (per fraction of it missing)
-  double min_open = 2.0;         // m: a heading must be open this far (or to the goal) to be chosen
+  double seen_half_angle = M_PI / 2;  // rad: beyond this off the laser's axis, a heading is
+                                 // taken as open no farther than the memory reaches
+  double min_open = 0.5;         // m: when no heading is open to the lookahead, the
+                                 // cheapest open this far (the cost above has hysteresis)
   double repulsion_weight = 0.5; // how much the repulsive force bends the chosen heading
 
   // Escapes.
