@@ -37,7 +37,7 @@ struct Config {
 
   // Goal mode.
   double goal_tolerance = 0.2;   // m: arrived
-  double lookahead = 2.0;        // m: a direction is open if a disc passes this far (or to the goal)
+  double lookahead = 1.5;        // m: a direction is open if a disc passes this far (or to the goal)
   double pass_radius = 0.25;     // m: the disc (half the width, plus a margin)
   int directions = 72;           // candidate headings over a full turn
   double cost_goal = 5.0;        // VFH+ costs: off the goal's bearing,
@@ -56,7 +56,7 @@ struct Config {
   double progress_distance = 0.3;  // m: the goal must get this much closer ...
   double progress_window = 6.0;    // s: ... within this time, or the robot follows a wall
   double follow_distance = 0.5;    // m: open distance the wall-follower keeps ahead
-  double follow_max = 25.0;        // s: then it swaps sides
+  double follow_max = 10.0;        // s: then it swaps sides
   double leave_margin = 0.3;       // m: leaves the wall this much closer than it met it ...
   double leave_open = 1.0;         // m: ... with the goal's heading open this far
   double loop_radius = 0.4;        // m: back this near where it met the wall: a full loop
