@@ -76,7 +76,8 @@ void set_parameter(avoid::Config& c, const std::string& assignment) {
       {"cost_goal", &c.cost_goal}, {"cost_heading", &c.cost_heading}, {"cost_previous", &c.cost_previous},
       {"cost_open", &c.cost_open}, {"min_open", &c.min_open}, {"repulsion_weight", &c.repulsion_weight},
       {"progress_window", &c.progress_window}, {"follow_distance", &c.follow_distance},
-      {"follow_max", &c.follow_max}, {"leave_open", &c.leave_open}, {"turn_gain", &c.turn_gain}};
+      {"follow_max", &c.follow_max}, {"leave_open", &c.leave_open}, {"turn_gain", &c.turn_gain},
+      {"v_back", &c.v_back}, {"back_up_time", &c.back_up_time}, {"memory_radius", &c.memory_radius}};
   for (const auto& [key, field] : table) {
     if (name == key) {
       *field = v;
@@ -121,6 +122,8 @@ int main(int argc, char** argv) {
   app.add_option("--write-grids", write_file, "write the generated worlds to this grid file");
   app.add_flag("--paths", paths_only, "only compare our reference path lengths with BARN's");
   app.add_flag("--timing", timing, "time each avoid step");
+  bool avoid_only = false;
+  app.add_flag("--avoid-time", avoid_only, "only the avoid step's time per scan (bench_avoid)");
   app.add_flag("--verbose", verbose, "one line per trial");
   int trace_world = -1;
   std::vector<std::string> settings;
@@ -131,6 +134,12 @@ int main(int argc, char** argv) {
   try {
     const barn::Protocol protocol = barn::load_protocol(meta_file);
     bench::Report report("barn-core");
+    if (avoid_only) {
+      barn::bench_avoid(report);
+      report.print();
+      if (!json.empty()) report.write_json(json);
+      return 0;
+    }
     std::vector<barn::WorldCase> cases;
     std::string set_name;
     if (generate > 0) {
@@ -138,6 +147,7 @@ int main(int argc, char** argv) {
       gc.seed = gen_seed;
       const auto grids = barn::generate(gc, generate);
       if (!write_file.empty()) barn::write_grids(write_file, grids);
+      if (paths_only) return 0;  // --paths with --generate: only make (and write) the worlds
       for (const auto& g : grids) cases.push_back({g, barn::reference_path(g, protocol.start, protocol.goal)->length});
       set_name = std::to_string(generate) + " generated worlds (seed " + std::to_string(gen_seed) + ")";
     } else {

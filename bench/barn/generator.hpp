@@ -20,7 +20,9 @@
 namespace hibre::barn {
 
 struct GeneratorConfig {
-  double fill_min = 0.15, fill_max = 0.35;  // each world draws its fill in this range
+  // Each world draws its fill in this range: BARN did not publish its 300
+  // worlds' parameters; this range gives occupancies spread like theirs.
+  double fill_min = 0.20, fill_max = 0.42;
   int smoothing_min = 2, smoothing_max = 4;  // and its number of smoothing passes
   uint32_t seed = 1;
   int max_attempts_per_world = 1000;
