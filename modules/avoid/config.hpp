@@ -56,7 +56,7 @@ struct Config {
   double progress_distance = 0.3;  // m: the goal must get this much closer ...
   double progress_window = 6.0;    // s: ... within this time, or the robot follows a wall
   double follow_distance = 0.5;    // m: open distance the wall-follower keeps ahead
-  double follow_max = 10.0;        // s: then it swaps sides
+  double follow_max = 30.0;        // s: then it swaps sides
   double leave_margin = 0.3;       // m: leaves the wall this much closer than it met it ...
   double leave_open = 1.0;         // m: ... with the goal's heading open this far
   double loop_radius = 0.4;        // m: back this near where it met the wall: a full loop

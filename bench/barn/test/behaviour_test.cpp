@@ -81,6 +81,19 @@ TEST(AvoidBehaviour, DeadEndEscape) {
   EXPECT_EQ(run.result.outcome, Outcome::success) << run.result.collided_with;
 }
 
+TEST(AvoidBehaviour, DeepDeadEndNeedsTheEscape) {
+  // The robot starts deep in a cup whose bottom faces the goal: the heading
+  // choice alone keeps it inside; with the progress monitor, the wall-follower
+  // takes it out around an arm.
+  const auto cup = room({{{2, -2.5}, {2, 2.5}}, {{-1.5, 2.5}, {2, 2.5}}, {{-1.5, -2.5}, {2, -2.5}}}, {0, 0, 0});
+  TrialConfig off;
+  off.avoid.progress_window = 1000;
+  EXPECT_EQ(drive(cup, {6, 0}, off).result.outcome, Outcome::timeout);
+  const Drive run = drive(cup, {6, 0});
+  EXPECT_EQ(run.result.outcome, Outcome::success) << run.result.collided_with;
+  EXPECT_GE(run.result.follows, 1);
+}
+
 TEST(AvoidBehaviour, PostsNarrowerThanTheRobotAreGoneAround) {
   world::World w = room({}, {0, 0, 0});
   for (double y : {-0.2, 0.2}) w.circles.push_back({world::Circle{{2, y}, 0.075}, 1.0, 90});
