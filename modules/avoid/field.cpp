@@ -11,7 +11,8 @@ namespace {
 constexpr double kMinDistance = 0.02;
 }  // namespace
 
-Repulsion repulsion(const std::vector<Vec2>& points, const Outline& outline, const Config& c, double motion) {
+Repulsion repulsion(const std::vector<Vec2>& points, const Outline& outline, const Config& c, double motion,
+                    const std::vector<double>* bearings) {
   Repulsion r;
   const int s = c.sectors;
   // Fixed-size scratch for the common sector counts: no allocation per scan.
@@ -21,10 +22,11 @@ Repulsion repulsion(const std::vector<Vec2>& points, const Outline& outline, con
   double bearing[kMaxSectors];
   std::fill(best, best + s, 1e18);
   double nearest = 1e18;
-  for (const auto& p : points) {
+  for (size_t i = 0; i < points.size(); ++i) {
+    const Vec2& p = points[i];
     Vec2 a;
     const double d = outline.distance(p, &a);
-    const double b = std::atan2(p.y(), p.x());
+    const double b = bearings ? (*bearings)[i] : std::atan2(p.y(), p.x());
     if (d < nearest) {
       nearest = d;
       r.nearest_bearing = b;
@@ -59,7 +61,7 @@ int direction_index(double angle, int directions) {
 }
 
 void open_distances(const std::vector<Vec2>& points, double radius, int directions, double max_distance,
-                    std::vector<double>& out) {
+                    std::vector<double>& out, const std::vector<double>* bearings) {
   out.assign(static_cast<size_t>(directions), max_distance);
   const double step = 2 * M_PI / directions;
   // Unit vectors of the headings: along and across are then dot and cross
@@ -71,10 +73,11 @@ void open_distances(const std::vector<Vec2>& points, double radius, int directio
       unit[static_cast<size_t>(k)] = {std::cos(direction_angle(k, directions)), std::sin(direction_angle(k, directions))};
   }
   const double reach = max_distance + radius;
-  for (const auto& p : points) {
+  for (size_t i = 0; i < points.size(); ++i) {
+    const Vec2& p = points[i];
     const double d = p.norm();
     if (d > reach) continue;
-    const double b = std::atan2(p.y(), p.x());
+    const double b = bearings ? (*bearings)[i] : std::atan2(p.y(), p.x());
     // Headings whose swept disc can meet p lie within asin(R/d) of its bearing
     // (all of the half-plane toward it once p is inside the disc); half a step
     // more so that no bin centre in between is skipped.

@@ -28,14 +28,15 @@ struct Repulsion {
 };
 
 // motion: the direction the robot moves in, base frame (0 forward, pi backward).
+// bearings: atan2 of each point, if the caller has them (computed here otherwise).
 Repulsion repulsion(const std::vector<Vec2>& points, const Outline& outline, const Config& c,
-                    double motion = 0);
+                    double motion = 0, const std::vector<double>* bearings = nullptr);
 
 // VFH+-style open distances: for `directions` headings phi_k = -pi + k 2pi/K,
 // how far a disc of `radius` centred on C travels along phi_k before it touches
 // a point, capped at max_distance. `out` is resized.
 void open_distances(const std::vector<Vec2>& points, double radius, int directions, double max_distance,
-                    std::vector<double>& out);
+                    std::vector<double>& out, const std::vector<double>* bearings = nullptr);
 inline double direction_angle(int k, int directions) { return -M_PI + (2 * M_PI * k) / directions; }
 int direction_index(double angle, int directions);
 
