@@ -1,0 +1,135 @@
+#include "avoid/field.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+namespace hibre::avoid {
+
+namespace {
+// Distances below this are taken as this: a point on the outline must push
+// hard, not infinitely.
+constexpr double kMinDistance = 0.02;
+}  // namespace
+
+Repulsion repulsion(const std::vector<Vec2>& points, const Outline& outline, const Config& c, double motion,
+                    const std::vector<double>* bearings) {
+  Repulsion r;
+  const int s = c.sectors;
+  // Fixed-size scratch for the common sector counts: no allocation per scan.
+  constexpr int kMaxSectors = 720;
+  double best[kMaxSectors];
+  Vec2 away[kMaxSectors];
+  double bearing[kMaxSectors];
+  std::fill(best, best + s, 1e18);
+  double nearest = 1e18;
+  for (size_t i = 0; i < points.size(); ++i) {
+    const Vec2& p = points[i];
+    Vec2 a;
+    const double d = outline.distance(p, &a);
+    const double b = bearings ? (*bearings)[i] : std::atan2(p.y(), p.x());
+    if (d < nearest) {
+      nearest = d;
+      r.nearest_bearing = b;
+      r.nearest_point = p;
+    }
+    if (d >= c.influence_distance) continue;
+    // Sectors centred on the heading, and rounding half away from zero, so
+    // that a scene symmetric about the heading gives a symmetric force.
+    const int id = static_cast<int>(std::lround(b / (2 * M_PI) * s));
+    const int k = ((id % s) + s) % s;
+    if (d < best[k]) best[k] = d, away[k] = a, bearing[k] = b;
+  }
+  r.seen = nearest < 1e18;
+  r.nearest = r.seen ? nearest : 0;
+  const double inv0 = 1 / c.influence_distance;
+  for (int k = 0; k < s; ++k) {
+    if (best[k] >= c.influence_distance) continue;
+    r.any = true;
+    const double d = std::max(best[k], kMinDistance);
+    const double w = 0.5 * (1 + std::cos(bearing[k] - motion));
+    r.force -= w * c.gain * (1 / d - inv0) / (d * d) * away[k];
+  }
+  const double n = r.force.norm();
+  if (n > c.force_max) r.force *= c.force_max / n;
+  return r;
+}
+
+int direction_index(double angle, int directions) {
+  const double a = std::remainder(angle, 2 * M_PI);  // [-pi, pi]
+  int k = static_cast<int>(std::lround((a + M_PI) / (2 * M_PI) * directions));
+  return ((k % directions) + directions) % directions;
+}
+
+void open_distances(const std::vector<Vec2>& points, double radius, int directions, double max_distance,
+                    std::vector<double>& out, const std::vector<double>* bearings) {
+  out.assign(static_cast<size_t>(directions), max_distance);
+  const double step = 2 * M_PI / directions;
+  // Unit vectors of the headings: along and across are then dot and cross
+  // products, no trigonometry per point and heading.
+  thread_local std::vector<Vec2> unit;
+  if (static_cast<int>(unit.size()) != directions) {
+    unit.resize(static_cast<size_t>(directions));
+    for (int k = 0; k < directions; ++k)
+      unit[static_cast<size_t>(k)] = {std::cos(direction_angle(k, directions)), std::sin(direction_angle(k, directions))};
+  }
+  const double reach = max_distance + radius;
+  for (size_t i = 0; i < points.size(); ++i) {
+    const Vec2& p = points[i];
+    const double d = p.norm();
+    if (d > reach) continue;
+    const double b = bearings ? (*bearings)[i] : std::atan2(p.y(), p.x());
+    // Headings whose swept disc can meet p lie within asin(R/d) of its bearing
+    // (all of the half-plane toward it once p is inside the disc); half a step
+    // more so that no bin centre in between is skipped.
+    const double half = (d > radius ? std::asin(radius / d) : M_PI / 2) + step / 2;
+    const int k0 = static_cast<int>(std::floor((b - half + M_PI) / step));
+    const int k1 = static_cast<int>(std::ceil((b + half + M_PI) / step));
+    for (int kk = k0; kk <= k1; ++kk) {
+      const int k = ((kk % directions) + directions) % directions;
+      const Vec2& u = unit[static_cast<size_t>(k)];
+      const double along = u.dot(p), across = u.x() * p.y() - u.y() * p.x();
+      if (along <= 0 || std::abs(across) >= radius) continue;
+      const double t = std::max(0.0, along - std::sqrt(radius * radius - across * across));
+      if (t < out[k]) out[k] = t;
+    }
+  }
+}
+
+double time_to_contact(const std::vector<Vec2>& points, const Outline& outline, double v, double omega,
+                       double margin, double horizon, double step) {
+  // Only points the grown footprint can reach within the horizon matter.
+  const double reach = std::abs(v) * horizon + outline.bounding_radius() + margin;
+  const double reach2 = reach * reach;
+  thread_local std::vector<Vec2> near;
+  near.clear();
+  for (const auto& p : points) {
+    if (p.squaredNorm() <= reach2) near.push_back(p);
+  }
+  if (near.empty()) return horizon + 1;
+  // Steps short enough that the footprint moves at most 3 cm or 0.08 rad in
+  // one (no post slips between two checks), and no shorter than needed.
+  step = std::min(step, std::min(0.03 / std::max(std::abs(v), 1e-9), 0.08 / std::max(std::abs(omega), 1e-9)));
+  step = std::max(step, horizon / 64);
+  const double reject = outline.bounding_radius() + margin;
+  const double reject2 = reject * reject;
+  for (double t = 0; t <= horizon + 1e-9; t += step) {
+    // The pose after t on the arc (exact for constant v, omega).
+    const double th = omega * t;
+    double x, y;
+    if (std::abs(omega) < 1e-9) {
+      x = v * t, y = 0;
+    } else {
+      x = v / omega * std::sin(th), y = v / omega * (1 - std::cos(th));
+    }
+    const double c = std::cos(th), s = std::sin(th);
+    for (const auto& p : near) {
+      const double dx = p.x() - x, dy = p.y() - y;
+      if (dx * dx + dy * dy > reject2) continue;  // beyond the grown footprint's circle
+      const Vec2 q(c * dx + s * dy, -s * dx + c * dy);
+      if (outline.distance(q) < margin) return t;
+    }
+  }
+  return horizon + 1;
+}
+
+}  // namespace hibre::avoid
