@@ -65,9 +65,11 @@ add_subdirectory(modules/runtime)
 set(HIBRE_ALL_PARTS
     libs/strict_yaml bench modules/robot modules/example modules/base modules/sick modules/tracker
     modules/servo modules/avoid modules/pancomp sim supervisor tools test)
-set(HIBRE_PARTS "${HIBRE_ALL_PARTS}" CACHE STRING "parts to build (folders)")
+# Empty means every part, so that a part added later is built by an existing
+# build folder too (a cached list of parts would leave it out).
+set(HIBRE_PARTS "" CACHE STRING "parts to build (folders); empty: all")
 foreach(dir ${HIBRE_ALL_PARTS})
-  if(dir IN_LIST HIBRE_PARTS AND EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${dir}/CMakeLists.txt)
+  if((NOT HIBRE_PARTS OR dir IN_LIST HIBRE_PARTS) AND EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${dir}/CMakeLists.txt)
     add_subdirectory(${dir})
   endif()
 endforeach()
