@@ -57,14 +57,17 @@ function(hibre_gtest name)
 endfunction()
 
 add_subdirectory(lcmtypes)
-add_subdirectory(modules/runtime)
+add_subdirectory(libs/lcmschema)
+add_subdirectory(framework/runtime)
 
 # Every other part is picked up when its folder has a CMakeLists.txt, so that
 # parts can grow side by side without editing this file. HIBRE_PARTS (a list of
 # those folders) builds only some of them, e.g. -DHIBRE_PARTS="bench;sim".
 set(HIBRE_ALL_PARTS
-    libs/strict_yaml bench modules/robot modules/example modules/base modules/sick modules/tracker
-    modules/servo modules/avoid modules/pancomp sim supervisor tools test)
+    libs/strict_yaml libs/checks libs/robot libs/render
+    framework/example
+    modules/shared modules/base modules/sick modules/tracker modules/servo modules/avoid modules/pancomp
+    sim supervisor tools bench test)
 # Empty means every part, so that a part added later is built by an existing
 # build folder too (a cached list of parts would leave it out).
 set(HIBRE_PARTS "" CACHE STRING "parts to build (folders); empty: all")

@@ -1,34 +1,60 @@
-# Shared benchmark reporting. Each part contributes a bench function in its own
-# library; the hibre-bench-* executables that `./hibre bench NAME` runs are here.
-add_library(hibre_bench_report STATIC report.cpp)
+# Benchmarks: the top layer. Every benchmark has one pattern: a function
+# `void bench_<name>(hibre::bench::Report&)` in bench/<part>/, compiled into a
+# library hibre_bench_<part> that links the parts it measures (and ViSP, LCM...
+# as anchors), and an executable hibre-bench-NAME that `./hibre bench NAME`
+# runs, gathering those functions and printing one table (--json for figures).
+add_library(hibre_bench_report STATIC report/report.cpp)
+# Included as "report/report.hpp", "servo/bench_servo.hpp", ...
 target_include_directories(hibre_bench_report PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(hibre_bench_report PRIVATE nlohmann_json::nlohmann_json)
 hibre_warnings(hibre_bench_report)
+
+# hibre_bench_part(PART SOURCES... LINKS libs...)
+function(hibre_bench_part part)
+  cmake_parse_arguments(B "" "" "SOURCES;LINKS" ${ARGN})
+  add_library(hibre_bench_${part} STATIC ${B_SOURCES})
+  target_link_libraries(hibre_bench_${part} PUBLIC hibre_bench_report PRIVATE ${B_LINKS})
+  target_compile_definitions(hibre_bench_${part} PRIVATE
+    HIBRE_WORLDS_DIR="${PROJECT_SOURCE_DIR}/sim/worlds")
+  hibre_warnings(hibre_bench_${part})
+endfunction()
+
+# ViSP is an anchor of several benchmarks. Its package config adds -fopenmp to
+# CMAKE_CXX_FLAGS of the directory that finds it: finding it inside a function
+# keeps that change local to the benchmarks that need it.
+function(hibre_bench_visp_parts)
+  find_package(VISP REQUIRED)
+  hibre_bench_part(servo SOURCES servo/bench_servo.cpp LINKS hibre_servo_core ${VISP_LIBRARIES})
+  target_include_directories(hibre_bench_servo SYSTEM PRIVATE ${VISP_INCLUDE_DIRS})
+  hibre_bench_part(tracker SOURCES tracker/bench_tracker.cpp
+                   LINKS hibre_tracker_core hibre_render ${VISP_LIBRARIES})
+  target_include_directories(hibre_bench_tracker SYSTEM PRIVATE ${VISP_INCLUDE_DIRS})
+  hibre_bench_part(render SOURCES render/bench_render.cpp LINKS hibre_render hibre_render_visp)
+endfunction()
+hibre_bench_visp_parts()
+hibre_bench_part(sim SOURCES sim/bench_laser.cpp sim/bench_sim.cpp
+                 LINKS hibre_sim_world hibre_sim_core)
 
 add_executable(hibre-bench-runtime bench_runtime.cpp)
 target_link_libraries(hibre-bench-runtime PRIVATE hibre_bench_report hibre_runtime hibre_example
                       CLI11::CLI11 Threads::Threads)
 hibre_warnings(hibre-bench-runtime)
 
-# The parts' benchmark functions, gathered per `hibre bench NAME`.
-if(EXISTS ${PROJECT_SOURCE_DIR}/sim/app/bench_sim.hpp)
-  add_executable(hibre-bench-sim bench_sim_main.cpp)
-  target_link_libraries(hibre-bench-sim PRIVATE hibre_sim_world_bench hibre_sim_render_bench
-                        hibre_sim_bench hibre_bench_report CLI11::CLI11)
-  hibre_warnings(hibre-bench-sim)
-endif()
+add_executable(hibre-bench-sim bench_sim_main.cpp)
+target_link_libraries(hibre-bench-sim PRIVATE hibre_bench_sim hibre_bench_render CLI11::CLI11)
+hibre_warnings(hibre-bench-sim)
+
 add_executable(hibre-bench-servo bench_servo_main.cpp)
-target_link_libraries(hibre-bench-servo PRIVATE hibre_servo_bench hibre_tracker_bench
-                      hibre_bench_report CLI11::CLI11)
+target_link_libraries(hibre-bench-servo PRIVATE hibre_bench_servo hibre_bench_tracker CLI11::CLI11)
 hibre_warnings(hibre-bench-servo)
 
+add_subdirectory(lcmschema)
+
 # BARN in process: the AVOID core driving the simulator core (bench/barn).
-if(EXISTS ${PROJECT_SOURCE_DIR}/sim/app/simulator.hpp AND EXISTS ${PROJECT_SOURCE_DIR}/modules/avoid/avoid.hpp)
-  add_subdirectory(barn)
-  add_executable(hibre-bench-barn-core bench_barn_main.cpp)
-  target_link_libraries(hibre-bench-barn-core PRIVATE hibre_barn hibre_barn_bench hibre_bench_report
-                        CLI11::CLI11 Threads::Threads)
-  target_compile_definitions(hibre-bench-barn-core PRIVATE
-    HIBRE_BARN_DATA_DIR="${PROJECT_SOURCE_DIR}/sim/worlds/barn")
-  hibre_warnings(hibre-bench-barn-core)
-endif()
+add_subdirectory(barn)
+add_executable(hibre-bench-barn-core bench_barn_main.cpp)
+target_link_libraries(hibre-bench-barn-core PRIVATE hibre_barn hibre_barn_bench hibre_bench_report
+                      CLI11::CLI11 Threads::Threads)
+target_compile_definitions(hibre-bench-barn-core PRIVATE
+  HIBRE_BARN_DATA_DIR="${PROJECT_SOURCE_DIR}/sim/worlds/barn")
+hibre_warnings(hibre-bench-barn-core)

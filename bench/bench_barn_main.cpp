@@ -13,7 +13,7 @@
 #include "barn/evaluate.hpp"
 #include "barn/generator.hpp"
 #include "barn/reference_path.hpp"
-#include "report.hpp"
+#include "report/report.hpp"
 #include "robot/geometry_yaml.hpp"
 #include "robot/strict_yaml.hpp"
 

@@ -14,11 +14,11 @@
 #include <CLI/CLI.hpp>
 #include <hibre/text_t.hpp>
 
-#include "client.hpp"
-#include "example.hpp"
-#include "lockstep.hpp"
-#include "module.hpp"
-#include "report.hpp"
+#include "runtime/client.hpp"
+#include "example/example.hpp"
+#include "runtime/lockstep.hpp"
+#include "runtime/module.hpp"
+#include "report/report.hpp"
 
 namespace {
 

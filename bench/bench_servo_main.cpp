@@ -4,8 +4,8 @@
 #include <CLI/CLI.hpp>
 
 #include "servo/bench_servo.hpp"
-#include "bench_tracker.hpp"
-#include "report.hpp"
+#include "tracker/bench_tracker.hpp"
+#include "report/report.hpp"
 
 int main(int argc, char** argv) {
   CLI::App app{"hibre-bench-servo: servo law vs vpServo, tracker vs vpDot2"};

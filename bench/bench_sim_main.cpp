@@ -3,10 +3,10 @@
 // same scene as the anchor), and the simulator core's real-time factor.
 #include <CLI/CLI.hpp>
 
-#include "world/bench_laser.hpp"
-#include "bench_render.hpp"
-#include "bench_sim.hpp"
-#include "report.hpp"
+#include "sim/bench_laser.hpp"
+#include "render/bench_render.hpp"
+#include "sim/bench_sim.hpp"
+#include "report/report.hpp"
 
 int main(int argc, char** argv) {
   CLI::App app{"hibre-bench-sim: laser, camera rendering, simulator real-time factor"};

@@ -8,7 +8,7 @@
 #include "base/limiter.hpp"
 #include "base/odometry.hpp"
 #include "sick/scan_filter.hpp"
-#include "simulator.hpp"
+#include "app/simulator.hpp"
 
 namespace hibre::barn {
 

@@ -13,9 +13,9 @@
 #include <hibre/wheel_command_t.hpp>
 
 #include "base/driver.hpp"
-#include "context.hpp"
+#include "runtime/context.hpp"
 #include "robot/geometry_yaml.hpp"
-#include "robot/robot_parameter.hpp"
+#include "shared/robot_parameter.hpp"
 
 namespace hibre::base {
 
@@ -186,7 +186,7 @@ rt::ModuleSpec make_spec() {
   spec.state(st).period(0.01);
   auto io = std::make_shared<const Ports>(Ports{
       robot::declare_robot_parameter(
-          spec, "robot geometry and physical limits: a preset name (modules/robot/presets) or a YAML path"),
+          spec, "robot geometry and physical limits: a preset name (libs/robot/presets) or a YAML path"),
       spec.param<double>("watchdog_s", 0.1,
                          "stop (ramped) when the latest command was received longer ago than this (s)",
                          rt::validators::in_range(0.01, 60)),

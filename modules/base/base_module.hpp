@@ -11,9 +11,9 @@
 //   period   10 ms
 #include <string>
 
-#include "bus.hpp"
+#include "runtime/bus.hpp"
 #include "robot/geometry.hpp"
-#include "spec.hpp"
+#include "runtime/spec.hpp"
 
 namespace hibre::base {
 

@@ -1,5 +1,5 @@
 #include "base/base_module.hpp"
-#include "module_main.hpp"
+#include "runtime/module_main.hpp"
 
 int main(int argc, char** argv) {
   auto spec = hibre::base::make_spec();

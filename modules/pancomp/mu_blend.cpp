@@ -5,12 +5,12 @@
 #include <sstream>
 #include <stdexcept>
 
-#include "servo/checks.hpp"
+#include "checks/checks.hpp"
 
 namespace hibre::pancomp {
 
 void validate(const MuParameters& p) {
-  servo::require_positive(p.scale, "pancomp: mu scale");
+  checks::require_positive(p.scale, "pancomp: mu scale");
   const bool ok = std::isfinite(p.mu_min) && std::isfinite(p.mu_max) && p.mu_min > 0 &&
                   p.mu_min <= p.mu_max && p.mu_max < 1;
   if (!ok) {
@@ -22,13 +22,13 @@ void validate(const MuParameters& p) {
 }
 
 Eigen::Vector2d feature_centroid(const Eigen::VectorXd& s) {
-  const int n = servo::require_point_features(s, "pancomp: features");
+  const int n = checks::require_point_features(s, "pancomp: features");
   return Eigen::Map<const Eigen::Matrix2Xd>(s.data(), 2, n).rowwise().mean();
 }
 
 double blend_weight(double centroid_error, const MuParameters& p) {
   validate(p);
-  servo::require_positive(centroid_error, "pancomp: centroid error", /*allow_zero=*/true);
+  checks::require_positive(centroid_error, "pancomp: centroid error", /*allow_zero=*/true);
   const double mu = 1 - std::exp(-centroid_error / p.scale);
   return std::clamp(mu, p.mu_min, p.mu_max);
 }
@@ -61,8 +61,8 @@ Eigen::VectorXd blend(double mu, const Eigen::VectorXd& q_vs, const Eigen::Vecto
         << ", expected the same number, at least 2 (base joints then the pan)";
     throw std::invalid_argument(msg.str());
   }
-  servo::require_finite(q_vs, "pancomp: q_vs");
-  servo::require_finite(q_rep, "pancomp: q_rep");
+  checks::require_finite(q_vs, "pancomp: q_vs");
+  checks::require_finite(q_rep, "pancomp: q_rep");
   Eigen::VectorXd q = mu * q_vs + (1 - mu) * q_rep;
   if (pan_source == PanSource::servo) q(q.size() - 1) = q_vs(q_vs.size() - 1);
   return q;

@@ -4,12 +4,12 @@
 #include <sstream>
 #include <stdexcept>
 
-#include "servo/checks.hpp"
+#include "checks/checks.hpp"
 
 namespace hibre::pancomp {
 
-using servo::require_finite;
-using servo::require_positive;
+using checks::require_finite;
+using checks::require_positive;
 
 const char* to_string(PanStatus status) { return status == PanStatus::ok ? "ok" : "singular"; }
 

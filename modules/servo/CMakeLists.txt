@@ -1,7 +1,6 @@
 # servo: the gain-scheduled IBVS law of the paper's Section II.
 # hibre_servo_core is the pure core (Eigen only); the LCM module wires it later.
 add_library(hibre_servo_core STATIC
-  checks.cpp
   depth_estimate.cpp
   gain_schedule.cpp
   interaction.cpp
@@ -9,7 +8,7 @@ add_library(hibre_servo_core STATIC
   task_guard.cpp)
 # Headers are included as "servo/<name>.hpp".
 target_include_directories(hibre_servo_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/..)
-target_link_libraries(hibre_servo_core PUBLIC Eigen3::Eigen)
+target_link_libraries(hibre_servo_core PUBLIC Eigen3::Eigen hibre_checks)
 hibre_warnings(hibre_servo_core)
 
 # The module process: the core behind the component runtime (servo_module.hpp).
@@ -21,23 +20,16 @@ add_executable(hibre-servo main.cpp)
 target_link_libraries(hibre-servo PRIVATE hibre_servo_module)
 hibre_warnings(hibre-servo)
 
-# ViSP is the oracle of the tests and the anchor of the benchmark only. Its
+# ViSP is the oracle of the tests only (the benchmark is in bench/servo). Its
 # package config adds -fopenmp (and more) to CMAKE_CXX_FLAGS of the directory
 # that finds it, which would make the core's Eigen products multi-threaded and
 # its users need libgomp: finding it inside a function keeps that change local.
 function(hibre_servo_visp_targets)
   find_package(VISP REQUIRED)
 
-  add_library(hibre_servo_bench STATIC bench_servo.cpp)
-  target_link_libraries(hibre_servo_bench PUBLIC hibre_bench_report PRIVATE hibre_servo_core
-                        ${VISP_LIBRARIES})
-  target_include_directories(hibre_servo_bench PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/..)
-  target_include_directories(hibre_servo_bench SYSTEM PRIVATE ${VISP_INCLUDE_DIRS})
-  hibre_warnings(hibre_servo_bench)
 
   hibre_gtest(hibre_servo_test
     test/visp_oracle.cpp
-    test/test_checks.cpp
     test/test_depth_estimate.cpp
     test/test_gain_schedule.cpp
     test/test_interaction.cpp

@@ -5,7 +5,7 @@
 #include <sstream>
 #include <stdexcept>
 
-#include "servo/checks.hpp"
+#include "checks/checks.hpp"
 
 namespace hibre::servo {
 
@@ -22,28 +22,28 @@ const char* to_string(GainSchedule::Kind kind) {
 }
 
 GainSchedule GainSchedule::constant(double lambda) {
-  require_positive(lambda, "servo: constant gain lambda");
+  checks::require_positive(lambda, "servo: constant gain lambda");
   return GainSchedule(Constant{lambda});
 }
 
 GainSchedule GainSchedule::linear(double lambda_zero, double lambda_far, double x_far) {
-  require_positive(lambda_zero, "servo: linear gain lambda_zero");
-  require_positive(lambda_far, "servo: linear gain lambda_far");
-  require_positive(x_far, "servo: linear gain x_far");
+  checks::require_positive(lambda_zero, "servo: linear gain lambda_zero");
+  checks::require_positive(lambda_far, "servo: linear gain lambda_far");
+  checks::require_positive(x_far, "servo: linear gain x_far");
   return GainSchedule(Linear{lambda_zero, lambda_far, x_far});
 }
 
 GainSchedule GainSchedule::exponential(double beta, double gamma, double delta) {
-  require_positive(beta, "servo: exponential gain beta");
-  require_positive(gamma, "servo: exponential gain gamma");
-  require_positive(delta, "servo: exponential gain delta");
+  checks::require_positive(beta, "servo: exponential gain beta");
+  checks::require_positive(gamma, "servo: exponential gain gamma");
+  checks::require_positive(delta, "servo: exponential gain delta");
   return GainSchedule(Exponential{beta, gamma, delta});
 }
 
 GainSchedule GainSchedule::from_adaptive_gain(double gain_at_zero, double gain_at_infinity,
                                               double slope_at_zero) {
-  require_positive(gain_at_infinity, "servo: adaptive gain at infinity");
-  require_positive(slope_at_zero, "servo: adaptive gain slope at zero");
+  checks::require_positive(gain_at_infinity, "servo: adaptive gain at infinity");
+  checks::require_positive(slope_at_zero, "servo: adaptive gain slope at zero");
   if (!(std::isfinite(gain_at_zero) && gain_at_zero > gain_at_infinity)) {
     std::ostringstream msg;
     msg << "servo: adaptive gain at zero is " << gain_at_zero
@@ -56,7 +56,7 @@ GainSchedule GainSchedule::from_adaptive_gain(double gain_at_zero, double gain_a
 }
 
 double GainSchedule::operator()(double x) const {
-  require_positive(x, "servo: gain schedule argument |e|", /*allow_zero=*/true);
+  checks::require_positive(x, "servo: gain schedule argument |e|", /*allow_zero=*/true);
   return evaluate(x);
 }
 

@@ -5,7 +5,7 @@
 #include <stdexcept>
 #include <string>
 
-#include "servo/checks.hpp"
+#include "checks/checks.hpp"
 
 namespace hibre::servo {
 
@@ -51,8 +51,8 @@ void fill_points_interaction(const Eigen::VectorXd& s, const Eigen::VectorXd& Z,
 }  // namespace
 
 InteractionMatrix points_interaction(const Eigen::VectorXd& s, const Eigen::VectorXd& Z) {
-  const int n = require_point_features(s, "servo: features s");
-  require_depths(Z, n, "servo: depths Z");
+  const int n = checks::require_point_features(s, "servo: features s");
+  checks::require_depths(Z, n, "servo: depths Z");
   InteractionMatrix L(2 * n, 6);
   fill_points_interaction(s, Z, L);
   return L;
@@ -61,8 +61,8 @@ InteractionMatrix points_interaction(const Eigen::VectorXd& s, const Eigen::Vect
 InteractionMatrix interaction_matrix(DepthChoice choice, const Eigen::VectorXd& s,
                                      const Eigen::VectorXd& Z, const Eigen::VectorXd& s_star,
                                      const Eigen::VectorXd& Z_star) {
-  const int n = require_point_features(s, "servo: current features s");
-  require_point_features(s_star, "servo: desired features s*");
+  const int n = checks::require_point_features(s, "servo: current features s");
+  checks::require_point_features(s_star, "servo: desired features s*");
   if (s_star.size() != s.size()) {
     std::ostringstream msg;
     msg << "servo: desired features s* have size " << s_star.size()
@@ -71,8 +71,8 @@ InteractionMatrix interaction_matrix(DepthChoice choice, const Eigen::VectorXd& 
   }
   const bool needs_current = choice != DepthChoice::desired;
   const bool needs_desired = choice != DepthChoice::current;
-  if (needs_current) require_depths(Z, n, "servo: current depths Z");
-  if (needs_desired) require_depths(Z_star, n, "servo: desired depths z*");
+  if (needs_current) checks::require_depths(Z, n, "servo: current depths Z");
+  if (needs_desired) checks::require_depths(Z_star, n, "servo: desired depths z*");
 
   InteractionMatrix L(2 * n, 6);
   switch (choice) {

@@ -10,7 +10,7 @@
 #include <Eigen/Eigenvalues>
 #include <Eigen/SVD>
 
-#include "servo/checks.hpp"
+#include "checks/checks.hpp"
 
 namespace hibre::servo {
 
@@ -31,8 +31,8 @@ const char* to_string(ServoStatus status) {
 }
 
 void validate(const ServoOptions& options) {
-  require_positive(options.min_singular_value, "servo: min_singular_value", /*allow_zero=*/true);
-  require_positive(options.min_inverse_condition, "servo: min_inverse_condition",
+  checks::require_positive(options.min_singular_value, "servo: min_singular_value", /*allow_zero=*/true);
+  checks::require_positive(options.min_inverse_condition, "servo: min_inverse_condition",
                    /*allow_zero=*/true);
   if (options.min_inverse_condition >= 1) {
     std::ostringstream msg;
@@ -114,7 +114,7 @@ void require_jacobian(const RobotJacobian& J) {
     throw std::invalid_argument(
         "servo: robot Jacobian has no column, expected 6 x m with m >= 1 joints");
   }
-  require_finite(J, "servo: robot Jacobian");
+  checks::require_finite(J, "servo: robot Jacobian");
 }
 
 }  // namespace

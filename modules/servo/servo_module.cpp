@@ -14,10 +14,10 @@
 #include <hibre/servo_state_t.hpp>
 #include <hibre/wheel_command_t.hpp>
 
-#include "context.hpp"
+#include "runtime/context.hpp"
 #include "robot/geometry_yaml.hpp"
 #include "robot/kinematics.hpp"
-#include "robot/robot_parameter.hpp"
+#include "shared/robot_parameter.hpp"
 #include "servo/depth_estimate.hpp"
 #include "servo/goto_request.hpp"
 #include "servo/task_guard.hpp"
@@ -285,7 +285,7 @@ rt::ModuleSpec make_spec() {
   spec.state(st).period(0.05);
   const IO io = std::make_shared<const Ports>(Ports{
       robot::declare_robot_parameter(
-          spec, "robot geometry for the Jacobian (eq. 13-15): a preset (modules/robot/presets) or a file"),
+          spec, "robot geometry for the Jacobian (eq. 13-15): a preset (libs/robot/presets) or a file"),
       spec.param<double>("px", 600.0, "focal length in pixels, x (normalizes s and s*)", v::positive()),
       spec.param<double>("py", 600.0, "focal length in pixels, y", v::positive()),
       spec.param<double>("u0", 320.0, "principal point u (px)", v::in_range(0, 16384)),

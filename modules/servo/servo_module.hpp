@@ -26,7 +26,7 @@
 #include <string>
 
 #include "robot/geometry.hpp"
-#include "spec.hpp"
+#include "runtime/spec.hpp"
 
 namespace hibre::servo {
 

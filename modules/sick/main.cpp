@@ -1,4 +1,4 @@
-#include "module_main.hpp"
+#include "runtime/module_main.hpp"
 #include "sick/sick_module.hpp"
 
 int main(int argc, char** argv) {

@@ -8,7 +8,7 @@
 #include <hibre/scan_t.hpp>
 #include <hibre/text_t.hpp>
 
-#include "context.hpp"
+#include "runtime/context.hpp"
 #include "sick/scan_filter.hpp"
 
 namespace hibre::sick {

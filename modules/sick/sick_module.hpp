@@ -10,7 +10,7 @@
 
 #include <hibre/hw_laser_t.hpp>
 
-#include "spec.hpp"
+#include "runtime/spec.hpp"
 
 namespace hibre::sick {
 

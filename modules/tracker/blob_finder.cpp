@@ -1,4 +1,4 @@
-#include "blob_finder.hpp"
+#include "tracker/blob_finder.hpp"
 
 #include <algorithm>
 #include <cmath>

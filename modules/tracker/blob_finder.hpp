@@ -12,8 +12,8 @@
 
 #include <Eigen/Core>
 
-#include "gray_view.hpp"
-#include "output.hpp"
+#include "tracker/gray_view.hpp"
+#include "tracker/output.hpp"
 
 namespace hibre::tracker {
 

@@ -1,4 +1,4 @@
-#include "config.hpp"
+#include "tracker/config.hpp"
 
 #include <cmath>
 #include <sstream>

@@ -1,4 +1,4 @@
-#include "detector.hpp"
+#include "tracker/detector.hpp"
 
 #include <algorithm>
 #include <cmath>

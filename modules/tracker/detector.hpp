@@ -10,9 +10,9 @@
 #include <Eigen/Core>
 #include <opencv2/core/mat.hpp>
 
-#include "blob_finder.hpp"
-#include "config.hpp"
-#include "gray_view.hpp"
+#include "tracker/blob_finder.hpp"
+#include "tracker/config.hpp"
+#include "tracker/gray_view.hpp"
 
 namespace hibre::tracker {
 

@@ -1,4 +1,4 @@
-#include "kalman.hpp"
+#include "tracker/kalman.hpp"
 
 #include <cmath>
 #include <stdexcept>

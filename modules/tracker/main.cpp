@@ -1,5 +1,5 @@
-#include "module_main.hpp"
-#include "tracker_module.hpp"
+#include "runtime/module_main.hpp"
+#include "tracker/tracker_module.hpp"
 
 int main(int argc, char** argv) {
   auto spec = hibre::tracker::make_spec();

@@ -1,4 +1,4 @@
-#include "tracker.hpp"
+#include "tracker/tracker.hpp"
 
 #include <algorithm>
 #include <cmath>

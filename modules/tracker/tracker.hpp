@@ -10,12 +10,12 @@
 #include <array>
 #include <vector>
 
-#include "blob_finder.hpp"
-#include "config.hpp"
-#include "detector.hpp"
-#include "gray_view.hpp"
-#include "kalman.hpp"
-#include "output.hpp"
+#include "tracker/blob_finder.hpp"
+#include "tracker/config.hpp"
+#include "tracker/detector.hpp"
+#include "tracker/gray_view.hpp"
+#include "tracker/kalman.hpp"
+#include "tracker/output.hpp"
 
 namespace hibre::tracker {
 

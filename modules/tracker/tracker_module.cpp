@@ -1,4 +1,4 @@
-#include "tracker_module.hpp"
+#include "tracker/tracker_module.hpp"
 
 #include <cmath>
 #include <memory>
@@ -8,10 +8,10 @@
 #include <hibre/empty_t.hpp>
 #include <hibre/track_t.hpp>
 
-#include "context.hpp"
-#include "gray_view.hpp"
-#include "logging.hpp"
-#include "tracker.hpp"
+#include "runtime/context.hpp"
+#include "tracker/gray_view.hpp"
+#include "runtime/logging.hpp"
+#include "tracker/tracker.hpp"
 
 namespace hibre::tracker {
 

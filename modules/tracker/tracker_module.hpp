@@ -24,9 +24,9 @@
 #include <hibre/features_t.hpp>
 #include <hibre/image_t.hpp>
 
-#include "config.hpp"
-#include "output.hpp"
-#include "spec.hpp"
+#include "tracker/config.hpp"
+#include "tracker/output.hpp"
+#include "runtime/spec.hpp"
 
 namespace hibre::tracker {
 

@@ -1,7 +1,8 @@
 # The simulator process: a pure core (simulator.hpp) and the process around it.
 add_library(hibre_sim_core STATIC simulator.cpp motors.cpp)
-target_include_directories(hibre_sim_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(hibre_sim_core PUBLIC hibre_sim_world hibre_sim_render)
+# Included as "app/<name>.hpp".
+target_include_directories(hibre_sim_core PUBLIC ${PROJECT_SOURCE_DIR}/sim)
+target_link_libraries(hibre_sim_core PUBLIC hibre_sim_world hibre_render)
 hibre_warnings(hibre_sim_core)
 
 add_library(hibre_sim_module STATIC sim_module.cpp sim_process.cpp truth_message.cpp)
@@ -20,8 +21,3 @@ hibre_gtest(hibre_sim_module_test test/sim_module_test.cpp)
 target_link_libraries(hibre_sim_module_test PRIVATE hibre_sim_module)
 target_compile_definitions(hibre_sim_module_test PRIVATE HIBRE_WORLDS_DIR="${PROJECT_SOURCE_DIR}/sim/worlds")
 
-add_library(hibre_sim_bench STATIC bench_sim.cpp)
-target_include_directories(hibre_sim_bench PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(hibre_sim_bench PUBLIC hibre_sim_core hibre_bench_report)
-target_compile_definitions(hibre_sim_bench PRIVATE HIBRE_WORLDS_DIR="${PROJECT_SOURCE_DIR}/sim/worlds")
-hibre_warnings(hibre_sim_bench)

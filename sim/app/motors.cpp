@@ -1,4 +1,4 @@
-#include "motors.hpp"
+#include "app/motors.hpp"
 
 #include <algorithm>
 #include <cmath>

@@ -1,4 +1,4 @@
-#include "sim_module.hpp"
+#include "app/sim_module.hpp"
 
 #include <spdlog/spdlog.h>
 
@@ -7,8 +7,8 @@
 #include <hibre/hw_encoders_t.hpp>
 #include <hibre/hw_motors_t.hpp>
 
-#include "context.hpp"
-#include "truth_message.hpp"
+#include "runtime/context.hpp"
+#include "app/truth_message.hpp"
 #include "world/world_file.hpp"
 
 namespace hibre::sim {

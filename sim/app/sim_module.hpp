@@ -11,8 +11,8 @@
 #include <hibre/hw_laser_t.hpp>
 #include <hibre/image_t.hpp>
 
-#include "simulator.hpp"
-#include "spec.hpp"
+#include "app/simulator.hpp"
+#include "runtime/spec.hpp"
 
 namespace hibre::sim {
 

@@ -13,9 +13,9 @@
 #include <CLI/CLI.hpp>
 #include <spdlog/spdlog.h>
 
-#include "clock_source.hpp"
-#include "module_main.hpp"
-#include "sim_module.hpp"
+#include "runtime/clock_source.hpp"
+#include "runtime/module_main.hpp"
+#include "app/sim_module.hpp"
 
 namespace hibre::sim {
 

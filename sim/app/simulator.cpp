@@ -1,4 +1,4 @@
-#include "simulator.hpp"
+#include "app/simulator.hpp"
 
 #include <cmath>
 #include <stdexcept>

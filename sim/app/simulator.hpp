@@ -10,7 +10,7 @@
 #include <string>
 #include <vector>
 
-#include "motors.hpp"
+#include "app/motors.hpp"
 #include "render/image8.hpp"
 #include "render/render.hpp"
 #include "render/scene.hpp"

@@ -1,4 +1,4 @@
-#include "truth_message.hpp"
+#include "app/truth_message.hpp"
 
 #include <cstring>
 

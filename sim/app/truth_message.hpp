@@ -5,7 +5,7 @@
 #include <hibre/hw_laser_t.hpp>
 #include <hibre/image_t.hpp>
 
-#include "simulator.hpp"
+#include "app/simulator.hpp"
 
 namespace hibre::sim {
 

@@ -1,6 +1,6 @@
 # The simulated world as a pure core: world files, shapes, the grid-accelerated
 # laser raycast, footprint collisions and clearance, state integration, and the
-# renderer's Scene (sim/render/scene.hpp).
+# renderer's Scene (libs/render/scene.hpp).
 add_library(hibre_sim_world STATIC
   shapes.cpp
   obstacle_map.cpp
@@ -20,12 +20,6 @@ hibre_warnings(hibre_sim_world)
 # selects may be if-converted; neither changes any computed value.
 set_source_files_properties(angular_sweep.cpp PROPERTIES COMPILE_OPTIONS "-fno-math-errno;-fno-trapping-math")
 
-# The laser benchmark, for `./hibre bench sim` (bench_laser(Report&)).
-add_library(hibre_sim_world_bench STATIC bench_laser.cpp)
-target_link_libraries(hibre_sim_world_bench PUBLIC hibre_sim_world hibre_bench_report)
-target_compile_definitions(hibre_sim_world_bench PRIVATE
-  HIBRE_WORLDS_DIR="${PROJECT_SOURCE_DIR}/sim/worlds")
-hibre_warnings(hibre_sim_world_bench)
 
 
 hibre_gtest(hibre_sim_world_test

@@ -1,5 +1,5 @@
 #pragma once
-// The world as the renderer sees it (sim/render/scene.hpp).
+// The world as the renderer sees it (libs/render/scene.hpp).
 //
 // - Each wall gives the 4 vertical faces of its rectangle, each polygon one
 //   face per edge, in counter-clockwise order: the outward normal is on the

@@ -58,7 +58,7 @@ struct Appearance {
 
 // Where the robot starts, and which robot.
 struct RobotSetup {
-  std::string preset = "hibre2bis";  // modules/robot/presets/<preset>.yaml, or:
+  std::string preset = "hibre2bis";  // libs/robot/presets/<preset>.yaml, or:
   std::string file;                  // a geometry file (absolute), when given instead of a preset
   robot::Geometry geometry;          // loaded from the preset or file
   robot::BasePose start;

@@ -8,7 +8,7 @@
 //
 //   name: corridor                      # optional, default: the file's stem
 //   robot:
-//     preset: hibre2bis                 # modules/robot/presets/<preset>.yaml ...
+//     preset: hibre2bis                 # libs/robot/presets/<preset>.yaml ...
 //     # file: robots/mine.yaml          # ... or a geometry file (relative to this file)
 //     start: {x: 0, y: 0, theta: 0, pan: 0}   # theta, pan optional (0); must not collide
 //   appearance: {floor_gray: 60, background_gray: 150}   # optional

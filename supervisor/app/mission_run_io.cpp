@@ -13,7 +13,7 @@
 #include <hibre/tick_ack_t.hpp>
 
 #include "app/mission_run.hpp"
-#include "module.hpp"
+#include "runtime/module.hpp"
 
 namespace hibre::supervisor {
 namespace {

@@ -10,7 +10,7 @@
 #include <string>
 #include <vector>
 
-#include "client.hpp"
+#include "runtime/client.hpp"
 #include "mission/sequencer.hpp"
 #include "run/interface_book.hpp"
 

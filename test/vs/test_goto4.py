@@ -8,7 +8,7 @@ import unittest
 sys.path.insert(0, os.path.dirname(__file__))
 from vs_common import Run, all_in_image, feature_error_px, report, run_mission  # noqa: E402
 
-# modules/robot/presets/hibre2bis.yaml
+# libs/robot/presets/hibre2bis.yaml
 WHEEL_SPEED_MAX = 6.0   # rad/s
 WHEEL_ACCEL_MAX = 10.0  # rad/s^2
 PAN_RATE_MAX = 1.2      # rad/s

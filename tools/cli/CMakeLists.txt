@@ -4,4 +4,5 @@ add_executable(hibre-cli
   cmd_publish.cpp cmd_clock.cpp cmd_bench.cpp)
 target_link_libraries(hibre-cli PRIVATE hibre_runtime hibre_lcm_schema CLI11::CLI11)
 target_compile_definitions(hibre-cli PRIVATE HIBRE_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+target_include_directories(hibre-cli PRIVATE ${PROJECT_SOURCE_DIR}/tools)
 hibre_warnings(hibre-cli)

@@ -7,7 +7,7 @@
 #include <CLI/CLI.hpp>
 #include <nlohmann/json.hpp>
 
-#include "client.hpp"
+#include "runtime/client.hpp"
 #include "hibre/lcmschema/registry.hpp"
 
 namespace hibre::cli {

@@ -6,7 +6,7 @@
 #include <cstdio>
 #include <cstdlib>
 
-#include "cli_common.hpp"
+#include "cli/cli_common.hpp"
 
 namespace hibre::cli {
 

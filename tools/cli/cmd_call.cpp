@@ -5,7 +5,7 @@
 
 #include <hibre/empty_t.hpp>
 
-#include "cli_common.hpp"
+#include "cli/cli_common.hpp"
 #include "hibre/lcmschema/decoder.hpp"
 #include "hibre/lcmschema/encoder.hpp"
 #include "hibre/lcmschema/error.hpp"

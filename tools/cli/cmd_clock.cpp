@@ -3,8 +3,8 @@
 #include <cstdio>
 #include <sstream>
 
-#include "cli_common.hpp"
-#include "lockstep.hpp"
+#include "cli/cli_common.hpp"
+#include "runtime/lockstep.hpp"
 
 namespace hibre::cli {
 

@@ -2,7 +2,7 @@
 // its posters, inputs, parameters and exceptions, from its Interface service.
 #include <cstdio>
 
-#include "cli_common.hpp"
+#include "cli/cli_common.hpp"
 #include "hibre/lcmschema/encoder.hpp"
 #include "hibre/lcmschema/schema.hpp"
 

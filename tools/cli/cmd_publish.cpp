@@ -2,7 +2,7 @@
 // publishes it once (for tests and debugging, like a hand-made poster).
 #include <cstdio>
 
-#include "cli_common.hpp"
+#include "cli/cli_common.hpp"
 #include "hibre/lcmschema/encoder.hpp"
 
 namespace hibre::cli {

@@ -6,7 +6,7 @@
 
 #include <hibre/module_status_t.hpp>
 
-#include "cli_common.hpp"
+#include "cli/cli_common.hpp"
 
 namespace hibre::cli {
 

@@ -2,7 +2,7 @@
 // expression of channels) by its fingerprint and prints it as a JSON line.
 #include <cstdio>
 
-#include "cli_common.hpp"
+#include "cli/cli_common.hpp"
 #include "hibre/lcmschema/decoder.hpp"
 
 namespace hibre::cli {

@@ -1,7 +1,7 @@
 // hibre-cli: the subcommands of ./hibre that talk to running modules.
 #include <cstdio>
 
-#include "cli_common.hpp"
+#include "cli/cli_common.hpp"
 
 int main(int argc, char** argv) {
   CLI::App app{"hibre: GenoM-style modules over LCM", "hibre"};

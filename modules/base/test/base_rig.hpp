@@ -17,7 +17,7 @@
 #include "base/base_module.hpp"
 #include "robot/geometry_yaml.hpp"
 #include "robot/kinematics.hpp"
-#include "testing/rig.hpp"
+#include "runtime/testing/rig.hpp"
 
 namespace hibre::base::testing {
 

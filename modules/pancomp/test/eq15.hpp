@@ -1,7 +1,7 @@
 #pragma once
 // Test fixture: the paper's eq. 15 (Fig. 11), the 6 x 3 Jacobian of Hibre2Bis
 // from (q_ri, q_le, q_pl) to the camera screw, built here from its printed
-// entries, so that the pancomp tests do not depend on modules/robot.
+// entries, so that the pancomp tests do not depend on libs/robot.
 //
 // Eq. 15 is written in the paper's camera axes: X vertical (the camera "can
 // rotate only about ... its X-axis"; the fourth row, omega_X = -(theta_r_dot +
@@ -15,7 +15,7 @@
 // a != 0: the base's rotation enters it with -a, the pan's rotation with +a,
 // though both turn the camera about parallel vertical axes (b, in the third
 // row, enters both the same way). Swapping the q_ri and q_le entries of that
-// row fixes it (modules/robot found the same by finite differences); `rigid`
+// row fixes it (libs/robot found the same by finite differences); `rigid`
 // selects that corrected form.
 #include <cmath>
 

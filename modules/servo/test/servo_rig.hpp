@@ -14,7 +14,7 @@
 #include <hibre/wheel_command_t.hpp>
 
 #include "servo/servo_module.hpp"
-#include "testing/rig.hpp"
+#include "runtime/testing/rig.hpp"
 
 namespace hibre::servo::testing {
 

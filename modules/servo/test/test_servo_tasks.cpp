@@ -19,7 +19,7 @@
 #include "robot/geometry_yaml.hpp"
 #include "robot/kinematics.hpp"
 #include "servo/servo_module.hpp"
-#include "servo/test/servo_rig.hpp"
+#include "servo_rig.hpp"
 
 namespace hibre::servo {
 namespace {

@@ -13,7 +13,7 @@
 #include <hibre/text_t.hpp>
 
 #include "sick/sick_module.hpp"
-#include "testing/rig.hpp"
+#include "runtime/testing/rig.hpp"
 
 namespace hibre::sick {
 namespace {

@@ -1,6 +1,6 @@
 #include "frames.hpp"
 
-#include "projection.hpp"
+#include "render/projection.hpp"
 
 namespace hibre::tracker::test {
 

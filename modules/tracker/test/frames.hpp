@@ -1,15 +1,15 @@
 #pragma once
-// Test frames from the renderer (sim/render) with their ground truth.
+// Test frames from the renderer (libs/render) with their ground truth.
 #include <array>
 #include <optional>
 
 #include <Eigen/Geometry>
 
-#include "config.hpp"
-#include "gray_view.hpp"
-#include "image8.hpp"
-#include "render.hpp"
-#include "scene.hpp"
+#include "tracker/config.hpp"
+#include "tracker/gray_view.hpp"
+#include "render/image8.hpp"
+#include "render/render.hpp"
+#include "render/scene.hpp"
 
 namespace hibre::tracker::test {
 

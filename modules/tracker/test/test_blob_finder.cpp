@@ -2,9 +2,9 @@
 // projection, shape and border flags.
 #include <gtest/gtest.h>
 
-#include "blob_finder.hpp"
+#include "tracker/blob_finder.hpp"
 #include "frames.hpp"
-#include "scene_builders.hpp"
+#include "render/scene_builders.hpp"
 
 namespace hibre::tracker {
 namespace {

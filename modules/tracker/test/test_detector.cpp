@@ -5,9 +5,9 @@
 
 #include <gtest/gtest.h>
 
-#include "detector.hpp"
+#include "tracker/detector.hpp"
 #include "frames.hpp"
-#include "scene_builders.hpp"
+#include "render/scene_builders.hpp"
 
 namespace hibre::tracker {
 namespace {

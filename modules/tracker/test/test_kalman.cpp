@@ -5,7 +5,7 @@
 #include <gtest/gtest.h>
 #include <opencv2/video/tracking.hpp>
 
-#include "kalman.hpp"
+#include "tracker/kalman.hpp"
 
 namespace hibre::tracker {
 namespace {

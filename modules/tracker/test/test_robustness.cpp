@@ -4,8 +4,8 @@
 #include <gtest/gtest.h>
 
 #include "frames.hpp"
-#include "scene_builders.hpp"
-#include "tracker.hpp"
+#include "render/scene_builders.hpp"
+#include "tracker/tracker.hpp"
 
 namespace hibre::tracker {
 namespace {

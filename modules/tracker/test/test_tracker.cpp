@@ -8,8 +8,8 @@
 #include <opencv2/imgproc.hpp>
 
 #include "frames.hpp"
-#include "scene_builders.hpp"
-#include "tracker.hpp"
+#include "render/scene_builders.hpp"
+#include "tracker/tracker.hpp"
 
 namespace hibre::tracker {
 namespace {

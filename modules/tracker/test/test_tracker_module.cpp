@@ -1,4 +1,4 @@
-// The tracker module on memq://, in one process: rendered frames (sim/render)
+// The tracker module on memq://, in one process: rendered frames (libs/render)
 // go in on the camera channel as hibre.image_t, the features poster comes out
 // and is compared with the projected truth; Track, Stop, loss and
 // re-detection, bad frames.
@@ -16,9 +16,9 @@
 #include <hibre/track_t.hpp>
 
 #include "frames.hpp"
-#include "scene_builders.hpp"
-#include "testing/rig.hpp"
-#include "tracker_module.hpp"
+#include "render/scene_builders.hpp"
+#include "runtime/testing/rig.hpp"
+#include "tracker/tracker_module.hpp"
 
 namespace hibre::tracker {
 namespace {

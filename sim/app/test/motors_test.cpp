@@ -6,9 +6,9 @@
 
 #include <cmath>
 
-#include "motors.hpp"
+#include "app/motors.hpp"
 #include "robot/geometry_yaml.hpp"
-#include "simulator.hpp"
+#include "app/simulator.hpp"
 #include "world/world_file.hpp"
 
 namespace hibre::sim {

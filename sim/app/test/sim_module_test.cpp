@@ -10,10 +10,10 @@
 #include <hibre/ground_truth_t.hpp>
 #include <hibre/hw_motors_t.hpp>
 
-#include "client.hpp"
-#include "clock_source.hpp"
-#include "module.hpp"
-#include "sim_module.hpp"
+#include "runtime/client.hpp"
+#include "runtime/clock_source.hpp"
+#include "runtime/module.hpp"
+#include "app/sim_module.hpp"
 
 namespace hibre::sim {
 namespace {

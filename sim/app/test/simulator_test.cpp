@@ -2,7 +2,7 @@
 
 #include <cmath>
 
-#include "simulator.hpp"
+#include "app/simulator.hpp"
 #include "world/world_file.hpp"
 
 namespace hibre::sim {

@@ -8,7 +8,7 @@
 #include <hibre/base_velocity_t.hpp>
 #include <hibre/text_t.hpp>
 
-#include "bus.hpp"
+#include "runtime/bus.hpp"
 #include "mission/mission_parser.hpp"
 
 namespace hibre::supervisor {

@@ -1,0 +1,72 @@
+#pragma once
+// Client: sends requests to modules and follows their replies. LCM is
+// best-effort, so a request is resent (with back-off) until the module
+// ACCEPTS it or answers it; the module de-duplicates by (client, id).
+// Single-threaded: the caller pumps the bus with spin() or call().
+#include <cstdint>
+#include <functional>
+#include <map>
+#include <optional>
+#include <set>
+#include <string>
+#include <vector>
+
+#include "runtime/bus.hpp"
+
+namespace hibre::rt {
+
+struct Reply {
+  enum class Status { Accepted, Done, Error, Interrupted, Timeout };
+  Status status = Status::Timeout;
+  std::string service;
+  std::string exception;
+  std::string message;
+  std::vector<uint8_t> payload;  // with Done: the output, LCM-encoded
+  bool final() const { return status != Status::Accepted; }
+};
+const char* to_string(Reply::Status s);
+
+class Client {
+ public:
+  // name: the client's name in requests; "" = "client-<pid>".
+  explicit Client(Bus& bus, std::string name = "");
+
+  const std::string& name() const { return name_; }
+
+  int64_t send(const std::string& module, const std::string& service,
+               std::vector<uint8_t> payload);
+  template <class In>
+  int64_t send(const std::string& module, const std::string& service, const In& in) {
+    return send(module, service, encode(in));
+  }
+
+  // The latest reply to a request (Accepted or final), or nothing yet.
+  std::optional<Reply> latest(int64_t id) const;
+  void forget(int64_t id);
+
+  // Pumps the bus for at most timeout_ms and resends what is due.
+  void spin(int timeout_ms);
+
+  // Sends and waits for the final reply; Timeout if none within timeout_s.
+  Reply call(const std::string& module, const std::string& service, std::vector<uint8_t> payload,
+             double timeout_s, const std::function<void(const Reply&)>& on_accepted = {});
+
+ private:
+  struct Pending {
+    std::string module;
+    std::vector<uint8_t> request;  // encoded request_t, resent as is
+    std::optional<Reply> reply;
+    int64_t next_send_utime = 0;  // monotonic_utime()
+    int64_t backoff_us = 0;
+  };
+  void on_reply(const Message& m);
+  void resend_due();
+
+  Bus& bus_;
+  std::string name_;
+  int64_t next_id_;
+  std::map<int64_t, Pending> pending_;
+  std::set<std::string> subscribed_;
+};
+
+}  // namespace hibre::rt

@@ -1,0 +1,56 @@
+#include "runtime/lockstep.hpp"
+
+#include <hibre/clock_tick_t.hpp>
+#include <hibre/tick_ack_t.hpp>
+
+#include "runtime/module.hpp"
+
+namespace hibre::rt {
+
+LockstepClock::LockstepClock(Bus& bus, std::vector<std::string> modules, LockstepOptions options)
+    : bus_(bus), options_(options), live_(modules.begin(), modules.end()) {
+  bus_.subscribe(kAckChannel, [this](const Message& m) {
+    hibre::tick_ack_t ack{};
+    if (!decode(m.data, m.size, ack) || ack.tick != tick_) return;
+    acked_.insert(ack.module);
+    acked_ever_.insert(ack.module);
+  });
+}
+
+std::vector<std::string> LockstepClock::step() {
+  ++tick_;
+  now_utime_ += options_.dt_us;
+  acked_.clear();
+  hibre::clock_tick_t t{};
+  t.tick = tick_;
+  t.utime = now_utime_;
+  const int64_t start = monotonic_utime();
+  int64_t last_send = 0;
+  std::vector<std::string> dead;
+  for (;;) {
+    bool all = true;
+    for (const auto& m : live_)
+      if (!acked_.count(m)) all = false;
+    if (all) break;
+    const int64_t now = monotonic_utime();
+    if (now - last_send >= options_.resend_ms * 1000) {
+      bus_.publish(kTickChannel, t);
+      last_send = now;
+    }
+    for (auto it = live_.begin(); it != live_.end();) {
+      const double limit = acked_ever_.count(*it) ? options_.ack_timeout_s
+                                                  : options_.startup_timeout_s;
+      if (!acked_.count(*it) && static_cast<double>(now - start) * 1e-6 > limit) {
+        dead.push_back(*it);
+        it = live_.erase(it);
+      } else {
+        ++it;
+      }
+    }
+    bus_.handle(1);
+    if (on_wait_) on_wait_();
+  }
+  return dead;
+}
+
+}  // namespace hibre::rt

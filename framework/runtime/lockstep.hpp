@@ -1,0 +1,52 @@
+#pragma once
+// LockstepClock: the clock source of `sim` mode. Each step publishes a tick
+// (resending it until acknowledged: LCM is best-effort) and waits until every
+// expected module has acknowledged it; a module that does not within the
+// timeout is declared dead. Modules run their task on ticks, so a run goes as
+// fast as the slowest module allows and is repeatable.
+#include <cstdint>
+#include <functional>
+#include <map>
+#include <set>
+#include <string>
+#include <vector>
+
+#include "runtime/bus.hpp"
+
+namespace hibre::rt {
+
+struct LockstepOptions {
+  int64_t dt_us = 10000;             // simulated time per tick
+  double ack_timeout_s = 2.0;        // a live module that misses this is dead
+  double startup_timeout_s = 15.0;   // for the first ack of each module
+  int resend_ms = 20;                // tick resend period while waiting
+};
+
+class LockstepClock {
+ public:
+  LockstepClock(Bus& bus, std::vector<std::string> modules, LockstepOptions options = {});
+
+  // Advances time by dt and waits for every live module's ack. Returns the
+  // modules declared dead during this step (they are no longer waited for).
+  std::vector<std::string> step();
+  // Called while waiting for acks (e.g. to let the simulator keep its own
+  // subscriptions served); optional.
+  void on_wait(std::function<void()> fn) { on_wait_ = std::move(fn); }
+
+  int64_t now_utime() const { return now_utime_; }
+  int64_t tick() const { return tick_; }
+  const std::set<std::string>& live() const { return live_; }
+  void add_module(const std::string& m) { live_.insert(m); }
+
+ private:
+  Bus& bus_;
+  LockstepOptions options_;
+  std::set<std::string> live_;
+  std::set<std::string> acked_ever_;
+  std::set<std::string> acked_;
+  int64_t tick_ = 0;
+  int64_t now_utime_ = 0;
+  std::function<void()> on_wait_;
+};
+
+}  // namespace hibre::rt

@@ -1,0 +1,374 @@
+#include "runtime/module.hpp"
+
+#include <unistd.h>
+
+#include <algorithm>
+#include <chrono>
+#include <csignal>
+#include <cstdlib>
+#include <exception>
+
+#include <spdlog/spdlog.h>
+
+#include <hibre/clock_tick_t.hpp>
+#include <hibre/reply_header_t.hpp>
+#include <hibre/tick_ack_t.hpp>
+
+namespace hibre::rt {
+
+namespace {
+std::atomic<bool> g_signalled{false};
+extern "C" void hibre_module_on_signal(int) { g_signalled = true; }
+constexpr size_t kRepliesKept = 4096;
+constexpr int64_t kStatusMinIntervalUs = 100000;  // status at most 10 Hz of module time
+constexpr int64_t kStatusWallIntervalUs = 200000; // and at least 5 Hz of wall time (liveness)
+using Reply = hibre::reply_header_t;
+
+double seconds_since(std::chrono::steady_clock::time_point t0) {
+  return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+}
+}  // namespace
+
+std::string request_channel(const std::string& module) { return "HIBRE/" + module + "/request"; }
+std::string reply_channel(const std::string& module) { return "HIBRE/" + module + "/reply"; }
+std::string status_channel(const std::string& module) { return "HIBRE/" + module + "/status"; }
+
+void Module::install_signal_handlers() {
+  std::signal(SIGINT, hibre_module_on_signal);
+  std::signal(SIGTERM, hibre_module_on_signal);
+}
+
+bool Module::stop_signalled() { return g_signalled; }
+
+Module::Module(ModuleSpec& spec, Bus& bus, ModuleOptions options)
+    : spec_(spec),
+      bus_(bus),
+      options_(std::move(options)),
+      name_(options_.name.empty() ? spec.name() : options_.name),
+      ctx_(name_, spec.params()),
+      status_poster_(std::make_shared<SenderPort>()) {
+  spec_.check();
+  ctx_.set_period(spec_.period_s());
+  ctx_.set_state(spec_.typed_state());
+  status_.module = name_;
+  status_.pid = static_cast<int32_t>(::getpid());
+  status_.clock = options_.clock == ClockMode::Wall ? "wall" : "sim";
+  status_.period_s = spec_.period_s();
+
+  bus_.subscribe(request_channel(name_), [this](const Message& m) { on_request(m); });
+  // Binds the spec's ports (the handles its codels hold) to this module. The
+  // handles reach one module: a spec runs in one Module at a time.
+  for (const auto& p : spec_.posters())
+    if (p.port->bus) {
+      spdlog::critical("module '{}': its spec already runs in another Module (make one spec per module)", name_);
+      std::abort();
+    }
+  auto bind = [&](SenderPort& p, std::string channel) {
+    p.bus = &bus_;
+    p.ctx = &ctx_;
+    p.channel = std::move(channel);
+    p.sequence = 0;
+  };
+  bind(*status_poster_.port(), status_channel(name_));
+  for (const auto& p : spec_.posters()) bind(*p.port, "HIBRE/" + name_ + "/" + p.name);
+  for (const auto& out : spec_.outputs()) {
+    auto it = options_.remap.find(out.name);
+    bind(*out.port, it != options_.remap.end() ? it->second : out.default_channel);
+  }
+  for (const auto& in : spec_.inputs()) {
+    auto it = options_.remap.find(in.name);
+    const std::string channel = it != options_.remap.end() ? it->second : in.default_channel;
+    in.port->clear();
+    InputPortBase* port = in.port.get();
+    bus_.subscribe(channel, [this, port](const Message& m) { on_input(*port, m); });
+  }
+  if (options_.clock == ClockMode::Sim) {
+    bus_.subscribe(kTickChannel, [this](const Message& m) { on_tick(m); });
+  }
+}
+
+Module::~Module() {
+  // The ports outlive the module (the spec and its handles hold them).
+  for (const auto& p : spec_.posters()) p.port->bus = nullptr;
+  for (const auto& o : spec_.outputs()) o.port->bus = nullptr;
+  status_poster_.port()->bus = nullptr;
+}
+
+void Module::sync_parameters() {
+  const uint64_t v = spec_.params().version();
+  if (v == params_version_seen_) return;
+  params_version_seen_ = v;
+  if (!spec_.on_parameters_codel()) return;
+  try {
+    spec_.on_parameters_codel()(ctx_);
+  } catch (const std::exception& e) {
+    spdlog::error("{}: on_parameters codel threw: {}", name_, e.what());
+  }
+}
+
+void Module::run() {
+  publish_status();
+  while (!stop_ && !g_signalled) spin_once(50);
+  shutdown(g_signalled ? "module stopped by a signal" : "module stopped");
+}
+
+void Module::spin_once(int timeout_ms) {
+  if (options_.clock == ClockMode::Sim) {
+    bus_.handle(timeout_ms);
+    if (options_.monotonic_clock() - last_status_mono_ > kStatusWallIntervalUs) publish_status();
+    return;
+  }
+  // Periods are scheduled on the monotonic clock; the task's time (stamps in
+  // posters) is the wall clock, which they document.
+  const int64_t now = options_.monotonic_clock();
+  if (next_period_mono_ < 0) next_period_mono_ = now;
+  if (now >= next_period_mono_) {
+    run_period(options_.wall_clock());
+    const auto period_us = static_cast<int64_t>(spec_.period_s() * 1e6);
+    next_period_mono_ += period_us;
+    // Fell behind by more than a period: skip the missed ones (counted as overruns).
+    if (next_period_mono_ <= options_.monotonic_clock()) next_period_mono_ = options_.monotonic_clock() + period_us;
+  }
+  const int64_t wait_us = next_period_mono_ - options_.monotonic_clock();
+  const int wait_ms = static_cast<int>(std::max<int64_t>(0, wait_us) / 1000);
+  bus_.handle(std::min(timeout_ms, wait_ms));
+}
+
+void Module::on_input(InputPortBase& port, const Message& m) {
+  // Lockstep: pending until a tick promotes it (promote_inputs).
+  if (!port.receive(m.data, m.size, options_.clock == ClockMode::Sim, ctx_.now_utime()))
+    ++status_.undecodable;  // a message of the wrong type on an input channel
+}
+
+// In lockstep, the task of tick T sees exactly the inputs stamped before T:
+// those were all published before the acks of earlier ticks, hence received
+// before tick T, whatever the order the modules got tick T in. An input
+// stamped T (a peer's output of this very tick) waits for the next tick. So
+// runs are repeatable, at the price of one tick of latency per hop.
+void Module::promote_inputs(int64_t tick_utime) {
+  for (const auto& in : spec_.inputs()) in.port->promote(tick_utime);
+}
+
+void Module::on_tick(const Message& m) {
+  hibre::clock_tick_t tick{};
+  if (!decode(m.data, m.size, tick)) {
+    ++status_.undecodable;
+    return;
+  }
+  if (tick.tick > last_tick_) {
+    last_tick_ = tick.tick;
+    promote_inputs(tick.utime);
+    if (next_period_utime_ < 0 || tick.utime >= next_period_utime_) {
+      run_period(tick.utime);
+      const auto period_us = static_cast<int64_t>(spec_.period_s() * 1e6 + 0.5);
+      if (next_period_utime_ < 0) next_period_utime_ = tick.utime;
+      while (next_period_utime_ <= tick.utime) next_period_utime_ += period_us;
+    } else {
+      ctx_.set_time(tick.utime);
+    }
+  }
+  // A tick seen again (the source resends until all acknowledge): ack again,
+  // without running the task twice.
+  hibre::tick_ack_t ack{};
+  ack.tick = tick.tick;
+  ack.module = name_;
+  bus_.publish(kAckChannel, ack);
+}
+
+void Module::run_period(int64_t utime) {
+  const auto t0 = std::chrono::steady_clock::now();
+  ctx_.set_time(utime);
+  sync_parameters();
+  try {
+    if (spec_.every_period_codel()) spec_.every_period_codel()(ctx_);
+  } catch (const std::exception& e) {
+    spdlog::error("{}: every-period codel threw: {}", name_, e.what());
+  }
+  for (size_t i = 0; i < running_.size();) {
+    Running& r = running_[i];
+    Step s;
+    try {
+      s = r.activity->step(ctx_);
+    } catch (const std::exception& e) {
+      s = Step::Fail(exc::kInternal, std::string("activity threw: ") + e.what());
+    }
+    ++r.steps;
+    if (s.kind == Step::Kind::Continue) {
+      ++i;
+      continue;
+    }
+    if (s.kind == Step::Kind::Done) {
+      reply(r.client, r.request_id, r.service->name, Reply::DONE, "", "",
+            r.activity->encoded_output());
+    } else {
+      r.activity->stop(ctx_);
+      reply(r.client, r.request_id, r.service->name, Reply::ERROR, s.error.exception,
+            s.error.message);
+    }
+    running_.erase(running_.begin() + static_cast<long>(i));
+  }
+  const double dt = seconds_since(t0);
+  ++status_.cycles;
+  status_.last_duration_s = dt;
+  if (dt > status_.max_duration_s) status_.max_duration_s = dt;
+  if (dt > spec_.period_s()) ++status_.overruns;
+  if (utime - last_status_utime_ >= kStatusMinIntervalUs || utime < last_status_utime_)
+    publish_status();
+}
+
+void Module::on_request(const Message& m) {
+  hibre::request_t req{};
+  if (!decode(m.data, m.size, req)) {
+    // Nobody to reply to: count it, so that `hibre status` shows it.
+    ++status_.undecodable;
+    return;
+  }
+  ++status_.requests;
+  const auto key = std::make_pair(req.header.client, req.header.request_id);
+  if (auto it = replies_.find(key); it != replies_.end()) {
+    ++status_.duplicates;
+    bus_.publish(reply_channel(name_), it->second.data(), it->second.size());
+    return;
+  }
+  handle_builtin_or_service(req);
+}
+
+void Module::handle_builtin_or_service(const hibre::request_t& req) {
+  const std::string& client = req.header.client;
+  const int64_t id = req.header.request_id;
+  std::vector<uint8_t> out;
+  bool handled = false;
+  Outcome o = run_builtin(req.service, req, out, handled);
+  if (!handled) {
+    const ServiceSpec* svc = spec_.find_service(req.service);
+    if (!svc) {
+      o = Outcome::Error(exc::kUnknownService,
+                         "module '" + name_ + "' has no service '" + req.service + "'");
+    } else if (svc->is_activity) {
+      start_activity(req, *svc);
+      return;
+    } else {
+      // A function that declares interrupts (e.g. Stop) ends those activities first.
+      for (size_t i = 0; i < running_.size();) {
+        const auto& victims = svc->interrupt_list;
+        if (std::find(victims.begin(), victims.end(), running_[i].service->name) != victims.end()) {
+          interrupt(running_[i], "interrupted by " + svc->name + " from " + client);
+          running_.erase(running_.begin() + static_cast<long>(i));
+        } else {
+          ++i;
+        }
+      }
+      sync_parameters();
+      try {
+        o = svc->run_function(ctx_, req.payload.data(), req.payload.size(), out);
+      } catch (const std::exception& e) {
+        o = Outcome::Error(exc::kInternal, std::string("function threw: ") + e.what());
+      }
+    }
+  }
+  if (o.ok)
+    reply(client, id, req.service, Reply::DONE, "", "", std::move(out));
+  else
+    reply(client, id, req.service, Reply::ERROR, o.exception, o.message);
+}
+
+void Module::start_activity(const hibre::request_t& req, const ServiceSpec& svc) {
+  const std::string& client = req.header.client;
+  const int64_t id = req.header.request_id;
+  auto act = svc.make_activity();
+  if (!act->decode_input(req.payload.data(), req.payload.size())) {
+    reply(client, id, svc.name, Reply::ERROR, exc::kBadPayload,
+          "payload is not a valid " + svc.input_type + " message");
+    return;
+  }
+  Outcome o;
+  sync_parameters();
+  try {
+    o = act->start_erased(ctx_);
+  } catch (const std::exception& e) {
+    o = Outcome::Error(exc::kInternal, std::string("start threw: ") + e.what());
+  }
+  if (!o.ok) {
+    reply(client, id, svc.name, Reply::ERROR, o.exception, o.message);
+    return;
+  }
+  // A service interrupts its own running instance and those it declares.
+  for (size_t i = 0; i < running_.size();) {
+    const auto& victims = svc.interrupt_list;
+    const bool hit = running_[i].service->name == svc.name ||
+                     std::find(victims.begin(), victims.end(), running_[i].service->name) !=
+                         victims.end();
+    if (hit) {
+      interrupt(running_[i], "interrupted by " + svc.name + " from " + client);
+      running_.erase(running_.begin() + static_cast<long>(i));
+    } else {
+      ++i;
+    }
+  }
+  reply(client, id, svc.name, Reply::ACCEPTED);
+  running_.push_back({&svc, std::move(act), client, id, 0});
+}
+
+void Module::interrupt(Running& r, const std::string& why) {
+  try {
+    r.activity->stop(ctx_);
+  } catch (const std::exception& e) {
+    spdlog::error("{}: stop of {} threw: {}", name_, r.service->name, e.what());
+  }
+  reply(r.client, r.request_id, r.service->name, Reply::INTERRUPTED, "", why);
+}
+
+void Module::shutdown(const std::string& why) {
+  for (auto& r : running_) interrupt(r, why);
+  running_.clear();
+  publish_status();
+}
+
+void Module::reply(const std::string& client, int64_t id, const std::string& service,
+                   int8_t status, const std::string& exception, const std::string& message,
+                   std::vector<uint8_t> payload) {
+  hibre::reply_t r{};
+  r.header.client = client;
+  r.header.request_id = id;
+  r.header.status = status;
+  r.header.exception = exception;
+  r.header.message = message;
+  r.service = service;
+  r.payload_size = static_cast<int32_t>(payload.size());
+  r.payload = std::move(payload);
+  if (status == Reply::ERROR) ++status_.errors;
+  std::vector<uint8_t> bytes = encode(r);
+  bus_.publish(reply_channel(name_), bytes.data(), bytes.size());
+  const auto key = std::make_pair(client, id);
+  if (replies_.find(key) == replies_.end()) {
+    reply_order_.push_back(key);
+    if (reply_order_.size() > kRepliesKept) {
+      replies_.erase(reply_order_.front());
+      reply_order_.pop_front();
+    }
+  }
+  replies_[key] = std::move(bytes);
+}
+
+void Module::publish_status() {
+  refresh_activities();
+  last_status_utime_ = ctx_.now_utime();
+  last_status_mono_ = options_.monotonic_clock();
+  status_poster_.publish(status_);
+}
+
+void Module::refresh_activities() {
+  status_.activities.clear();
+  for (const auto& r : running_) {
+    hibre::activity_status_t a{};
+    a.service = r.service->name;
+    a.client = r.client;
+    a.request_id = r.request_id;
+    a.state = r.activity->state();
+    a.steps = r.steps;
+    status_.activities.push_back(std::move(a));
+  }
+  status_.n_activities = static_cast<int16_t>(status_.activities.size());
+}
+
+}  // namespace hibre::rt

@@ -1,0 +1,68 @@
+// The services every module has (ModuleSpec's kBuiltins): Interface,
+// GetParameters, SetParameter and Abort, answered by the Module itself.
+#include <hibre/abort_t.hpp>
+#include <hibre/empty_t.hpp>
+#include <hibre/set_parameter_t.hpp>
+#include <hibre/text_t.hpp>
+
+#include "runtime/module.hpp"
+
+namespace hibre::rt {
+
+Outcome Module::run_builtin(const std::string& service, const hibre::request_t& req,
+                            std::vector<uint8_t>& out, bool& handled) {
+  handled = true;
+  const uint8_t* data = req.payload.data();
+  const size_t size = req.payload.size();
+  auto bad = [&](const char* type) {
+    return Outcome::Error(exc::kBadPayload,
+                          std::string("payload is not a valid hibre.") + type + " message");
+  };
+  if (service == "Interface") {
+    hibre::empty_t in{};
+    if (!decode(data, size, in)) return bad("empty_t");
+    hibre::text_t t{};
+    t.text = spec_.interface_json(name_).dump();
+    out = encode(t);
+    return Outcome::Ok();
+  }
+  if (service == "GetParameters") {
+    hibre::empty_t in{};
+    if (!decode(data, size, in)) return bad("empty_t");
+    hibre::text_t t{};
+    t.text = spec_.params().values().dump();
+    out = encode(t);
+    return Outcome::Ok();
+  }
+  if (service == "SetParameter") {
+    hibre::set_parameter_t in{};
+    if (!decode(data, size, in)) return bad("set_parameter_t");
+    nlohmann::json v = nlohmann::json::parse(in.value_json, nullptr, false);
+    if (v.is_discarded())
+      return Outcome::Error(exc::kInvalidArgument,
+                            "value of '" + in.name + "' is not JSON: " + in.value_json);
+    if (auto err = spec_.params().set(in.name, v)) return Outcome::Error(exc::kInvalidArgument, *err);
+    out = encode(hibre::empty_t{});
+    return Outcome::Ok();
+  }
+  if (service == "Abort") {
+    hibre::abort_t in{};
+    if (!decode(data, size, in)) return bad("abort_t");
+    if (!in.service.empty() && !spec_.find_service(in.service))
+      return Outcome::Error(exc::kInvalidArgument, "no service '" + in.service + "' to abort");
+    for (size_t i = 0; i < running_.size();) {
+      if (in.service.empty() || running_[i].service->name == in.service) {
+        interrupt(running_[i], "aborted by " + req.header.client);
+        running_.erase(running_.begin() + static_cast<long>(i));
+      } else {
+        ++i;
+      }
+    }
+    out = encode(hibre::empty_t{});
+    return Outcome::Ok();
+  }
+  handled = false;
+  return Outcome::Ok();
+}
+
+}  // namespace hibre::rt

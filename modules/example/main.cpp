@@ -1,7 +1,0 @@
-#include "example.hpp"
-#include "module_main.hpp"
-
-int main(int argc, char** argv) {
-  auto spec = hibre::example::make_spec();
-  return hibre::rt::module_main(spec, argc, argv);
-}
