@@ -60,7 +60,7 @@ class BadInputIsRefused(unittest.TestCase):
             f.write(ROBOT + "circles:\n")
             line = "  - {centre: [100, 100], radius: 0.1}\n"
             f.write(line * (20_000_000 // len(line)))
-        self.refused(["--world", path], path + ":0: is 20 MB: a world file may have at most 1 MB")
+        self.refused(["--world", path], path + ": is 20 MB: a world file may have at most 1 MB")
 
     def test_bad_parameters_and_options(self):
         self.refused(["--world", ROOM, "--param", "seed=-1"], "parameter 'seed': must be in [0")
