@@ -1,0 +1,170 @@
+"""replay --verify MODULE: reruns one module of a run on what the log says it
+received, in lockstep, and compares what it publishes with what the log holds.
+
+A fresh MODULE process starts with the run's parameters (the run folder's
+mission.yaml) and `--clock sim`; this process is its clock source: before
+each logged tick it publishes the module's logged inputs and requests of that
+interval, then the tick, and waits for the module's ack (the wire protocol of
+modules/runtime/README.md, "Clocks")."""
+import json
+import os
+import shutil
+import signal
+import subprocess
+import sys
+import time
+
+from . import logio, verify_core
+from .replay import lcm_url
+
+RESEND_S, ACK_TIMEOUT_S, STARTUP_TIMEOUT_S = 0.02, 5.0, 15.0
+
+
+class Failure(Exception):
+    """Bad input or a module that cannot be run: exit 2 with this message."""
+
+
+def bin_dir():
+    return os.environ.get("HIBRE_BIN") or os.path.join(
+        os.path.dirname(logio.lcmtypes_dir()), "..", "bin")
+
+
+def module_command(run_dir, name, url):
+    """The module's command line as the supervisor builds it (run_plan.cpp)."""
+    import yaml
+    path = os.path.join(run_dir, "mission.yaml")
+    try:
+        with open(path) as f:
+            mission = yaml.safe_load(f)
+    except OSError as e:
+        raise Failure(f"{path}: cannot read the run's mission ({e.strerror}); --verify needs "
+                      "the run folder's mission.yaml beside the log")
+    except yaml.YAMLError as e:
+        mark = getattr(e, "problem_mark", None)
+        line = f":{mark.line + 1}" if mark else ""
+        raise Failure(f"{path}{line}: not YAML: {getattr(e, 'problem', e)}")
+    modules = (mission or {}).get("modules") or []
+    spec = next((m for m in modules if isinstance(m, dict) and m.get("name") == name), None)
+    if spec is None or name == "sim":
+        names = ", ".join(str(m.get("name")) for m in modules if isinstance(m, dict) and m.get("name") != "sim")
+        raise Failure(f"{path}: no module '{name}' to verify (the run's modules: {names})")
+    binary = str(spec.get("binary", ""))
+    exe = binary if "/" in binary else (
+        os.path.join(bin_dir(), binary) if os.access(os.path.join(bin_dir(), binary), os.X_OK)
+        else shutil.which(binary))
+    if not exe or not os.access(exe, os.X_OK):
+        raise Failure(f"{path}: module '{name}': binary '{binary}' not found")
+    argv = [exe, "--name", name, "--clock", "sim", "--lcm-url", url]
+    if spec.get("parameters"):
+        argv += ["--params", json.dumps(spec["parameters"])]
+    return argv
+
+
+def interface(argv):
+    out = subprocess.run([argv[0], "--interface"], capture_output=True, text=True, timeout=30)
+    if out.returncode != 0:
+        raise Failure(f"{argv[0]} --interface failed: {out.stderr.strip()}")
+    return json.loads(out.stdout)
+
+
+class Rerun:
+    """The fresh module process and its lockstep clock."""
+
+    def __init__(self, lc, types, name, outputs):
+        self.lc, self.name, self.types = lc, name, types
+        self.outputs, self.tick, self.in_tick, self.acked = [], 0, False, 0
+        self.status_seen = False
+        self.tick_t, self.ack_t = types["clock_tick_t"], types["tick_ack_t"]
+        for ch in sorted(outputs):
+            lc.subscribe(ch, self.on_output).set_queue_capacity(10000)
+        lc.subscribe(verify_core.ACK, self.on_ack).set_queue_capacity(10000)
+
+    def on_output(self, channel, data):
+        if channel == f"HIBRE/{self.name}/status":
+            self.status_seen = True
+        self.outputs.append(verify_core.Output(self.tick, self.in_tick, channel, bytes(data)))
+
+    def on_ack(self, channel, data):
+        a = self.ack_t.decode(data)
+        if a.module == self.name and a.tick == self.tick:
+            self.acked, self.in_tick = a.tick, False
+
+    def wait(self, proc, done, timeout, what):
+        deadline = time.monotonic() + timeout
+        while not done():
+            if proc.poll() is not None:
+                raise Failure(f"the module exited (code {proc.returncode}) {what}")
+            if time.monotonic() > deadline:
+                raise Failure(f"the module did not answer within {timeout:g} s {what}")
+            self.lc.handle_timeout(int(RESEND_S * 1000))
+
+    def step(self, proc, step):
+        for channel, data in step.feed:
+            self.lc.publish(channel, data)
+        t = self.tick_t()
+        t.tick, t.utime = step.tick, step.utime
+        data = t.encode()
+        self.tick, self.in_tick = step.tick, True
+        deadline = time.monotonic() + ACK_TIMEOUT_S
+        while self.acked != step.tick:
+            self.lc.publish(verify_core.TICK, data)  # resent until acked: LCM is best-effort
+            self.lc.handle_timeout(int(RESEND_S * 1000))
+            if proc.poll() is not None:
+                raise Failure(f"the module exited (code {proc.returncode}) at tick {step.tick}")
+            if time.monotonic() > deadline:
+                raise Failure(f"the module stopped acknowledging at tick {step.tick}")
+
+
+def run(args):
+    import lcm
+    types = logio.Types()
+    run_dir = os.path.dirname(os.path.abspath(args.log))
+    url = lcm_url(args.lcm_url)
+    argv = module_command(run_dir, args.verify, url)
+    inputs, outputs = verify_core.channels_of(interface(argv), args.verify)
+    log = logio.Log(args.log)
+    plan = verify_core.make_plan(log, types, args.verify, inputs, outputs)
+    if not plan.steps:
+        raise Failure(f"{args.log}: no lockstep ticks in the log: --verify needs a run of clock: sim")
+    lc = lcm.LCM(url)
+    rerun = Rerun(lc, types, args.verify, outputs)
+    proc = subprocess.Popen(argv, stdout=subprocess.DEVNULL, stderr=subprocess.PIPE)
+    try:
+        # Its first status says it has subscribed to everything.
+        rerun.wait(proc, lambda: rerun.status_seen, STARTUP_TIMEOUT_S, "at start")
+        rerun.outputs.clear()
+        started = time.monotonic()
+        for i, step in enumerate(plan.steps):
+            rerun.step(proc, step)
+            if not args.quiet and i % 500 == 0:
+                print(f"verify: tick {step.tick} of {plan.steps[-1].tick}", file=sys.stderr, flush=True)
+        wall = time.monotonic() - started
+    finally:
+        if proc.poll() is None:
+            proc.send_signal(signal.SIGTERM)
+        try:
+            proc.wait(timeout=5)
+        except subprocess.TimeoutExpired:
+            proc.kill()
+            proc.wait()
+    # Only the ticks the log saw the module finish: the run's last tick may be
+    # cut (the log closed, or was damaged, before the module's outputs).
+    last = plan.last_acked
+    keep = lambda outs: [o for o in outs if o.tick <= last and o.tick > 0]
+    diff = verify_core.compare(keep(plan.expected), keep(rerun.outputs), types.decode, args.verify)
+    utime = {s.tick: s.utime for s in plan.steps}
+    if diff:
+        print(f"{diff} (t = {utime.get(diff.tick, 0) * 1e-6:.3f} s)")
+        return 1
+    n = len(keep(plan.expected))
+    print(f"identical: {args.verify} over {len(plan.steps)} ticks ({wall:.1f} s), "
+          f"{n} logged messages on {', '.join(sorted({o.channel for o in keep(plan.expected)}))}")
+    return 0
+
+
+def main(args):
+    try:
+        return run(args)
+    except Failure as e:
+        print(f"hibre replay --verify {args.verify}: {e}", file=sys.stderr)
+        return 2
