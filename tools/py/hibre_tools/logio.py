@@ -6,6 +6,7 @@ A log cut short (power lost mid-run) or damaged is read up to the damage:
 import importlib
 import os
 import pkgutil
+import struct
 import sys
 
 
@@ -51,10 +52,19 @@ class Types:
             return None
 
 
+SYNC = b"\xed\xa1\xda\x01"
+HEADER = struct.Struct(">4sqqii")  # sync, event number, timestamp, channel length, data length
+MAX_CHANNEL = 256
+
+
 class Log:
-    """A log's events in order (iterate it); stops at the first damage, with one
-    message to warn(text) (default: stderr). `position` is the byte offset
-    read so far, `size` the file's."""
+    """A log's events in order (iterate it). Damage is reported to warn(text)
+    (default: stderr) with its byte offset: damaged bytes are skipped to the
+    next sound event, a cut ends the reading. `position` is the byte offset
+    read so far, `size` the file's, `damaged` whether anything was wrong.
+
+    Every event header is checked before LCM's reader reads it: the PyPI
+    reader trusts the lengths it reads and crashes on absurd ones."""
 
     def __init__(self, path, warn=None):
         import lcm  # the venv's PyPI lcm; imported here so that --help works without it
@@ -63,39 +73,71 @@ class Log:
         try:
             self.size = os.path.getsize(path)
             self._log = lcm.EventLog(path, "r")
+            self._raw = open(path, "rb")
         except (OSError, ValueError) as e:
             raise SystemExit(f"hibre: {path}: cannot open the log: {e}")
         self.position = 0
         self.count = 0
         self.damaged = False
 
+    def _header(self, pos):
+        """'ok', 'cut' (the event runs past the end) or 'bad', for an event at pos."""
+        self._raw.seek(pos)
+        head = self._raw.read(HEADER.size)
+        if len(head) < HEADER.size:
+            return "cut" if head == SYNC[:len(head)] else "bad"
+        sync, _, _, clen, dlen = HEADER.unpack(head)
+        if sync != SYNC or not 0 < clen <= MAX_CHANNEL or dlen < 0:
+            return "bad"
+        return "ok" if pos + HEADER.size + clen + dlen <= self.size else "cut"
+
+    def _next_sound(self, pos):
+        """The offset of the next event with a sound header after pos, or None."""
+        chunk = 1 << 20
+        while pos < self.size:
+            self._raw.seek(pos)
+            buf = self._raw.read(chunk + 3)
+            k = buf.find(SYNC, 1)
+            while k >= 0:
+                if self._header(pos + k) == "ok":
+                    return pos + k
+                k = buf.find(SYNC, k + 1)
+            pos += chunk
+        return None
+
     def __iter__(self):
-        path, size, expected = self.path, self.size, None
-        while True:
+        path, size = self.path, self.size
+        while self.position < size:
+            state = self._header(self.position)
+            if state != "ok":
+                self.damaged = True
+                nxt = self._next_sound(self.position)
+                if nxt is None:
+                    what = ("the log is cut inside an event (the run ended without closing it)"
+                            if state == "cut" else "damaged to the end")
+                    self.warn(f"{path}: byte {self.position} of {size}: {what}; read "
+                              f"{self.count} events up to there")
+                    return
+                self.warn(f"{path}: bytes {self.position} to {nxt}: damaged, skipped; reading on")
+                self.position = nxt
             try:
+                self._log.seek(self.position)
                 event = self._log.read_next_event()
-            except Exception as e:  # the C reader's errors surface as IOError/ValueError
-                self.damaged = True
-                self.warn(f"{path}: byte {self.position}: unreadable event after event "
-                          f"{self.count} ({e}); the rest of the log is skipped")
-                return
+            except Exception:  # the C reader's errors surface as IOError/ValueError
+                event = None
             if event is None:
-                break
-            # LCM's reader skips bytes to the next sync word on damage: the
-            # event numbers then jump. Say so, and go on with what follows.
-            if expected is not None and event.eventnum != expected:
+                # LCM refuses a sound event that damaged bytes follow: skip it.
                 self.damaged = True
-                self.warn(f"{path}: byte {self.position}: damaged bytes skipped (events "
-                          f"{expected} to {event.eventnum - 1} lost)")
-            expected = event.eventnum + 1
+                self._raw.seek(self.position)
+                _, _, _, clen, dlen = HEADER.unpack(self._raw.read(HEADER.size))
+                end = self.position + HEADER.size + clen + dlen
+                self.warn(f"{path}: bytes {self.position} to {end}: an event LCM cannot read "
+                          f"(damage after it), skipped")
+                self.position = end
+                continue
             self.count += 1
             self.position = self._log.tell()
             yield event
-        if self.position < size:
-            self.damaged = True
-            self.warn(f"{path}: byte {self.position} of {size}: the log is cut inside an "
-                      f"event (the run ended without closing it); read {self.count} "
-                      f"complete events up to there")
 
 
 def is_tick(event):
