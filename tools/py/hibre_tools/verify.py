@@ -72,7 +72,7 @@ class Rerun:
 
     def __init__(self, lc, types, name, outputs):
         self.lc, self.name, self.types = lc, name, types
-        self.outputs, self.tick, self.in_tick, self.acked = [], 0, False, 0
+        self.outputs, self.tick, self.in_tick, self.acked, self.utime = [], 0, False, 0, 0
         self.status_seen = False
         self.tick_t, self.ack_t = types["clock_tick_t"], types["tick_ack_t"]
         for ch in sorted(outputs):
@@ -82,7 +82,7 @@ class Rerun:
     def on_output(self, channel, data):
         if channel == f"HIBRE/{self.name}/status":
             self.status_seen = True
-        self.outputs.append(verify_core.Output(self.tick, self.in_tick, channel, bytes(data)))
+        self.outputs.append(verify_core.Output(self.tick, self.in_tick, channel, bytes(data), self.utime))
 
     def on_ack(self, channel, data):
         a = self.ack_t.decode(data)
@@ -104,7 +104,7 @@ class Rerun:
         t = self.tick_t()
         t.tick, t.utime = step.tick, step.utime
         data = t.encode()
-        self.tick, self.in_tick = step.tick, True
+        self.tick, self.in_tick, self.utime = step.tick, True, step.utime
         deadline = time.monotonic() + ACK_TIMEOUT_S
         while self.acked != step.tick:
             self.lc.publish(verify_core.TICK, data)  # resent until acked: LCM is best-effort
@@ -138,6 +138,18 @@ def run(args):
             rerun.step(proc, step)
             if not args.quiet and i % 500 == 0:
                 print(f"verify: tick {step.tick} of {plan.steps[-1].tick}", file=sys.stderr, flush=True)
+        # What came after the last tick (a final request): fed, and its
+        # replies collected until the module falls silent.
+        for channel, data in plan.trailing:
+            lc.publish(channel, data)
+        # (The status poster keeps coming at 5 Hz of wall time: not counted.)
+        status = f"HIBRE/{args.verify}/status"
+        replies = lambda: sum(1 for o in rerun.outputs if o.channel != status)
+        count, quiet_since, drain_end = -1, time.monotonic(), time.monotonic() + 3.0
+        while time.monotonic() - quiet_since < 0.3 and time.monotonic() < drain_end:
+            if replies() != count:
+                count, quiet_since = replies(), time.monotonic()
+            lc.handle_timeout(50)
         wall = time.monotonic() - started
     finally:
         if proc.poll() is None:

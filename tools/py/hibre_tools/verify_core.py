@@ -22,6 +22,7 @@ class Output:
     in_tick: bool  # published while the module ran that tick (before its ack)
     channel: str
     data: bytes
+    tick_utime: int = 0  # the simulated time of that tick
 
 
 @dataclass
@@ -29,6 +30,7 @@ class Plan:
     steps: list
     expected: list  # Output, in log order
     last_acked: int = 0  # the last tick the log shows the module acknowledging
+    trailing: list = field(default_factory=list)  # fed after the last tick (e.g. a final Stop)
 
 
 def channels_of(interface, name):
@@ -49,7 +51,7 @@ def make_plan(events, types, name, inputs, outputs):
     in lockstep, a module handles tick T, acks, then what came after."""
     tick_t, ack_t = types["clock_tick_t"], types["tick_ack_t"]
     steps, expected, feed = [], [], []
-    tick, in_tick, seen, last_acked = 0, False, set(), 0
+    tick, in_tick, seen, last_acked, utime = 0, False, set(), 0, 0
     for e in events:
         if e.channel == TICK:
             t = tick_t.decode(e.data)
@@ -57,7 +59,7 @@ def make_plan(events, types, name, inputs, outputs):
                 continue  # the source resends a tick until every module acks
             seen.add(t.tick)
             steps.append(Step(t.tick, t.utime, feed))
-            feed, tick, in_tick = [], t.tick, True
+            feed, tick, in_tick, utime = [], t.tick, True, t.utime
         elif e.channel == ACK:
             a = ack_t.decode(e.data)
             if a.module == name and a.tick == tick:
@@ -65,8 +67,8 @@ def make_plan(events, types, name, inputs, outputs):
         elif e.channel in inputs:
             feed.append((e.channel, bytes(e.data)))
         elif e.channel in outputs:
-            expected.append(Output(tick, in_tick, e.channel, bytes(e.data)))
-    return Plan(steps, expected, last_acked)
+            expected.append(Output(tick, in_tick, e.channel, bytes(e.data), utime))
+    return Plan(steps, expected, last_acked, feed)
 
 
 def fields(msg, prefix=""):
@@ -114,10 +116,18 @@ class Difference:
                 f"log {self.logged!r}, replay {self.replayed!r}")
 
 
-def _status_by_tick(outs):
-    # A status of the wall clock (liveness) may come at any time; the last one
-    # of each tick that the module ran is the tick's.
-    return {o.tick: o for o in outs if o.in_tick}
+def _status_by_tick(outs, decode):
+    # The module also publishes its status on the wall clock (liveness), at
+    # any time, which shifts when the next status of its task comes. The
+    # task's own are those of a tick's window stamped with the tick's time (a
+    # status of the wall clock that precedes the task in that window bears
+    # the previous tick's): those are compared, at the ticks both runs have one.
+    out = {}
+    for o in outs:
+        m = decode(o.data) if o.in_tick else None
+        if m is not None and m.header.utime == o.tick_utime:
+            out[o.tick] = o
+    return out
 
 
 def _replies(outs, decode):
@@ -141,7 +151,7 @@ def compare(expected, actual, decode, name):
         act = [o for o in actual if o.channel == ch]
         ignored = ()
         if ch == f"HIBRE/{name}/status":
-            e_by, a_by = _status_by_tick(exp), _status_by_tick(act)
+            e_by, a_by = _status_by_tick(exp, decode), _status_by_tick(act, decode)
             ticks = sorted(set(e_by) & set(a_by))
             exp, act = [e_by[t] for t in ticks], [a_by[t] for t in ticks]
             ignored = STATUS_IGNORED
