@@ -20,6 +20,7 @@ def laser_points(m, pose):
     The laser sits on the base's axis here (the mount offset is a few cm)."""
     x, y, th = pose
     valid = getattr(m, "valid", None)
+    valid = list(valid) if valid is not None else None  # lcm-gen decodes boolean arrays as map()
     pts = []
     for i, r in enumerate(m.ranges):
         ok = valid[i] if valid is not None else (math.isfinite(r) and 0 < r < m.range_max)
