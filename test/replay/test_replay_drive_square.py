@@ -101,6 +101,25 @@ class Replay(unittest.TestCase):
         self.assertIn("--channels: not a regular expression", r.stderr)
 
 
+class RunPlots(unittest.TestCase):
+    def test_run_draws_the_plots_and_keeps_the_supervisors_exit_code(self):
+        self.assertTrue(os.path.isfile(os.path.join(OUT, "plots", "path.svg")))
+        with open(os.path.join(rc.SOURCE, "supervisor", "missions", "drive-square.yaml")) as f:
+            text = f.read()
+        mission = os.path.join(OUT, "too-slow.yaml")
+        with open(mission, "w") as f:  # a criterion it cannot meet: the run fails (exit 1)
+            f.write(text.replace("\nsuccess:\n", "\nsuccess:\n  max_sim_time_s: 1\n"))
+        failed = os.path.join(OUT, "failed")
+        r = rc.hibre("run", mission, "--out", failed, "--no-progress", "--dead-after", "5")
+        self.assertEqual(r.returncode, 1, r.stdout + r.stderr)
+        self.assertTrue(os.path.isfile(os.path.join(failed, "plots", "speeds.png")))
+        unplotted = os.path.join(OUT, "unplotted")
+        r = rc.hibre("run", mission, "--out", unplotted, "--no-progress", "--no-plot", "--dead-after", "5")
+        self.assertEqual(r.returncode, 1, r.stdout + r.stderr)
+        self.assertTrue(os.path.isfile(os.path.join(unplotted, "run.lcmlog")))
+        self.assertFalse(os.path.exists(os.path.join(unplotted, "plots")))
+
+
 class Verify(unittest.TestCase):
     def test_base_and_sick_rerun_identically(self):
         for module in ("base", "sick"):

@@ -43,6 +43,9 @@ def _image(ax, d, color, label, several):
         ax.plot(us, vs, color=color if several else f"C{i}", lw=1,
                 label=(label if i == 0 else None) if several else f"point {i}")
         ax.plot(us[0], vs[0], "o", color=color if several else f"C{i}", ms=4)
+    lost = [(u, v) for r in d.features.rows if r["lost"] for u, v, _ in r["points"]]
+    if lost:  # where the tracker last estimated the points when it lost them
+        ax.plot(*zip(*lost), "x", color="tab:red", ms=8, ls="", label=f"{label + ': ' if several else ''}lost")
     star = rundata.desired_points(d)
     if star:
         ax.plot([p[0] for p in star], [p[1] for p in star], "s", mfc="none", mec="k", ms=9,
