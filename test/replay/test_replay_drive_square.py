@@ -92,6 +92,28 @@ class Replay(unittest.TestCase):
         self.assertGreater(len(expected), 1000)
         self.assertTrue(got == expected, f"{len(got)} received, {len(expected)} before the cut")
 
+    def test_a_damaged_event_is_skipped_and_the_rest_replayed(self):
+        # An absurd channel length in one event's header, mid-log: LCM's own
+        # Python reader would crash the process on it.
+        import struct
+        events = rc.events(LOG)
+        victim = len(events) // 2
+        offset = sum(28 + len(e.channel) + len(e.data) for e in events[:victim])
+        bad = os.path.join(OUT, "damaged.lcmlog")
+        shutil.copy(LOG, bad)
+        with open(bad, "r+b") as f:
+            f.seek(offset)
+            self.assertEqual(f.read(4), b"\xed\xa1\xda\x01")
+            f.seek(offset + 20)
+            f.write(struct.pack(">i", 0x7FFFFFF0))
+        got, r = received_during(bad, "--speed", "10")
+        self.assertEqual(r.returncode, 0, r.stderr)
+        self.assertIn(f"bytes {offset} to ", r.stderr)
+        self.assertIn("damaged, skipped", r.stderr)
+        expected = [(e.channel, bytes(e.data)) for i, e in enumerate(events)
+                    if i != victim and e.channel != "LCM_SELF_TEST"]
+        self.assertTrue(got == expected, f"{len(got)} received, {len(expected)} expected")
+
     def test_bad_arguments_are_clear(self):
         r = rc.hibre("replay", os.path.join(OUT, "nothing.lcmlog"))
         self.assertEqual(r.returncode, 2)

@@ -17,6 +17,15 @@ def lcm_url(arg):
     return arg or os.environ.get("HIBRE_LCM_URL") or DEFAULT_URL
 
 
+def open_bus(url):
+    import lcm
+    try:
+        return lcm.LCM(url)
+    except (RuntimeError, OSError) as e:
+        raise SystemExit(f"hibre: cannot open LCM on {url} ({e}); for udpm, is there a "
+                         "multicast route? (see tools/netns-run)")
+
+
 class Progress:
     """One progress line on stderr, redrawn at most every half second."""
 
@@ -36,11 +45,10 @@ class Progress:
 
 
 def replay(args):
-    import lcm
     types = logio.Types()
     clock = logio.RunClock(types)
     channels = re.compile(args.channels) if args.channels else None
-    lc = lcm.LCM(lcm_url(args.lcm_url))
+    lc = open_bus(lcm_url(args.lcm_url))
     progress = Progress(args.quiet, os.path.getsize(args.log))
     start_wall, start_t, sent, t = None, None, 0, 0.0
     log = logio.Log(args.log)

@@ -15,7 +15,7 @@ import sys
 import time
 
 from . import logio, verify_core
-from .replay import lcm_url
+from .replay import lcm_url, open_bus
 
 RESEND_S, ACK_TIMEOUT_S, STARTUP_TIMEOUT_S = 0.02, 5.0, 15.0
 
@@ -116,7 +116,6 @@ class Rerun:
 
 
 def run(args):
-    import lcm
     types = logio.Types()
     run_dir = os.path.dirname(os.path.abspath(args.log))
     url = lcm_url(args.lcm_url)
@@ -126,7 +125,7 @@ def run(args):
     plan = verify_core.make_plan(log, types, args.verify, inputs, outputs)
     if not plan.steps:
         raise Failure(f"{args.log}: no lockstep ticks in the log: --verify needs a run of clock: sim")
-    lc = lcm.LCM(url)
+    lc = open_bus(url)
     rerun = Rerun(lc, types, args.verify, outputs)
     proc = subprocess.Popen(argv, stdout=subprocess.DEVNULL, stderr=subprocess.PIPE)
     try:
