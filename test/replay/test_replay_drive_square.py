@@ -144,10 +144,13 @@ class RunPlots(unittest.TestCase):
 
 class Verify(unittest.TestCase):
     def test_base_and_sick_rerun_identically(self):
+        tick_t = rc.decoder()["clock_tick_t"]
+        ticks = len({tick_t.decode(e.data).tick for e in rc.events(LOG) if e.channel == "HIBRE/clock/tick"})
+        self.assertGreater(ticks, 6000)  # 30 s at 200 ticks/s
         for module in ("base", "sick"):
             r = rc.hibre("replay", LOG, "--verify", module, "-q")
             self.assertEqual(r.returncode, 0, f"{module}: {r.stdout}{r.stderr}")
-            self.assertIn(f"identical: {module} over 6019 ticks", r.stdout)
+            self.assertIn(f"identical: {module} over {ticks} ticks", r.stdout)
 
     def _altered(self, name, channel, change):
         d = os.path.join(OUT, name)
