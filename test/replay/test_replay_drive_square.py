@@ -20,6 +20,7 @@ import lcm  # noqa: E402
 
 OUT = tempfile.mkdtemp(prefix="hibre-replay-square-")
 LOG = os.path.join(OUT, "run.lcmlog")
+# The subscriber of these tests takes camera frames in bursts: a large receive buffer.
 URL = "udpm://239.255.76.67:7667?ttl=0&recv_buf_size=8388608"
 
 

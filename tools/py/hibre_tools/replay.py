@@ -10,11 +10,13 @@ import time
 
 from . import logio
 
-DEFAULT_URL = "udpm://239.255.76.67:7667?ttl=0&recv_buf_size=8388608"
 
 
 def lcm_url(arg):
-    return arg or os.environ.get("HIBRE_LCM_URL") or DEFAULT_URL
+    """The URL given, else $HIBRE_LCM_URL, else "": LCM's default (multicast
+    with ttl=0, the group and port hibre uses; modules add a larger receive
+    buffer, which a publisher does not need)."""
+    return arg or os.environ.get("HIBRE_LCM_URL") or ""
 
 
 def open_bus(url):
@@ -22,7 +24,7 @@ def open_bus(url):
     try:
         return lcm.LCM(url)
     except (RuntimeError, OSError) as e:
-        raise SystemExit(f"hibre: cannot open LCM on {url} ({e}); for udpm, is there a "
+        raise SystemExit(f"hibre: cannot open LCM on {url or 'its default URL'} ({e}); for udpm, is there a "
                          "multicast route? (see tools/netns-run)")
 
 

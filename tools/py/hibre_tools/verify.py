@@ -18,6 +18,10 @@ from . import logio, verify_core
 from .replay import lcm_url, open_bus
 
 RESEND_S, ACK_TIMEOUT_S, STARTUP_TIMEOUT_S = 0.02, 5.0, 15.0
+# The rerun's own bus when none is given (./hibre runs it in a private network
+# namespace): LCM's default group, with room for the camera frames it feeds,
+# which come back to its own socket too.
+OWN_URL = "udpm://239.255.76.67:7667?ttl=0&recv_buf_size=8388608"
 
 
 class Failure(Exception):
@@ -54,7 +58,7 @@ def module_command(run_dir, name, url):
         else shutil.which(binary))
     if not exe or not os.access(exe, os.X_OK):
         raise Failure(f"{path}: module '{name}': binary '{binary}' not found")
-    argv = [exe, "--name", name, "--clock", "sim", "--lcm-url", url]
+    argv = [exe, "--name", name, "--clock", "sim"] + (["--lcm-url", url] if url else [])
     if spec.get("parameters"):
         argv += ["--params", json.dumps(spec["parameters"])]
     return argv
@@ -118,7 +122,7 @@ class Rerun:
 def run(args):
     types = logio.Types()
     run_dir = os.path.dirname(os.path.abspath(args.log))
-    url = lcm_url(args.lcm_url)
+    url = lcm_url(args.lcm_url) or OWN_URL
     argv = module_command(run_dir, args.verify, url)
     inputs, outputs = verify_core.channels_of(interface(argv), args.verify)
     log = logio.Log(args.log)
