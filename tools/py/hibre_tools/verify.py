@@ -12,6 +12,7 @@ import shutil
 import signal
 import subprocess
 import sys
+import tempfile
 import time
 
 from . import logio, verify_core
@@ -26,6 +27,18 @@ OWN_URL = "udpm://239.255.76.67:7667?ttl=0&recv_buf_size=8388608"
 
 class Failure(Exception):
     """Bad input or a module that cannot be run: exit 2 with this message."""
+    code = 2
+
+
+class ModuleFailure(Failure):
+    """The rerun module died or stopped acknowledging: it did not behave as logged (exit 1)."""
+    code = 1
+
+
+def output_tail(f, lines=10):
+    f.seek(0)
+    text = f.read().decode(errors="replace").strip().splitlines()
+    return ("; its last output:\n  " + "\n  ".join(text[-lines:])) if text else ""
 
 
 def bin_dir():
@@ -97,9 +110,9 @@ class Rerun:
         deadline = time.monotonic() + timeout
         while not done():
             if proc.poll() is not None:
-                raise Failure(f"the module exited (code {proc.returncode}) {what}")
+                raise Failure(f"the module exited (code {proc.returncode}) {what}{output_tail(proc.output)}")
             if time.monotonic() > deadline:
-                raise Failure(f"the module did not answer within {timeout:g} s {what}")
+                raise Failure(f"the module did not answer within {timeout:g} s {what}{output_tail(proc.output)}")
             self.lc.handle_timeout(int(RESEND_S * 1000))
 
     def step(self, proc, step):
@@ -114,9 +127,10 @@ class Rerun:
             self.lc.publish(verify_core.TICK, data)  # resent until acked: LCM is best-effort
             self.lc.handle_timeout(int(RESEND_S * 1000))
             if proc.poll() is not None:
-                raise Failure(f"the module exited (code {proc.returncode}) at tick {step.tick}")
+                raise ModuleFailure(f"the module exited (code {proc.returncode}) at tick "
+                                    f"{step.tick}{output_tail(proc.output)}")
             if time.monotonic() > deadline:
-                raise Failure(f"the module stopped acknowledging at tick {step.tick}")
+                raise ModuleFailure(f"the module stopped acknowledging at tick {step.tick}")
 
 
 def run(args):
@@ -131,7 +145,10 @@ def run(args):
         raise Failure(f"{args.log}: no lockstep ticks in the log: --verify needs a run of clock: sim")
     lc = open_bus(url)
     rerun = Rerun(lc, types, args.verify, outputs)
-    proc = subprocess.Popen(argv, stdout=subprocess.DEVNULL, stderr=subprocess.PIPE)
+    # Its output goes to a file (a pipe nobody reads would block it when full).
+    output = tempfile.TemporaryFile()
+    proc = subprocess.Popen(argv, stdout=output, stderr=subprocess.STDOUT)
+    proc.output = output
     try:
         # Its first status says it has subscribed to everything.
         rerun.wait(proc, lambda: rerun.status_seen, STARTUP_TIMEOUT_S, "at start")
@@ -162,6 +179,7 @@ def run(args):
         except subprocess.TimeoutExpired:
             proc.kill()
             proc.wait()
+        output.close()
     # Only the ticks the log saw the module finish: the run's last tick may be
     # cut (the log closed, or was damaged, before the module's outputs).
     last = plan.last_acked
@@ -182,4 +200,4 @@ def main(args):
         return run(args)
     except Failure as e:
         print(f"hibre replay --verify {args.verify}: {e}", file=sys.stderr)
-        return 2
+        return e.code
