@@ -17,6 +17,11 @@ from . import draw, logio, rundata
 FIGURES = ("path", "image", "gains", "speeds")
 
 
+def _legend(ax):
+    if ax.get_legend_handles_labels()[0]:
+        ax.legend(fontsize=7, loc="best")
+
+
 def _save(fig, out, name, written):
     for ext in ("png", "svg"):
         path = os.path.join(out, f"{name}.{ext}")
@@ -97,7 +102,7 @@ def draw_all(runs, contexts, out):
     for d, c in zip(runs, colors):
         _path(ax, d, c, d.name)
     ax.set_title("path (ground truth)")
-    ax.legend(fontsize=7, loc="best")
+    _legend(ax)
     _save(fig, out, "path", written)
     plt.close(fig)
 
@@ -106,7 +111,7 @@ def draw_all(runs, contexts, out):
     for d, c in zip(runs, colors):
         _image(ax, d, c, d.name, several)
     ax.set_title("features in the image plane")
-    ax.legend(fontsize=7, loc="best")
+    _legend(ax)
     _save(fig, out, "image", written)
     plt.close(fig)
 
@@ -116,8 +121,7 @@ def draw_all(runs, contexts, out):
     ax.set_xlabel("t (s)")
     ax.set_ylabel("lambda_i")
     ax.set_title("gains" if any(d.servo.rows for d in runs) else "gains (no servo in this run)")
-    if any(d.servo.rows for d in runs):
-        ax.legend(fontsize=7, loc="best")
+    _legend(ax)
     _save(fig, out, "gains", written)
     plt.close(fig)
 
@@ -128,7 +132,7 @@ def draw_all(runs, contexts, out):
     axes[1].set_ylabel("w (rad/s)")
     axes[2].set_ylabel("wheel speed (rad/s)")
     axes[2].set_xlabel("t (s)")
-    axes[2].legend(fontsize=7, loc="best")
+    _legend(axes[2])
     axes[0].set_title("speeds (limits dotted)")
     _save(fig, out, "speeds", written)
     plt.close(fig)
@@ -173,6 +177,11 @@ def main(argv=None):
     if len(set(names)) < len(names):  # same folder names: tell them apart by position
         for i, d in enumerate(runs):
             d.name = f"{i + 1}: {d.name}"
+    for log, d in zip(args.logs, runs):
+        if not (d.truth.rows or d.features.rows or d.servo.rows or d.motors.rows):
+            print(f"hibre plot: {log}: nothing to plot (no ground truth, features, servo state "
+                  "or motor commands in it)", file=sys.stderr)
+            return 1
     contexts = [rundata.run_context(log) for log in args.logs]
     written = draw_all(runs, contexts, out) + [figures_json(runs, out)]
     if not args.quiet:
