@@ -97,6 +97,10 @@ def parse(argv):
             p.error(f"--channels: not a regular expression: {e}")
     if not os.path.isfile(args.log):
         p.error(f"{args.log}: no such file")
+    if args.verify and (args.channels or args.from_s is not None or args.to_s is not None
+                        or args.speed != 1.0):
+        p.error("--verify reruns the whole log in lockstep: it takes no --speed, --channels, "
+                "--from or --to")
     return args
 
 

@@ -46,6 +46,16 @@ def bin_dir():
         os.path.dirname(logio.lcmtypes_dir()), "..", "bin")
 
 
+def original_mission_dir(run_dir):
+    """Where the run's mission file was (a binary path with a / is relative to
+    it), from summary.json; the run folder when that is unknown."""
+    try:
+        with open(os.path.join(run_dir, "summary.json")) as f:
+            return os.path.dirname(json.load(f)["mission_file"])
+    except (OSError, ValueError, KeyError, TypeError):
+        return run_dir
+
+
 def module_command(run_dir, name, url):
     """The module's command line as the supervisor builds it (run_plan.cpp)."""
     import yaml
@@ -66,6 +76,8 @@ def module_command(run_dir, name, url):
         names = ", ".join(str(m.get("name")) for m in modules if isinstance(m, dict) and m.get("name") != "sim")
         raise Failure(f"{path}: no module '{name}' to verify (the run's modules: {names})")
     binary = str(spec.get("binary", ""))
+    if "/" in binary and not os.path.isabs(binary):
+        binary = os.path.join(original_mission_dir(run_dir), binary)
     exe = binary if "/" in binary else (
         os.path.join(bin_dir(), binary) if os.access(os.path.join(bin_dir(), binary), os.X_OK)
         else shutil.which(binary))
