@@ -73,9 +73,18 @@ def _gains(ax, d, color, label, several):
         ax2 = ax.twinx()
         ax2.plot(*zip(*mus), color="k", lw=1.5, label="mu")
         ax2.set_ylabel("mu")
-        active = [t for t, mu in mus if mu > 0]
-        if active:
-            ax.axvspan(min(active), max(active), color="tab:orange", alpha=0.1, label="avoid active")
+        # Each stretch where mu > 0 (avoid's command in the blend) is shaded.
+        spans, start = [], None
+        for t, mu in mus:
+            if mu > 0 and start is None:
+                start = t
+            elif mu <= 0 and start is not None:
+                spans.append((start, t))
+                start = None
+        if start is not None:
+            spans.append((start, mus[-1][0]))
+        for k, (a, b) in enumerate(spans):
+            ax.axvspan(a, b, color="tab:orange", alpha=0.15, label="avoid active" if k == 0 else None)
 
 
 def _speeds(axes, d, color, label, limit, several):
