@@ -2,7 +2,8 @@
 run's clock.
 
 A log cut short (power lost mid-run) or damaged is read up to the damage:
-`Log` reports once, on stderr, where it stopped, and never raises."""
+`Log` says on stderr at which byte (a cut ends the reading, damaged bytes in
+the middle are skipped to the next sound event) and never raises."""
 import importlib
 import os
 import pkgutil
