@@ -17,7 +17,7 @@ LASER = "HIBRE_HW/laser"
 
 def laser_points(m, pose):
     """World (x, y) of the valid beams of a scan_t or hw_laser_t at a robot pose.
-    The laser sits on the base's axis here (the mount offset is a few cm)."""
+    The laser sits at the base's centre, facing ahead (hibre-sim's default mount)."""
     x, y, th = pose
     valid = getattr(m, "valid", None)
     valid = list(valid) if valid is not None else None  # lcm-gen decodes boolean arrays as map()
