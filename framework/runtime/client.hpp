@@ -32,6 +32,9 @@ class Client {
   explicit Client(Bus& bus, std::string name = "");
 
   const std::string& name() const { return name_; }
+  // The id the next request will get: compared with an earlier value, it
+  // tells whether a request was sent since.
+  int64_t next_request_id() const { return next_id_; }
 
   int64_t send(const std::string& module, const std::string& service,
                std::vector<uint8_t> payload);

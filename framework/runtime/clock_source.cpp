@@ -45,7 +45,15 @@ ClockSourceResult run_clock_source(ModuleSpec& spec, Bus& bus, const ModuleOptio
     t += step_us;
     module.run_period(t);
     if (clock) {
-      for (const auto& dead : clock->step())
+      // A step no member needs a tick at is run without a barrier: what it
+      // publishes (encoders, truth) is read at the next tick, as the
+      // members would have read it then anyway. Only our own messages can
+      // come in meanwhile (the members wait for a tick): drained.
+      if (!clock->needed_at(t)) {
+        bus.handle(0);
+        continue;
+      }
+      for (const auto& dead : clock->step_to(t))
         std::fprintf(stderr, "hibre-%s: module '%s' stopped acknowledging ticks: declared dead\n",
                      module.name().c_str(), dead.c_str());
       continue;

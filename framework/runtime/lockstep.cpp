@@ -12,15 +12,30 @@ LockstepClock::LockstepClock(Bus& bus, std::vector<std::string> modules, Lockste
   bus_.subscribe(kAckChannel, [this](const Message& m) {
     hibre::tick_ack_t ack{};
     if (!decode(m.data, m.size, ack) || ack.tick != tick_) return;
-    acked_.insert(ack.module);
+    // An acknowledgement sent again for a resent tick may ask later (its
+    // reply flag was spent on the first): the first of the tick holds.
+    if (acked_.insert(ack.module).second) asked_[ack.module] = ack.next_utime;
     acked_ever_.insert(ack.module);
   });
 }
 
-std::vector<std::string> LockstepClock::step() {
+bool LockstepClock::needed_at(int64_t utime) const {
+  bool any_active = false;
+  for (const auto& m : live_) {
+    auto it = next_utime_.find(m);
+    if (!acked_ever_.count(m) || it == next_utime_.end() || it->second == 0) return true;
+    if (it->second < 0) continue;  // acts on the others' ticks
+    any_active = true;
+    if (it->second <= utime) return true;
+  }
+  return !any_active;  // only passive members (or none): every step
+}
+
+std::vector<std::string> LockstepClock::step_to(int64_t utime) {
   ++tick_;
-  now_utime_ += options_.dt_us;
+  now_utime_ = utime;
   acked_.clear();
+  asked_.clear();
   hibre::clock_tick_t t{};
   t.tick = tick_;
   t.utime = now_utime_;
@@ -50,6 +65,8 @@ std::vector<std::string> LockstepClock::step() {
     bus_.handle(1);
     if (on_wait_) on_wait_();
   }
+  for (const auto& [m, next] : asked_) next_utime_[m] = next;
+  asked_.clear();
   return dead;
 }
 

@@ -28,7 +28,16 @@ class LockstepClock {
 
   // Advances time by dt and waits for every live module's ack. Returns the
   // modules declared dead during this step (they are no longer waited for).
-  std::vector<std::string> step();
+  std::vector<std::string> step() { return step_to(now_utime_ + options_.dt_us); }
+  // The same, to simulated time utime (> now): a tick at utime.
+  std::vector<std::string> step_to(int64_t utime);
+  // Whether a live member needs a tick at simulated time utime: its
+  // acknowledgement of the last tick asked for one at or before utime (a
+  // member that has not acknowledged yet needs every one). A clock source
+  // that steps its world finer than its members' periods ticks only then,
+  // stepping in between without a barrier: same inputs at the same times,
+  // far fewer round trips.
+  bool needed_at(int64_t utime) const;
   // Called while waiting for acks (e.g. to let the simulator keep its own
   // subscriptions served); optional.
   void on_wait(std::function<void()> fn) { on_wait_ = std::move(fn); }
@@ -36,7 +45,10 @@ class LockstepClock {
   int64_t now_utime() const { return now_utime_; }
   int64_t tick() const { return tick_; }
   const std::set<std::string>& live() const { return live_; }
-  void add_module(const std::string& m) { live_.insert(m); }
+  void add_module(const std::string& m) {
+    live_.insert(m);
+    next_utime_.erase(m);  // (re)started: every tick until it acknowledges
+  }
 
  private:
   Bus& bus_;
@@ -44,6 +56,8 @@ class LockstepClock {
   std::set<std::string> live_;
   std::set<std::string> acked_ever_;
   std::set<std::string> acked_;
+  std::map<std::string, int64_t> next_utime_;  // asked by each member's last acknowledgement
+  std::map<std::string, int64_t> asked_;       // asked by the acks of the tick in progress
   int64_t tick_ = 0;
   int64_t now_utime_ = 0;
   std::function<void()> on_wait_;

@@ -172,6 +172,8 @@ void Module::on_tick(const Message& m) {
   hibre::tick_ack_t ack{};
   ack.tick = tick.tick;
   ack.module = name_;
+  ack.next_utime = replied_since_ack_ ? tick.utime + 1 : next_period_utime_;
+  replied_since_ack_ = false;
   bus_.publish(kAckChannel, ack);
 }
 
@@ -327,6 +329,7 @@ void Module::shutdown(const std::string& why) {
 void Module::reply(const std::string& client, int64_t id, const std::string& service,
                    int8_t status, const std::string& exception, const std::string& message,
                    std::vector<uint8_t> payload) {
+  replied_since_ack_ = true;
   hibre::reply_t r{};
   r.header.client = client;
   r.header.request_id = id;

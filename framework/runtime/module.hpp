@@ -117,6 +117,7 @@ class Module {
   int64_t next_period_utime_ = -1;  // lockstep: module time of the next period
   int64_t next_period_mono_ = -1;   // wall clock: monotonic_utime() of the next period
   int64_t last_tick_ = -1;
+  bool replied_since_ack_ = false;  // the next ack asks for the next step (lockstep)
   int64_t last_status_utime_ = 0;
   int64_t last_status_mono_ = 0;
   std::atomic<bool> stop_{false};

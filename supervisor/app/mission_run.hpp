@@ -102,6 +102,7 @@ class MissionRun {
   rt::Bus bus_;
   std::unique_ptr<Recorder> recorder_;
   rt::Client client_;
+  int64_t acked_request_mark_ = -1;  // client_.next_request_id() at the last tick ack
   RequestLink link_;
   launcher::Launcher launcher_;
   mission::Sequencer seq_;

@@ -207,6 +207,12 @@ void MissionRun::publish_ack(int64_t tick) {
   hibre::tick_ack_t ack{};
   ack.tick = tick;
   ack.module = kSupervisorName;
+  // The supervisor needs no tick of its own: it acts on those the modules
+  // need, and on the next step when it has just sent requests (their replies
+  // are then acted on one step later, as when every step was a tick).
+  const int64_t sent_mark = client_.next_request_id();
+  ack.next_utime = sent_mark != acked_request_mark_ && acted_ ? acted_->utime + 1 : -1;
+  acked_request_mark_ = sent_mark;
   bus_.publish(rt::kAckChannel, ack);
 }
 
