@@ -1,6 +1,7 @@
 // The lockstep clock and sim-mode modules on memq://, in one process.
 #include <gtest/gtest.h>
 
+#include <hibre/empty_t.hpp>
 #include <hibre/example_move_t.hpp>
 #include <hibre/example_state_t.hpp>
 
@@ -28,6 +29,41 @@ TEST(Lockstep, ModulesRunTheirTaskOnTicksAtTheirPeriod) {
   EXPECT_EQ(ma.status().cycles, 10);  // every other tick
   EXPECT_EQ(mb.status().cycles, 10);
   EXPECT_EQ(mb.context().now_utime(), 100000);
+}
+
+// A clock source stepping at 5 ms ticks only when a member needs it: the
+// members' task periods (10 ms), or the step after a reply.
+TEST(Lockstep, TicksOnlyWhenAMemberIsDueOrHasReplied) {
+  Bus bus("memq://");
+  auto spec = example::make_spec();
+  Module m(spec, bus, ModuleOptions{"a", ClockMode::Sim, {}});
+  LockstepOptions lo;
+  lo.dt_us = 5000;
+  LockstepClock clock(bus, {"a"}, lo);
+  std::vector<int64_t> ticked;
+  for (int64_t t = 5000; t <= 100000; t += 5000) {
+    if (!clock.needed_at(t)) continue;
+    EXPECT_TRUE(clock.step_to(t).empty());
+    ticked.push_back(t);
+  }
+  // The first tick (5 ms) sets the module's phase: 5, 15, 25, ... ms.
+  ASSERT_EQ(ticked.size(), 10u);
+  for (size_t i = 0; i < ticked.size(); ++i) EXPECT_EQ(ticked[i], 5000 + 10000 * static_cast<int64_t>(i));
+  EXPECT_EQ(m.status().cycles, 10);
+
+  // Between ticks nothing is needed before the module's next period (105 ms).
+  EXPECT_FALSE(clock.needed_at(100000));
+  // A reply (GetState answers at once, between two ticks) makes the module's
+  // next acknowledgement ask for the very next step.
+  Client client(bus, "t");
+  const int64_t id = client.send("a", "GetState", hibre::empty_t{});
+  for (int i = 0; i < 10 && !client.latest(id); ++i) client.spin(0);
+  ASSERT_TRUE(client.latest(id));
+  EXPECT_TRUE(clock.step_to(105000).empty());
+  EXPECT_TRUE(clock.needed_at(110000)) << "the step after an acknowledgement that follows a reply";
+  EXPECT_TRUE(clock.step_to(110000).empty());
+  EXPECT_FALSE(clock.needed_at(112500));
+  EXPECT_TRUE(clock.needed_at(115000));
 }
 
 TEST(Lockstep, AModuleThatStopsAcknowledgingIsDeclaredDead) {
