@@ -3,6 +3,7 @@
 #include <cmath>
 #include <memory>
 
+#include <fmt/format.h>
 #include <hibre/empty_t.hpp>
 #include <hibre/rate_t.hpp>
 #include <hibre/scan_t.hpp>
@@ -17,6 +18,7 @@ namespace {
 
 constexpr double kPeriodS = 0.025;
 constexpr double kMaxRateHz = 1 / kPeriodS;  // one scan per period at most
+constexpr double kMinRateHz = 1e-3;          // one scan in 1000 s
 
 // The module's state. The filter is configured from the parameters by
 // configure(), when they change.
@@ -136,7 +138,7 @@ rt::ModuleSpec make_spec() {
       spec.param<double>("fov", M_PI, "span a sweep must have, first to last beam (rad; 0: any)",
                          v::in_range(0, 2 * M_PI)),
       spec.param<double>("rate_hz", kMaxRateHz, "publish at most this often (Hz; rounded down to 40/k, k whole)",
-                         v::in_range(1e-3, kMaxRateHz)),
+                         v::in_range(kMinRateHz, kMaxRateHz)),
       spec.poster<hibre::scan_t>("scan", "the latest validated sweep, when a new one came"),
       spec.input<hibre::hw_laser_t>("laser", kDefaultLaserChannel, "raw sweeps (hardware)"),
   });
@@ -158,10 +160,13 @@ rt::ModuleSpec make_spec() {
   spec.function<hibre::rate_t, Empty>(
       "SetRate", "publish at most hz scans per second (0 < hz <= 40, rounded down to 40/k)",
       [io](rt::Context&, const hibre::rate_t& in, Empty&) {
-        if (!std::isfinite(in.hz) || !(in.hz > 0) || in.hz > kMaxRateHz)
-          return rt::Outcome::Error(rt::exc::kInvalidArgument,
-                                    "hz must be finite, > 0 and <= " + std::to_string(kMaxRateHz) +
-                                        " (one scan per period), got " + std::to_string(in.hz));
+        // The service's own range is the parameter's, so that its message,
+        // not the parameter's, says what is wrong (1e-300 is > 0 but no rate).
+        if (!std::isfinite(in.hz) || !(in.hz >= kMinRateHz) || in.hz > kMaxRateHz)
+          return rt::Outcome::Error(
+              rt::exc::kInvalidArgument,
+              fmt::format("hz must be finite, >= {:g} and <= {:g} (one scan per period), got {:g}",
+                          kMinRateHz, kMaxRateHz, in.hz));
         if (auto err = io->rate_hz.set(in.hz))
           return rt::Outcome::Error(rt::exc::kInvalidArgument, *err);
         return rt::Outcome::Ok();

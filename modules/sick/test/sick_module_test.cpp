@@ -145,10 +145,15 @@ TEST(SickModule, StopAndStartSwitchPublishing) {
 TEST(SickModule, SetRatePublishesAtMostAtThatRate) {
   SickRig rig;
   hibre::rate_t r{};
-  for (double bad : {0.0, -5.0, 41.0, std::nan(""), std::numeric_limits<double>::infinity()}) {
+  for (double bad : {0.0, -5.0, 41.0, 1e-300, 9e-4, std::nan(""), std::numeric_limits<double>::infinity()}) {
     r.hz = bad;
-    EXPECT_EQ(rig.call("SetRate", r).exception, rt::exc::kInvalidArgument) << bad;
+    const auto reply = rig.call("SetRate", r);
+    EXPECT_EQ(reply.exception, rt::exc::kInvalidArgument) << bad;
+    // The service's own message, which shows the value as it came.
+    EXPECT_NE(reply.message.find("hz must be"), std::string::npos) << reply.message;
   }
+  r.hz = 1e-300;
+  EXPECT_NE(rig.call("SetRate", r).message.find("got 1e-300"), std::string::npos);
   // Sweeps at 40 Hz for 2 s, published at most at each rate.
   const std::pair<double, int> cases[] = {{40, 80}, {20, 40}, {15, 27}, {10, 20}, {0.5, 1}};
   for (const auto& [hz, expected] : cases) {

@@ -108,8 +108,10 @@ TEST(SimModule, TheClockSourceStepsTheWorldAndTicksThePeers) {
   rig.bus.handle(0);
   ASSERT_EQ(rig.truth.size(), 20u);  // one per 5 ms step
   EXPECT_EQ(rig.truth.back().utime, 100000);
-  EXPECT_EQ(rig.peer_module.status().cycles, 10);  // its 10 ms period on 5 ms ticks
-  EXPECT_EQ(rig.peer_module.context().now_utime(), 100000);
+  EXPECT_EQ(rig.peer_module.status().cycles, 10);  // its 10 ms period on 5 ms steps
+  // Ticked only when due (5, 15, ..., 95 ms: its phase is set by the first
+  // tick), the steps between run without a barrier.
+  EXPECT_EQ(rig.peer_module.context().now_utime(), 95000);
   // The command drove the robot forward (+x) from the second step, up the
   // motors' ramp: 0.1 rad/s, then 0.05 more per step up to 1 rad/s (r = 0.1 m).
   EXPECT_EQ(rig.truth[0].v, 0.0);
