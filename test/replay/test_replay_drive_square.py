@@ -64,7 +64,7 @@ class Replay(unittest.TestCase):
         got, r = received_during(LOG, "--speed", "10")
         self.assertEqual(r.returncode, 0, r.stderr)
         expected = logged(LOG)
-        self.assertGreater(len(expected), 40000)
+        self.assertGreater(len(expected), 30000)
         self.assertEqual(len(got), len(expected))
         self.assertTrue(got == expected, "messages differ or came out of order")
         self.assertRegex(r.stderr, r"replay: t = +30\.\d+ s, \d+ messages sent, 100\.0 % of the log")
@@ -76,8 +76,9 @@ class Replay(unittest.TestCase):
         tick_t = rc.decoder()["clock_tick_t"]
         utimes = [tick_t.decode(d).utime for ch, d in got]
         self.assertEqual({ch for ch, _ in got}, {"HIBRE/clock/tick"})
-        self.assertEqual(min(utimes), 10_000_000)
-        self.assertEqual(max(utimes), 12_000_000)
+        # Ticks come when a module is due (every 10 ms, from 5 ms on).
+        self.assertTrue(10_000_000 <= min(utimes) < 10_010_000, min(utimes))
+        self.assertTrue(11_990_000 < max(utimes) <= 12_000_000, max(utimes))
         self.assertEqual(len(got), len(set(utimes)))
 
     def test_a_log_cut_at_a_random_byte_is_replayed_up_to_the_cut(self):
@@ -147,7 +148,7 @@ class Verify(unittest.TestCase):
     def test_base_and_sick_rerun_identically(self):
         tick_t = rc.decoder()["clock_tick_t"]
         ticks = len({tick_t.decode(e.data).tick for e in rc.events(LOG) if e.channel == "HIBRE/clock/tick"})
-        self.assertGreater(ticks, 6000)  # 30 s at 200 ticks/s
+        self.assertGreater(ticks, 2900)  # 30 s at 100 ticks/s (the base's period)
         for module in ("base", "sick"):
             r = rc.hibre("replay", LOG, "--verify", module, "-q")
             self.assertEqual(r.returncode, 0, f"{module}: {r.stdout}{r.stderr}")
