@@ -28,9 +28,10 @@ const char* to_string(Reply::Status s) {
   return "?";
 }
 
-Client::Client(Bus& bus, std::string name)
+Client::Client(Bus& bus, std::string name, int64_t (*monotonic_clock)())
     : bus_(bus),
       name_(name.empty() ? "client-" + std::to_string(::getpid()) : std::move(name)),
+      monotonic_clock_(monotonic_clock),
       // Ids start from the wall clock so that a client restarted under the same
       // name is not mistaken for a duplicate of its earlier self.
       next_id_(wall_utime()) {}
@@ -49,7 +50,7 @@ int64_t Client::send(const std::string& module, const std::string& service,
   p.module = module;
   p.request = encode(req);
   p.backoff_us = kFirstResendUs;
-  p.next_send_utime = monotonic_utime() + p.backoff_us;
+  p.next_send_utime = monotonic_clock_() + p.backoff_us;
   bus_.publish(request_channel(module), p.request.data(), p.request.size());
   pending_.emplace(req.header.request_id, std::move(p));
   return req.header.request_id;
@@ -74,16 +75,22 @@ void Client::on_reply(const Message& m) {
   out.exception = r.header.exception;
   out.message = r.header.message;
   out.payload = std::move(r.payload);
+  if (!out.final() && !it->second.reply) {
+    // Delivered: from now on only the final reply is asked for, slowly.
+    it->second.backoff_us = Client::kReaskFinalUs;
+    it->second.next_send_utime = monotonic_clock_() + Client::kReaskFinalUs;
+  }
   it->second.reply = std::move(out);
 }
 
 void Client::resend_due() {
-  const int64_t now = monotonic_utime();
+  const int64_t now = monotonic_clock_();
   for (auto& [id, p] : pending_) {
-    if (p.reply) continue;  // accepted or answered: no resend
+    if (p.reply && p.reply->final()) continue;  // answered: nothing left to ask
     if (now < p.next_send_utime) continue;
     bus_.publish(request_channel(p.module), p.request.data(), p.request.size());
-    p.backoff_us = std::min(kMaxResendUs, p.backoff_us * 2);
+    // Before ACCEPTED, back off from fast; after it, stay at the slow pace.
+    if (!p.reply) p.backoff_us = std::min(kMaxResendUs, p.backoff_us * 2);
     p.next_send_utime = now + p.backoff_us;
   }
 }

@@ -2,7 +2,11 @@
 // Client: sends requests to modules and follows their replies. LCM is
 // best-effort, so a request is resent (with back-off) until the module
 // ACCEPTS it or answers it; the module de-duplicates by (client, id).
-// Single-threaded: the caller pumps the bus with spin() or call().
+// After ACCEPTED it is still resent, slowly, until a final reply comes: the
+// module answers a duplicate with its stored latest reply (the final one
+// once it is done), so a final reply lost on the way (a client that was
+// stopped and whose socket overflowed) is asked for again, not waited for
+// for ever. Single-threaded: the caller pumps the bus with spin() or call().
 #include <cstdint>
 #include <functional>
 #include <map>
@@ -28,8 +32,14 @@ const char* to_string(Reply::Status s);
 
 class Client {
  public:
+  // The pace of the resends after ACCEPTED: slow, since each one costs the
+  // module a reply and a healthy run loses none.
+  static constexpr int64_t kReaskFinalUs = 1000000;
+
   // name: the client's name in requests; "" = "client-<pid>".
-  explicit Client(Bus& bus, std::string name = "");
+  // monotonic_clock: the resends' clock (a test's fake one).
+  explicit Client(Bus& bus, std::string name = "",
+                  int64_t (*monotonic_clock)() = monotonic_utime);
 
   const std::string& name() const { return name_; }
 
@@ -56,7 +66,7 @@ class Client {
     std::string module;
     std::vector<uint8_t> request;  // encoded request_t, resent as is
     std::optional<Reply> reply;
-    int64_t next_send_utime = 0;  // monotonic_utime()
+    int64_t next_send_utime = 0;  // monotonic_clock_()
     int64_t backoff_us = 0;
   };
   void on_reply(const Message& m);
@@ -64,6 +74,7 @@ class Client {
 
   Bus& bus_;
   std::string name_;
+  int64_t (*monotonic_clock_)();
   int64_t next_id_;
   std::map<int64_t, Pending> pending_;
   std::set<std::string> subscribed_;
