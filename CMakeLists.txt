@@ -57,6 +57,7 @@ function(hibre_gtest name)
 endfunction()
 
 add_subdirectory(lcmtypes)
+add_subdirectory(libs/safe_text)
 add_subdirectory(libs/lcmschema)
 add_subdirectory(framework/runtime)
 

@@ -16,6 +16,8 @@ hibre_process_test(process.runtime_cli runtime/test_example_processes.py)
 hibre_process_test(process.lockstep runtime/test_lockstep_processes.py)
 # Issue 9, defect 1: hostile length fields on every module's request and input channels.
 hibre_process_test(process.hostile_lengths runtime/test_hostile_lengths.py)
+# Issue 9, defect 2: replies that are not UTF-8, printed as JSON by the CLI.
+hibre_process_test(process.cli_utf8 cli/test_cli_utf8.py)
 hibre_process_test(process.supervisor_drive_square supervisor/test_drive_square.py)
 hibre_process_test(process.supervisor_failures supervisor/test_supervisor_failures.py)
 # Issue 9: hostile input and a faulty machine (not UTF-8, a full disk, one

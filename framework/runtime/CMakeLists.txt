@@ -5,7 +5,7 @@ add_library(hibre_runtime STATIC
   module_main.cpp client.cpp lockstep.cpp clock_source.cpp logging.cpp)
 # Included as "runtime/<name>.hpp".
 target_include_directories(hibre_runtime PUBLIC ${PROJECT_SOURCE_DIR}/framework)
-target_link_libraries(hibre_runtime PUBLIC hibre_lcmtypes hibre_lcm_schema nlohmann_json::nlohmann_json spdlog::spdlog
+target_link_libraries(hibre_runtime PUBLIC hibre_lcmtypes hibre_lcm_schema hibre_safe_text nlohmann_json::nlohmann_json spdlog::spdlog
                       PRIVATE CLI11::CLI11)
 hibre_warnings(hibre_runtime)
 

@@ -1,4 +1,5 @@
 #include "runtime/module.hpp"
+#include "safe_text/safe_text.hpp"
 
 #include <unistd.h>
 
@@ -331,8 +332,10 @@ void Module::reply(const std::string& client, int64_t id, const std::string& ser
   r.header.client = client;
   r.header.request_id = id;
   r.header.status = status;
-  r.header.exception = exception;
-  r.header.message = message;
+  // A message may quote what a client sent (an unknown service's name) or
+  // a file: made valid UTF-8 here, so that every client can show it as JSON.
+  r.header.exception = safe_text::valid_utf8(exception);
+  r.header.message = safe_text::valid_utf8(message);
   r.service = service;
   r.payload_size = static_cast<int32_t>(payload.size());
   r.payload = std::move(payload);

@@ -6,6 +6,7 @@
 #include <hibre/text_t.hpp>
 
 #include "runtime/module.hpp"
+#include "safe_text/safe_text.hpp"
 
 namespace hibre::rt {
 
@@ -22,7 +23,7 @@ Outcome Module::run_builtin(const std::string& service, const hibre::request_t& 
     hibre::empty_t in{};
     if (!decode(data, size, in)) return bad("empty_t");
     hibre::text_t t{};
-    t.text = spec_.interface_json(name_).dump();
+    t.text = safe_text::dump_json(spec_.interface_json(name_));
     out = encode(t);
     return Outcome::Ok();
   }
@@ -30,7 +31,7 @@ Outcome Module::run_builtin(const std::string& service, const hibre::request_t& 
     hibre::empty_t in{};
     if (!decode(data, size, in)) return bad("empty_t");
     hibre::text_t t{};
-    t.text = spec_.params().values().dump();
+    t.text = safe_text::dump_json(spec_.params().values());
     out = encode(t);
     return Outcome::Ok();
   }

@@ -8,6 +8,7 @@
 
 #include "runtime/logging.hpp"
 #include "runtime/module.hpp"
+#include "safe_text/safe_text.hpp"
 
 namespace hibre::rt {
 
@@ -73,7 +74,7 @@ int module_main(ModuleSpec& spec, int argc, char** argv, const MainExtension& ex
     return app.exit(e);
   }
   if (print_interface) {
-    std::cout << spec.interface_json(name).dump(2) << "\n";
+    std::cout << safe_text::dump_json(spec.interface_json(name), 2) << "\n";
     return 0;
   }
   init_logging(name, log_level);

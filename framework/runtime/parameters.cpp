@@ -1,4 +1,5 @@
 #include "runtime/parameters.hpp"
+#include "safe_text/safe_text.hpp"
 
 #include <cmath>
 #include <cstdlib>
@@ -22,14 +23,14 @@ Validator in_range(double lo, double hi) {
   return [lo, hi](const nlohmann::json& v) -> std::optional<std::string> {
     const double x = v.get<double>();
     if (x >= lo && x <= hi) return std::nullopt;
-    return "must be in [" + nlohmann::json(lo).dump() + ", " + nlohmann::json(hi).dump() +
-           "], got " + v.dump();
+    return "must be in [" + safe_text::dump_json(lo) + ", " + safe_text::dump_json(hi) +
+           "], got " + safe_text::dump_json(v);
   };
 }
 Validator positive() {
   return [](const nlohmann::json& v) -> std::optional<std::string> {
     if (v.get<double>() > 0) return std::nullopt;
-    return "must be > 0, got " + v.dump();
+    return "must be > 0, got " + safe_text::dump_json(v);
   };
 }
 Validator one_of(std::vector<std::string> choices) {
@@ -39,7 +40,7 @@ Validator one_of(std::vector<std::string> choices) {
       if (c == s) return std::nullopt;
     std::string all;
     for (const auto& c : choices) all += (all.empty() ? "" : ", ") + c;
-    return "must be one of {" + all + "}, got " + v.dump();
+    return "must be one of {" + all + "}, got " + safe_text::dump_json(v);
   };
 }
 }  // namespace validators
@@ -47,17 +48,17 @@ Validator one_of(std::vector<std::string> choices) {
 static std::optional<std::string> check_type(ParamType t, const nlohmann::json& v) {
   switch (t) {
     case ParamType::Number:
-      if (!v.is_number()) return "expected a number, got " + v.dump();
+      if (!v.is_number()) return "expected a number, got " + safe_text::dump_json(v);
       if (!std::isfinite(v.get<double>())) return "expected a finite number";
       return std::nullopt;
     case ParamType::Integer:
-      if (!v.is_number_integer()) return "expected an integer, got " + v.dump();
+      if (!v.is_number_integer()) return "expected an integer, got " + safe_text::dump_json(v);
       return std::nullopt;
     case ParamType::Boolean:
-      if (!v.is_boolean()) return "expected true or false, got " + v.dump();
+      if (!v.is_boolean()) return "expected true or false, got " + safe_text::dump_json(v);
       return std::nullopt;
     case ParamType::String:
-      if (!v.is_string()) return "expected a string, got " + v.dump();
+      if (!v.is_string()) return "expected a string, got " + safe_text::dump_json(v);
       return std::nullopt;
   }
   return "unknown type";

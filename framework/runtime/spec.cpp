@@ -1,4 +1,5 @@
 #include "runtime/spec.hpp"
+#include "safe_text/safe_text.hpp"
 
 #include <algorithm>
 #include <cstdlib>
@@ -126,7 +127,7 @@ std::string ModuleSpec::interface_text(const std::string& module_name) const {
   o << "  task period: " << period_s_ << " s\n";
   o << "\nparameters (set with --param NAME=JSON or the SetParameter service):\n";
   for (const auto& [n, p] : params_->specs())
-    o << "  " << n << " (" << to_string(p.type) << ", default " << p.default_value.dump()
+    o << "  " << n << " (" << to_string(p.type) << ", default " << safe_text::dump_json(p.default_value)
       << "): " << p.doc << "\n";
   o << "\nservices (request on HIBRE/" << module_name << "/request):\n";
   for (const auto& s : services_) {

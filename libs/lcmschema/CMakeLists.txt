@@ -14,7 +14,7 @@ add_library(hibre_lcm_schema STATIC
   src/text_util.cpp
   src/tokenizer.cpp)
 target_include_directories(hibre_lcm_schema PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
-target_link_libraries(hibre_lcm_schema PUBLIC hibre_lcmdefs nlohmann_json::nlohmann_json)
+target_link_libraries(hibre_lcm_schema PUBLIC hibre_lcmdefs nlohmann_json::nlohmann_json PRIVATE hibre_safe_text)
 hibre_warnings(hibre_lcm_schema)
 
 add_subdirectory(test)

@@ -1,16 +1,16 @@
-#include "strict_yaml/text.hpp"
+#include "safe_text/safe_text.hpp"
 
 #include <cstdint>
 #include <cstdio>
 
-namespace hibre::strict_yaml {
+namespace hibre::safe_text {
 namespace {
 
 const char* const kReplacement = "\xEF\xBF\xBD";  // U+FFFD
 
 // The length of the valid UTF-8 sequence at s[i] (RFC 3629: no overlong
 // forms, no surrogates, nothing past U+10FFFF), or 0 when it is not one.
-std::size_t sequence_length(const std::string& s, std::size_t i) {
+std::size_t sequence_length(std::string_view s, std::size_t i) {
   const auto byte = [&](std::size_t k) { return static_cast<uint8_t>(s[k]); };
   const uint8_t b = byte(i);
   if (b < 0x80) return 1;
@@ -36,7 +36,22 @@ std::size_t sequence_length(const std::string& s, std::size_t i) {
   return n;
 }
 
-std::string convert(const std::string& s, bool escape_controls) {
+// Whether `s` needs no change: most texts do not, and the decoder of every
+// message string passes through here.
+bool clean(std::string_view s, bool escape_controls) {
+  for (std::size_t i = 0; i < s.size();) {
+    const std::size_t n = sequence_length(s, i);
+    if (n == 0) return false;
+    const auto b = static_cast<uint8_t>(s[i]);
+    if (escape_controls && n == 1 && (b < 0x20 || b == 0x7F) && b != '\n' && b != '\t')
+      return false;
+    i += n;
+  }
+  return true;
+}
+
+std::string convert(std::string_view s, bool escape_controls) {
+  if (clean(s, escape_controls)) return std::string(s);
   std::string out;
   out.reserve(s.size());
   for (std::size_t i = 0; i < s.size();) {
@@ -61,8 +76,12 @@ std::string convert(const std::string& s, bool escape_controls) {
 
 }  // namespace
 
-std::string valid_utf8(const std::string& s) { return convert(s, false); }
+std::string valid_utf8(std::string_view s) { return convert(s, false); }
 
-std::string printable(const std::string& s) { return convert(s, true); }
+std::string printable(std::string_view s) { return convert(s, true); }
 
-}  // namespace hibre::strict_yaml
+std::string dump_json(const nlohmann::json& j, int indent) {
+  return j.dump(indent, ' ', false, nlohmann::json::error_handler_t::replace);
+}
+
+}  // namespace hibre::safe_text

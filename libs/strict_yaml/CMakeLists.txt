@@ -1,20 +1,19 @@
 # Strict YAML on yaml-cpp, shared by every file format of hibre (robot
 # presets, world files, missions): one error type ("file:line:col: what"),
-# bounded loading (file size, alias expansion, depth), and the text helpers
-# that keep hostile bytes out of messages and JSON.
+# bounded loading (file size, alias expansion, depth); its messages are made
+# printable by libs/safe_text.
 add_library(hibre_strict_yaml STATIC
   error.cpp
   fields.cpp
   load.cpp
-  strict_map.cpp
-  text.cpp)
+  strict_map.cpp)
 # Included as "strict_yaml/<name>.hpp".
 target_include_directories(hibre_strict_yaml PUBLIC ${PROJECT_SOURCE_DIR}/libs)
-target_link_libraries(hibre_strict_yaml PUBLIC yaml-cpp Eigen3::Eigen)
+target_link_libraries(hibre_strict_yaml PUBLIC yaml-cpp Eigen3::Eigen hibre_safe_text)
 hibre_warnings(hibre_strict_yaml)
 
 hibre_gtest(hibre_strict_yaml_test
   test/load_test.cpp
   test/strict_map_test.cpp
-  test/text_test.cpp)
+  test/error_test.cpp)
 target_link_libraries(hibre_strict_yaml_test PRIVATE hibre_strict_yaml)

@@ -1,6 +1,6 @@
 #include "strict_yaml/error.hpp"
 
-#include "strict_yaml/text.hpp"
+#include "safe_text/safe_text.hpp"
 
 namespace hibre::strict_yaml {
 
@@ -23,7 +23,7 @@ Mark mark_of(const YAML::Node& node, const std::string& file) {
 Error::Error(Mark where, const std::string& message)
     // what() is a C string: a NUL quoted from the file would end it there,
     // so the bytes that are not printable are written escaped.
-    : std::runtime_error(printable(where.str() + ": " + message)),
+    : std::runtime_error(safe_text::printable(where.str() + ": " + message)),
       where_(std::move(where)),
       message_(message) {}
 

@@ -5,7 +5,7 @@
 #include <spdlog/sinks/basic_file_sink.h>
 #include <spdlog/sinks/stdout_sinks.h>
 
-#include "strict_yaml/text.hpp"
+#include "safe_text/safe_text.hpp"
 
 namespace hibre::supervisor {
 namespace {
@@ -54,7 +54,7 @@ void Console::clear() {
 void Console::line(const std::string& raw) {
   // Lines quote files and modules' output: NUL would cut them short and
   // escape sequences would drive the terminal.
-  const std::string text = strict_yaml::printable(raw);
+  const std::string text = safe_text::printable(raw);
   clear();
   const auto level = level_of(text);
   diagnostics().log(level, text);

@@ -24,7 +24,7 @@
 #include "hibre/lcmschema/registry.hpp"
 #include "mission/mission_parser.hpp"
 #include "run/run_paths.hpp"
-#include "strict_yaml/text.hpp"
+#include "safe_text/safe_text.hpp"
 #include "world/world_file.hpp"
 
 namespace {
@@ -57,7 +57,7 @@ const std::string kRoot = HIBRE_SOURCE_DIR;
 
 int bad_input(const std::string& what) {
   // Escaped: a message may quote a file's bytes (NUL, escape sequences).
-  diagnostics().error(strict_yaml::printable(what));
+  diagnostics().error(safe_text::printable(what));
   return kBadInput;
 }
 
@@ -190,7 +190,7 @@ int run(const Args& a, int argc, char** argv) {
     MissionRun mission_run(config);
     return mission_run.run(g_signals);
   } catch (const std::exception& e) {
-    diagnostics().error(strict_yaml::printable(e.what()));
+    diagnostics().error(safe_text::printable(e.what()));
     return kFailure;
   }
 }

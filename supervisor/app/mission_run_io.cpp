@@ -13,6 +13,7 @@
 #include <hibre/tick_ack_t.hpp>
 
 #include "app/mission_run.hpp"
+#include "safe_text/safe_text.hpp"
 #include "runtime/module.hpp"
 
 namespace hibre::supervisor {
@@ -183,7 +184,7 @@ void MissionRun::apply(const std::vector<mission::Action>& actions) {
                 return;
               }
               console_.line("task " + r.task + ": " + r.request.module + "." + r.request.service +
-                            " " + dump_json(r.request.args) +
+                            " " + safe_text::dump_json(r.request.args) +
                             (r.attempt > 1 ? " (attempt " + std::to_string(r.attempt) + ")" : ""));
             },
             [&](const mission::AbortRequest& a) {

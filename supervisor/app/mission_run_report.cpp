@@ -10,6 +10,7 @@
 #include <fstream>
 
 #include "app/mission_run.hpp"
+#include "safe_text/safe_text.hpp"
 #include "run/progress.hpp"
 
 namespace hibre::supervisor {
@@ -105,7 +106,7 @@ int MissionRun::write_summary() {
   const nlohmann::json summary = make_summary(in);
   const fs::path path = fs::path(config_.out_dir) / "summary.json";
   std::string write_error;
-  const bool written = write_atomically(path, dump_json(summary, 2) + "\n", &write_error);
+  const bool written = write_atomically(path, safe_text::dump_json(summary, 2) + "\n", &write_error);
   const bool success = summary["success"].get<bool>() && written;
   std::string figures;
   char buf[256];

@@ -1,4 +1,5 @@
 #include "run/interface_book.hpp"
+#include "safe_text/safe_text.hpp"
 
 #include <stdexcept>
 
@@ -108,7 +109,7 @@ void InterfaceBook::check_parameters(const mission::ModuleSpec& m, const std::st
     const std::string type = spec->value("type", "");
     if (!has_type(value, type))
       throw MissionError(m.where, what + ".parameters." + name + ": must be of type " + type +
-                                      ", got " + dump_json(value));
+                                      ", got " + safe_text::dump_json(value));
   }
 }
 

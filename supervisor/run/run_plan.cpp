@@ -1,4 +1,5 @@
 #include "run/run_plan.hpp"
+#include "safe_text/safe_text.hpp"
 
 #include <sys/stat.h>
 #include <unistd.h>
@@ -125,7 +126,7 @@ RunPlan plan_run(const mission::Mission& m, const RunSettings& settings) {
     if (launch.lockstep) members.push_back(spec.name);
     if (!is_sim) {
       p.argv.insert(p.argv.end(), {"--name", spec.name, "--clock", clock});
-      if (!spec.parameters.empty()) p.argv.insert(p.argv.end(), {"--params", dump_json(spec.parameters)});
+      if (!spec.parameters.empty()) p.argv.insert(p.argv.end(), {"--params", safe_text::dump_json(spec.parameters)});
     }
     plan.modules.push_back(std::move(launch));
   }
@@ -148,7 +149,7 @@ RunPlan plan_run(const mission::Mission& m, const RunSettings& settings) {
     auto& argv = launch.process.argv;
     argv.insert(argv.end(), {"--world", settings.world_file, "--clock", clock});
     if (lockstep) argv.insert(argv.end(), {"--modules", join(members, ",")});
-    argv.insert(argv.end(), {"--params", dump_json(params)});
+    argv.insert(argv.end(), {"--params", safe_text::dump_json(params)});
     // Stopping the sim may wait for one lockstep step to time out.
     launch.process.stop_grace = std::chrono::milliseconds(4000);
     plan.modules.push_back(std::move(launch));

@@ -17,6 +17,14 @@ json or_null(const std::optional<T>& v) {
 double tidy(double v) { return std::round(v * 1e6) / 1e6; }
 json tidy(const std::optional<double>& v) { return v ? json(tidy(*v)) : json(nullptr); }
 
+// The figures about the target's dots apply only to a mission that has a
+// target to bring to desired points (a servo task's s_star_px): a world may
+// hold a target that a mission driving past it never looks for, and its
+// frames "out of view" then mean nothing.
+bool has_target(const SummaryInput& in) {
+  return in.has_truth && in.mission && desired_points(*in.mission).has_value();
+}
+
 }  // namespace
 
 void TaskClock::observe(const std::vector<mission::TaskRecord>& records,
@@ -44,10 +52,12 @@ mission::RunFigures run_figures(const SummaryInput& in) {
     // minimum clearance is kept (the summary says null, not 1e9).
     r.min_clearance_m =
         in.figures.min_clearance_m.value_or(std::numeric_limits<double>::infinity());
-    r.features_out_of_view_frames = in.figures.features_out_of_view_frames;
     r.final_distance_from_start_m = in.figures.final_distance_from_start_m;
   }
-  if (in.has_truth) r.final_feature_error_px = in.figures.final_feature_error_px;
+  if (has_target(in)) {
+    r.features_out_of_view_frames = in.figures.features_out_of_view_frames;
+    r.final_feature_error_px = in.figures.final_feature_error_px;
+  }
   return r;
 }
 
@@ -73,8 +83,9 @@ json make_summary(const SummaryInput& in) {
   s["path_length_m"] = in.has_truth ? json(tidy(f.path_length_m)) : json(nullptr);
   s["min_clearance_m"] = in.has_truth ? tidy(f.min_clearance_m) : json(nullptr);
   s["collisions"] = in.has_truth ? json(f.collisions) : json(nullptr);
-  s["features_out_of_view_frames"] = in.has_truth ? or_null(f.features_out_of_view_frames) : json(nullptr);
-  s["final_feature_error_px"] = in.has_truth ? tidy(f.final_feature_error_px) : json(nullptr);
+  const bool target = has_target(in);
+  s["features_out_of_view_frames"] = target ? or_null(f.features_out_of_view_frames) : json(nullptr);
+  s["final_feature_error_px"] = target ? tidy(f.final_feature_error_px) : json(nullptr);
   s["final_distance_from_start_m"] = in.has_truth ? tidy(f.final_distance_from_start_m) : json(nullptr);
   s["camera_frames"] = f.camera_frames;
   if (f.first_collision_utime) {
@@ -119,10 +130,6 @@ json make_summary(const SummaryInput& in) {
     s["log"]["lost"] = in.log_lost;
   }
   return s;
-}
-
-std::string dump_json(const nlohmann::json& j, int indent) {
-  return j.dump(indent, ' ', false, nlohmann::json::error_handler_t::replace);
 }
 
 }  // namespace hibre::supervisor

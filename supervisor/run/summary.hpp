@@ -72,11 +72,4 @@ mission::RunFigures run_figures(const SummaryInput& in);
 // mission's success criteria.
 nlohmann::json make_summary(const SummaryInput& in);
 
-// JSON text of `j` whatever bytes its strings hold: texts come from files,
-// paths and processes (a module's log quoted into a message) and need not
-// be UTF-8, which nlohmann refuses to write (type_error.316); invalid
-// sequences are written as U+FFFD. Every JSON the supervisor writes goes
-// through it.
-std::string dump_json(const nlohmann::json& j, int indent = -1);
-
 }  // namespace hibre::supervisor

@@ -1,5 +1,7 @@
 #include "cli/cli_common.hpp"
 
+#include "safe_text/safe_text.hpp"
+
 #include <unistd.h>
 
 #include <climits>
@@ -20,7 +22,8 @@ std::optional<nlohmann::json> fetch_interface(rt::Client& client, const std::str
   if (r.status != rt::Reply::Status::Done) return std::nullopt;
   hibre::text_t t{};
   if (!rt::decode(r.payload.data(), r.payload.size(), t)) return std::nullopt;
-  auto j = nlohmann::json::parse(t.text, nullptr, false);
+  // A module that is not on this runtime may send any bytes: read what is JSON.
+  auto j = nlohmann::json::parse(safe_text::valid_utf8(t.text), nullptr, false);
   if (j.is_discarded()) return std::nullopt;
   return j;
 }

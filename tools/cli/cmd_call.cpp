@@ -6,6 +6,7 @@
 #include <hibre/empty_t.hpp>
 
 #include "cli/cli_common.hpp"
+#include "safe_text/safe_text.hpp"
 #include "hibre/lcmschema/decoder.hpp"
 #include "hibre/lcmschema/encoder.hpp"
 #include "hibre/lcmschema/error.hpp"
@@ -21,7 +22,7 @@ struct Args {
 };
 
 int run(const Args& a) {
-  const std::string what = a.module + "." + a.service;
+  const std::string what = safe_text::printable(a.module + "." + a.service);
   auto input = nlohmann::json::parse(a.json, nullptr, false);
   if (input.is_discarded()) {
     std::fprintf(stderr, "hibre call: %s: the input is not valid JSON: %s\n", what.c_str(),
@@ -74,20 +75,21 @@ int run(const Args& a) {
         return kFailed;
       }
       out["output"] = value;
-      std::printf("%s\n", out.dump(2).c_str());
+      std::printf("%s\n", safe_text::dump_json(out, 2).c_str());
       return kOk;
     }
     case rt::Reply::Status::Error:
       out["exception"] = r.exception;
       out["message"] = r.message;
-      std::printf("%s\n", out.dump(2).c_str());
-      std::fprintf(stderr, "hibre call: %s: ERROR %s: %s\n", what.c_str(), r.exception.c_str(),
-                   r.message.c_str());
+      std::printf("%s\n", safe_text::dump_json(out, 2).c_str());
+      std::fprintf(stderr, "hibre call: %s: ERROR %s: %s\n", what.c_str(),
+                   safe_text::printable(r.exception).c_str(), safe_text::printable(r.message).c_str());
       return kError;
     case rt::Reply::Status::Interrupted:
       out["message"] = r.message;
-      std::printf("%s\n", out.dump(2).c_str());
-      std::fprintf(stderr, "hibre call: %s: INTERRUPTED: %s\n", what.c_str(), r.message.c_str());
+      std::printf("%s\n", safe_text::dump_json(out, 2).c_str());
+      std::fprintf(stderr, "hibre call: %s: INTERRUPTED: %s\n", what.c_str(),
+                   safe_text::printable(r.message).c_str());
       return kInterrupted;
     default:
       std::fprintf(stderr, "hibre call: %s: timeout: %s\n", what.c_str(), r.message.c_str());

@@ -3,6 +3,7 @@
 #include <cstdio>
 
 #include "cli/cli_common.hpp"
+#include "safe_text/safe_text.hpp"
 #include "hibre/lcmschema/encoder.hpp"
 #include "hibre/lcmschema/schema.hpp"
 
@@ -33,7 +34,7 @@ int run(const std::string& url, const std::string& module, double timeout, bool 
     return kTimeout;
   }
   if (json) {
-    std::printf("%s\n", iface->dump(2).c_str());
+    std::printf("%s\n", safe_text::dump_json(*iface, 2).c_str());
     return kOk;
   }
   const auto& j = *iface;
@@ -47,8 +48,8 @@ int run(const std::string& url, const std::string& module, double timeout, bool 
                 fields(s["input"]).c_str());
     std::printf("    output %s\n%s", s["output"].get<std::string>().c_str(),
                 fields(s["output"]).c_str());
-    if (!s["interrupts"].empty()) std::printf("    interrupts %s\n", s["interrupts"].dump().c_str());
-    if (!s["raises"].empty()) std::printf("    raises %s\n", s["raises"].dump().c_str());
+    if (!s["interrupts"].empty()) std::printf("    interrupts %s\n", safe_text::dump_json(s["interrupts"]).c_str());
+    if (!s["raises"].empty()) std::printf("    raises %s\n", safe_text::dump_json(s["raises"]).c_str());
   }
   std::printf("\nposters:\n");
   for (const auto& p : j["posters"])
@@ -63,7 +64,7 @@ int run(const std::string& url, const std::string& module, double timeout, bool 
   std::printf("\nparameters:\n");
   for (const auto& p : j["parameters"])
     std::printf("  %s = %s (%s): %s\n", p["name"].get<std::string>().c_str(),
-                p["value"].dump().c_str(), p["type"].get<std::string>().c_str(),
+                safe_text::dump_json(p["value"]).c_str(), p["type"].get<std::string>().c_str(),
                 p["doc"].get<std::string>().c_str());
   std::printf("\nexceptions:\n");
   for (const auto& e : j["exceptions"])

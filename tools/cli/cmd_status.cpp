@@ -7,6 +7,7 @@
 #include <hibre/module_status_t.hpp>
 
 #include "cli/cli_common.hpp"
+#include "safe_text/safe_text.hpp"
 
 namespace hibre::cli {
 
@@ -69,7 +70,7 @@ int run(const std::string& url, bool once, double wait_s, bool json) {
                      {"duplicates", s.status.duplicates}, {"undecodable", s.status.undecodable},
                      {"errors", s.status.errors}, {"activities", acts}});
       }
-      std::printf("%s\n", j.dump().c_str());
+      std::printf("%s\n", safe_text::dump_json(j).c_str());
       std::fflush(stdout);
     } else {
       if (!once && tty) std::printf("\033[H\033[2J");

@@ -3,6 +3,7 @@
 #include <cstdio>
 
 #include "cli/cli_common.hpp"
+#include "safe_text/safe_text.hpp"
 #include "hibre/lcmschema/decoder.hpp"
 
 namespace hibre::cli {
@@ -30,7 +31,7 @@ int run(const Args& a) {
       line["error"] = e.what();
       line["size"] = m.size;
     }
-    std::printf("%s\n", a.pretty ? line.dump(2).c_str() : line.dump().c_str());
+    std::printf("%s\n", a.pretty ? safe_text::dump_json(line, 2).c_str() : safe_text::dump_json(line).c_str());
     std::fflush(stdout);
     ++seen;
   }, 10000);  // a burst (e.g. a lockstep run) must not be dropped while we print

@@ -2,6 +2,7 @@
 #include <cmath>
 
 #include "hibre/lcmschema/json_text.hpp"
+#include "safe_text/safe_text.hpp"
 
 namespace hibre::lcmschema {
 
@@ -33,7 +34,7 @@ class Writer {
       case json::value_t::number_float: return write_double(v.get<double>());
       case json::value_t::boolean: out_ += v.get<bool>() ? "true" : "false"; return;
       default:  // null, binary, discarded: as nlohmann writes them
-        out_ += v.dump(-1, ' ', false, json::error_handler_t::replace);
+        out_ += safe_text::dump_json(v);
         return;
     }
   }
@@ -88,7 +89,7 @@ class Writer {
       out_ += s;
       out_ += '"';
     } else {
-      out_ += json(s).dump(-1, ' ', false, json::error_handler_t::replace);
+      out_ += safe_text::dump_json(json(s));
     }
   }
 

@@ -1,6 +1,7 @@
 // summary.json from a run's figures and records, with the mission's success
 // criteria deciding `success`.
 #include "run/summary.hpp"
+#include "safe_text/safe_text.hpp"
 
 #include <gtest/gtest.h>
 
@@ -90,7 +91,9 @@ TEST(Summary, ASuccessfulRun) {
   EXPECT_DOUBLE_EQ(s["path_length_m"].get<double>(), 2.0);
   EXPECT_DOUBLE_EQ(s["min_clearance_m"].get<double>(), 0.9);
   EXPECT_EQ(s["collisions"], 0);
-  EXPECT_EQ(s["features_out_of_view_frames"], 12);
+  // The world has a target (12 frames with a dot out of view), but this
+  // mission looks for none: the figures about it do not apply.
+  EXPECT_TRUE(s["features_out_of_view_frames"].is_null()) << "no target in this mission";
   EXPECT_TRUE(s["final_feature_error_px"].is_null()) << "no desired points in this mission";
   ASSERT_EQ(s["tasks"].size(), 2u);
   EXPECT_EQ(s["tasks"][0]["name"], "a");
@@ -108,8 +111,37 @@ TEST(Summary, ASuccessfulRun) {
   EXPECT_EQ(s["clock"], "sim");
 }
 
+// The Fixture's mission with a servo task: a target and its desired points.
+void give_a_target(Fixture& f) {
+  mission::TaskSpec t = f.mission.tasks[0];
+  t.name = "goto";
+  t.request.args["s_star_px"] = {{100, 100}, {200, 100}, {200, 200}, {100, 200}};
+  f.mission.tasks.push_back(t);
+}
+
+TEST(Summary, TheTargetsFiguresApplyOnlyToAMissionWithATarget) {
+  Fixture f;
+  f.in.figures.final_feature_error_px = 1.5;
+  f.mission.success.max_features_out_of_view_frames = 20;
+  nlohmann::json s = make_summary(f.in);
+  EXPECT_TRUE(s["features_out_of_view_frames"].is_null());
+  EXPECT_TRUE(s["final_feature_error_px"].is_null());
+  EXPECT_EQ(s["success"], false) << "a criterion on a figure that does not apply is not met";
+  EXPECT_EQ(s["failed_criteria"][0], "features_out_of_view_frames: not measured");
+  give_a_target(f);
+  s = make_summary(f.in);
+  EXPECT_EQ(s["features_out_of_view_frames"], 12);
+  EXPECT_DOUBLE_EQ(s["final_feature_error_px"].get<double>(), 1.5);
+  EXPECT_EQ(s["success"], true) << s["failed_criteria"];
+  f.in.has_truth = false;  // a target, but nothing measured
+  s = make_summary(f.in);
+  EXPECT_TRUE(s["features_out_of_view_frames"].is_null());
+  EXPECT_TRUE(s["final_feature_error_px"].is_null());
+}
+
 TEST(Summary, TheFinalFeatureErrorMeetsItsCriterion) {
   Fixture f;
+  give_a_target(f);
   f.mission.success.max_final_feature_error_px = 2.0;
   f.in.figures.final_feature_error_px = 1.5;
   nlohmann::json s = make_summary(f.in);
@@ -195,7 +227,7 @@ TEST(Summary, TextThatIsNotUtf8IsWrittenWithReplacementCharacters) {
   Fixture f;
   f.in.message = "sim.log ends with: \xff\xfe\x01garbage";
   f.in.world_file = "/w/\xc3(.yaml";
-  const std::string text = dump_json(make_summary(f.in), 2);
+  const std::string text = safe_text::dump_json(make_summary(f.in), 2);
   const nlohmann::json back = nlohmann::json::parse(text);
   EXPECT_EQ(back["message"], "sim.log ends with: \xEF\xBF\xBD\xEF\xBF\xBD\x01garbage");
   EXPECT_EQ(back["world"], "/w/\xEF\xBF\xBD(.yaml");
