@@ -145,6 +145,27 @@ class StoppedSupervisor(Tmp):
             self.assertNotIn("signal 9", m["last_exit"], m)
         self.assertIn(code, (0, 1), text)
 
+    def test_a_supervisor_paused_for_3_s_mid_fig05_still_reaches_the_goal(self):
+        # While it was stopped, its socket overflowed and the servo's final
+        # DONE was lost; the client resent the request only until ACCEPTED,
+        # so nothing asked for the DONE again and the run ended in a
+        # timeout. Now it re-asks, slowly, until the final reply comes.
+        out = self.path("out")
+        r = Run("fig05", "--out", out)
+        r.wait_line("task go-to-object:")
+        r.signal(signal.SIGSTOP)
+        time.sleep(3)  # the fault under test, not a wait for an outcome
+        r.signal(signal.SIGCONT)
+        code = r.wait()
+        text = r.text()
+        s = summary(out)
+        self.assertEqual(s["outcome"], "reached", text)
+        self.assertEqual(code, 0, text)
+        self.assertNotIn("no final reply", text)
+        self.assertEqual([t["outcome"] for t in s["tasks"]], ["done", "done"], s["tasks"])
+        for m in s["modules"]:
+            self.assertEqual(m["restarts"], 0, m)
+
 
 if __name__ == "__main__":
     unittest.main(verbosity=2)
