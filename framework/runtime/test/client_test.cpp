@@ -13,6 +13,7 @@
 #include <hibre/reply_t.hpp>
 
 #include "example/example.hpp"
+#include "example_requests.hpp"
 #include "runtime/testing/rig.hpp"
 
 namespace hibre::rt::testing {
@@ -60,13 +61,6 @@ struct LossyLink {
     pump();
   }
 };
-
-hibre::example_move_t move(double target, double speed) {
-  hibre::example_move_t m{};
-  m.target = target;
-  m.speed = speed;
-  return m;
-}
 
 TEST(Client, AsksAgainForAFinalReplyLostAfterAccepted) {
   LossyLink link;

@@ -12,6 +12,7 @@
 #include <hibre/text_t.hpp>
 
 #include "example/example.hpp"
+#include "example_requests.hpp"
 #include "runtime/testing/rig.hpp"
 
 namespace hibre::rt::testing {
@@ -23,13 +24,6 @@ using S = Reply::Status;
 struct ExampleRig : Rig {
   ExampleRig() : Rig(example::make_spec()) {}
 };
-
-hibre::example_move_t move(double target, double speed) {
-  hibre::example_move_t m{};
-  m.target = target;
-  m.speed = speed;
-  return m;
-}
 
 TEST(Runtime, FunctionAnswersAtOnceWithItsTypedOutput) {
   ExampleRig rig;
