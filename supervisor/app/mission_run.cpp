@@ -24,7 +24,6 @@ std::vector<std::string> without(std::vector<std::string> names, const std::stri
 
 constexpr double kDeliveryWaitS = 1.0;   // for ACCEPTED before acknowledging a tick
 constexpr double kStopReplyWaitS = 1.5;  // for the stop request's reply at the end
-constexpr double kSimStopWaitS = 6.0;    // for the sim to end its last step
 
 }  // namespace
 
@@ -99,18 +98,15 @@ bool MissionRun::wait_until_ready() {
       fail_startup(mission::outcome::aborted, "interrupted by a signal while starting");
       return false;
     }
-    bool ready = liveness_.all_ready();
-    // Every member has acknowledged the newest tick: it has seen it, so the
-    // first request reaches it after that tick, as every later one does.
-    if (follower_)
-      ready = ready && follower_->latest().has_value() && follower_->waiting_for().empty();
-    if (ready) return true;
-    std::string waiting;
-    for (const auto& n : liveness_.not_ready()) waiting += (waiting.empty() ? "" : ", ") + n;
+    const RunState::Readiness r = RunState::readiness(
+        liveness_.not_ready(), follower_.has_value(),
+        follower_ ? follower_->latest() : std::nullopt,
+        follower_ ? follower_->waiting_for() : std::vector<std::string>{});
+    if (r.ready) return true;
     Progress p;
     p.phase = "starting";
     p.wall_s = wall_s();
-    p.note = waiting.empty() ? "waiting for the first tick" : "waiting for " + waiting;
+    p.note = r.note;
     console_.progress(progress_line(p));
   }
 }
@@ -120,9 +116,8 @@ void MissionRun::start_mission() {
   if (follower_) {
     // The newest tick: the clock source waits for the supervisor's
     // acknowledgement of it (the first tick, or one the others have passed).
-    acted_ = follower_->take_new();
+    if (auto t = follower_->take_new()) now = state_.act_on(*t);
     tick_replies_.clear();
-    now = static_cast<double>(acted_->utime) * 1e-6;
   }
   state_.begin(wall_s(), sim_now_s());
   if (truth_) meter_.add_truth(*truth_);
@@ -132,7 +127,7 @@ void MissionRun::start_mission() {
   apply(seq_.start(now));
   if (follower_) {
     wait_for_delivery();
-    publish_ack(acted_->tick);
+    if (state_.acted()) publish_ack(state_.acted()->tick);
   }
 }
 
@@ -158,14 +153,13 @@ void MissionRun::run_mission() {
 
 void MissionRun::step_lockstep() {
   if (auto t = follower_->take_new()) {
-    acted_ = t;
     std::vector<mission::Event> replies;
     replies.swap(tick_replies_);
-    act(replies, static_cast<double>(t->utime) * 1e-6);
+    act(replies, state_.act_on(*t));
     wait_for_delivery();
     publish_ack(t->tick);
   }
-  if (follower_->take_reack() && acted_) publish_ack(acted_->tick);
+  if (auto again = state_.reack(follower_->take_reack())) publish_ack(*again);
   for (const auto& m : follower_->take_late(wall_s())) {
     char buf[160];
     std::snprintf(buf, sizeof buf, "%s has not acknowledged tick %lld within %.2f s: the clock waits for it",
@@ -244,25 +238,25 @@ void MissionRun::stop_processes() {
       if (p.state == launcher::ProcessState::running || p.state == launcher::ProcessState::stopping)
         ::kill(-p.pid, SIGKILL);
   };
-  // The sim first, while the others still acknowledge its ticks, so that
-  // it ends its step at once instead of waiting for acknowledgements that
-  // will never come.
-  if (launcher_.has(kSimModule)) {
-    launcher_.request_stop(kSimModule);
-    const double until = wall_s() + kSimStopWaitS;
-    while (launcher_.info(kSimModule).state == launcher::ProcessState::stopping &&
-           wall_s() < until) {
+  // The order is RunState's; here it is carried out.
+  std::vector<std::string> names;
+  for (const auto& p : launcher_.processes()) names.push_back(p.name);
+  for (const auto& stage : RunState::shutdown_order(names, kSimModule)) {
+    for (const auto& n : stage.stop) launcher_.request_stop(n);
+    const std::optional<double> until =
+        stage.wait_s ? std::optional<double>(wall_s() + *stage.wait_s) : std::nullopt;
+    auto waiting = [&] {
+      if (!until) return launcher_.any_active();
+      for (const auto& n : stage.stop)
+        if (launcher_.info(n).state == launcher::ProcessState::stopping) return wall_s() < *until;
+      return false;
+    };
+    while (waiting()) {
       pump(2);
       service();
-      if (follower_) step_lockstep();
+      if (stage.keep_lockstep && follower_) step_lockstep();
       hurry();
     }
-  }
-  for (const auto& p : launcher_.processes()) launcher_.request_stop(p.name);
-  while (launcher_.any_active()) {
-    pump(2);
-    service();
-    hurry();
   }
   // The modules' last status posters and replies, published as they ended.
   const double until = wall_s() + 0.1;

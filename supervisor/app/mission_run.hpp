@@ -116,7 +116,6 @@ class MissionRun {
   using Phase = RunState::Phase;
   RunState state_;  // what happened, what to do next (the decisions)
   Clock::time_point start_ = Clock::now();
-  std::optional<Tick> acted_;         // the last tick acted on (lockstep)
   std::optional<TruthSample> truth_;  // the latest ground truth
   struct StopRequest {
     int64_t id;        // the client's

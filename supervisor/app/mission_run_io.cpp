@@ -220,18 +220,11 @@ double MissionRun::wall_s() const {
   return std::chrono::duration<double>(Clock::now() - start_).count();
 }
 
-double MissionRun::seq_now() const {
-  if (follower_) return acted_ ? static_cast<double>(acted_->utime) * 1e-6 : 0.0;
-  return wall_s();
-}
+double MissionRun::seq_now() const { return state_.sequencer_time(follower_.has_value(), wall_s()); }
 
 std::optional<double> MissionRun::sim_now_s() const {
-  if (follower_) {
-    if (!acted_) return std::nullopt;
-    return static_cast<double>(acted_->utime) * 1e-6;
-  }
-  if (!truth_) return std::nullopt;
-  return static_cast<double>(truth_->utime) * 1e-6;
+  return state_.sim_time(follower_.has_value(),
+                         truth_ ? std::optional<int64_t>(truth_->utime) : std::nullopt);
 }
 
 void MissionRun::fail_startup(const std::string& outcome, const std::string& message,

@@ -1,8 +1,12 @@
 #include "run/run_state.hpp"
 
+#include <algorithm>
 #include <cstdio>
 
 namespace hibre::supervisor {
+namespace {
+constexpr double kSimStopWaitS = 6.0;  // for the sim to end its last step
+}  // namespace
 
 void RunState::started(const std::string& module, int pid) { pids_[module].push_back(pid); }
 
@@ -107,6 +111,51 @@ std::vector<mission::Request> RunState::stop_requests(const mission::Mission& m,
 int RunState::exit_code(bool success) const {
   if (bad_input_) return 2;
   return success ? 0 : 1;
+}
+
+RunState::Readiness RunState::readiness(const std::vector<std::string>& not_up, bool lockstep,
+                                        const std::optional<Tick>& tick,
+                                        const std::vector<std::string>& not_acked) {
+  Readiness r;
+  r.ready = not_up.empty() && (!lockstep || (tick && not_acked.empty()));
+  if (r.ready) return r;
+  std::string waiting;
+  for (const auto& n : not_up) waiting += (waiting.empty() ? "" : ", ") + n;
+  r.note = waiting.empty() ? "waiting for the first tick" : "waiting for " + waiting;
+  return r;
+}
+
+double RunState::act_on(const Tick& t) {
+  acted_ = t;
+  return static_cast<double>(t.utime) * 1e-6;
+}
+
+std::optional<int64_t> RunState::reack(bool clock_asked) const {
+  if (!clock_asked || !acted_) return std::nullopt;
+  return acted_->tick;
+}
+
+double RunState::sequencer_time(bool lockstep, double wall_s) const {
+  if (!lockstep) return wall_s;
+  return acted_ ? static_cast<double>(acted_->utime) * 1e-6 : 0.0;
+}
+
+std::optional<double> RunState::sim_time(bool lockstep, std::optional<int64_t> truth_utime) const {
+  if (lockstep) {
+    if (!acted_) return std::nullopt;
+    return static_cast<double>(acted_->utime) * 1e-6;
+  }
+  if (!truth_utime) return std::nullopt;
+  return static_cast<double>(*truth_utime) * 1e-6;
+}
+
+std::vector<RunState::ShutdownStage> RunState::shutdown_order(
+    const std::vector<std::string>& modules, const std::string& sim_module) {
+  std::vector<ShutdownStage> stages;
+  if (std::find(modules.begin(), modules.end(), sim_module) != modules.end())
+    stages.push_back({{sim_module}, kSimStopWaitS, true});
+  stages.push_back({modules, std::nullopt, false});
+  return stages;
 }
 
 }  // namespace hibre::supervisor

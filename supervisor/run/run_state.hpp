@@ -11,7 +11,11 @@
 // (exit code 2 before its first status); one that exits while running is
 // dead for the sequencer, restarted or not; one that exits while stopping
 // was asked to. The robot is stopped with the mission's stop request, and
-// Disabled too when the mission did not reach its goal.
+// Disabled too when the mission did not reach its goal. The mission starts
+// once every module is up and, in lockstep, every member has acknowledged
+// the newest tick; each tick is acted on once, at its simulated time, and
+// acknowledged again whenever the clock resends it; the processes end the
+// sim first (see shutdown_order()).
 #include <map>
 #include <optional>
 #include <set>
@@ -23,6 +27,7 @@
 #include "mission/sequencer.hpp"
 #include "run/figures.hpp"
 #include "run/liveness.hpp"
+#include "run/lockstep_follower.hpp"
 
 namespace hibre::supervisor {
 
@@ -71,6 +76,46 @@ class RunState {
   void stopping() { phase_ = Phase::stopping; }
   bool ended() const { return !outcome_.empty(); }
 
+  // Whether the mission may start (wait_until_ready). `not_up`: the modules
+  // with no status yet (Liveness). In lockstep, every member must also have
+  // acknowledged the newest tick (`tick` known, `not_acked` empty): it has
+  // seen it, so the first request reaches it after that tick, as every
+  // later one does. `note` says what is awaited, for the progress line.
+  struct Readiness {
+    bool ready = false;
+    std::string note;
+  };
+  static Readiness readiness(const std::vector<std::string>& not_up, bool lockstep,
+                             const std::optional<Tick>& tick,
+                             const std::vector<std::string>& not_acked);
+
+  // The lockstep, tick by tick (step_lockstep). A new tick is acted on at
+  // once, at its simulated time; the I/O loop then waits for the requests
+  // it sent to be delivered and acknowledges it. A resent tick (the clock
+  // source still waits) is acknowledged again: the last one acted on.
+  // Returns the time to give the sequencer.
+  double act_on(const Tick& t);
+  std::optional<int64_t> reack(bool clock_asked) const;
+  const std::optional<Tick>& acted() const { return acted_; }
+  // The sequencer's time: simulated (the tick acted on) in lockstep, or
+  // the wall time; and the simulated time, known from the tick acted on or
+  // (wall clock) from the latest ground truth.
+  double sequencer_time(bool lockstep, double wall_s) const;
+  std::optional<double> sim_time(bool lockstep, std::optional<int64_t> truth_utime) const;
+
+  // The order the processes end in. The sim first, while the others still
+  // acknowledge its ticks (the lockstep kept going), so that it ends its
+  // step at once instead of waiting for acknowledgements that will never
+  // come; it has `wait_s` to end. Then every module, waited for to the
+  // end (no wait_s).
+  struct ShutdownStage {
+    std::vector<std::string> stop;  // to ask to stop (SIGTERM)
+    std::optional<double> wait_s;   // at most this long; none: until every process has ended
+    bool keep_lockstep = false;     // go on acting on ticks while waiting
+  };
+  static std::vector<ShutdownStage> shutdown_order(const std::vector<std::string>& modules,
+                                                   const std::string& sim_module);
+
   // The first collision in the truth, while measuring: an AbortMission for
   // the sequencer, once.
   std::optional<mission::AbortMission> collision(const Figures& f);
@@ -99,6 +144,7 @@ class RunState {
   bool measuring_ = false;
   bool collision_reported_ = false;
   std::optional<double> wall_start_, wall_end_, sim_start_, sim_end_;
+  std::optional<Tick> acted_;  // the last tick acted on (lockstep)
   std::set<std::string> down_;
   std::map<std::string, std::vector<int>> pids_;
 };

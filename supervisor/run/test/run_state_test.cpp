@@ -113,5 +113,58 @@ TEST(RunState, TheRobotIsStoppedAndDisabledUnlessTheGoalWasReached) {
   EXPECT_EQ(names(RunState::stop_requests(none, "collision", true)), "base.Disable");
 }
 
+TEST(RunState, TheMissionStartsWhenEveryModuleIsUpAndHasSeenTheNewestTick) {
+  using V = std::vector<std::string>;
+  auto r = RunState::readiness({"base", "sim"}, true, std::nullopt, {});
+  EXPECT_FALSE(r.ready);
+  EXPECT_EQ(r.note, "waiting for base, sim");
+  r = RunState::readiness({}, true, std::nullopt, {});
+  EXPECT_FALSE(r.ready) << "in lockstep, not before a tick";
+  EXPECT_EQ(r.note, "waiting for the first tick");
+  r = RunState::readiness({}, true, Tick{1, 0}, V{"servo"});
+  EXPECT_FALSE(r.ready) << "servo has not acknowledged tick 1";
+  EXPECT_TRUE(RunState::readiness({}, true, Tick{1, 0}, {}).ready);
+  EXPECT_TRUE(RunState::readiness({}, false, std::nullopt, {}).ready) << "wall clock: no tick";
+  EXPECT_FALSE(RunState::readiness({"base"}, false, std::nullopt, {}).ready);
+}
+
+TEST(RunState, EachTickIsActedOnAtItsSimulatedTimeAndAcknowledgedAgainWhenResent) {
+  RunState s;
+  EXPECT_FALSE(s.reack(true)) << "nothing acted on yet: nothing to acknowledge";
+  EXPECT_DOUBLE_EQ(s.sequencer_time(true, 7.0), 0.0);
+  EXPECT_FALSE(s.sim_time(true, std::nullopt));
+  EXPECT_DOUBLE_EQ(s.act_on(Tick{3, 2500000}), 2.5);
+  EXPECT_EQ(s.acted()->tick, 3);
+  EXPECT_FALSE(s.reack(false)) << "the clock did not resend";
+  EXPECT_EQ(s.reack(true), 3);
+  EXPECT_DOUBLE_EQ(s.sequencer_time(true, 7.0), 2.5) << "simulated, not wall";
+  EXPECT_DOUBLE_EQ(*s.sim_time(true, 9000000), 2.5) << "the tick, not the truth";
+  EXPECT_DOUBLE_EQ(s.act_on(Tick{4, 2510000}), 2.51);
+  EXPECT_EQ(s.reack(true), 4);
+}
+
+TEST(RunState, UnderTheWallClockTimeIsWallAndSimulatedTimeTheTruths) {
+  RunState s;
+  EXPECT_DOUBLE_EQ(s.sequencer_time(false, 7.0), 7.0);
+  EXPECT_FALSE(s.sim_time(false, std::nullopt));
+  EXPECT_DOUBLE_EQ(*s.sim_time(false, 1500000), 1.5);
+}
+
+TEST(RunState, TheSimEndsFirstWhileTheLockstepGoesOnThenEveryModule) {
+  const std::vector<std::string> modules{"base", "servo", "sim"};
+  const auto stages = RunState::shutdown_order(modules, "sim");
+  ASSERT_EQ(stages.size(), 2u);
+  EXPECT_EQ(stages[0].stop, std::vector<std::string>{"sim"});
+  ASSERT_TRUE(stages[0].wait_s);
+  EXPECT_GT(*stages[0].wait_s, 0.0);
+  EXPECT_TRUE(stages[0].keep_lockstep) << "the others still acknowledge its ticks";
+  EXPECT_EQ(stages[1].stop, modules);
+  EXPECT_FALSE(stages[1].wait_s) << "waited for to the end";
+  EXPECT_FALSE(stages[1].keep_lockstep);
+  const auto no_sim = RunState::shutdown_order({"base"}, "sim");
+  ASSERT_EQ(no_sim.size(), 1u);
+  EXPECT_EQ(no_sim[0].stop, std::vector<std::string>{"base"});
+}
+
 }  // namespace
 }  // namespace hibre::supervisor
