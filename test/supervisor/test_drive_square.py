@@ -55,11 +55,12 @@ class DriveSquare(unittest.TestCase):
         # The room is 8 x 6 m and the square starts 1.5 m from the -x wall.
         self.assertGreater(s["min_clearance_m"], 0.5)
         self.assertLess(s["min_clearance_m"], 1.5)
-        # 10 frames/s: the target on the +x wall leaves the image in the turns.
+        # 10 frames/s. The room has a target on its +x wall, but this mission
+        # has none to look at (no desired points): the figures about it do
+        # not apply and are null, not a count (issue 12, item 8).
         self.assertGreater(s["camera_frames"], 250)
-        self.assertGreater(s["features_out_of_view_frames"], 0)
-        self.assertLess(s["features_out_of_view_frames"], s["camera_frames"])
-        self.assertIsNone(s["final_feature_error_px"])  # no desired points in this mission
+        self.assertIsNone(s["features_out_of_view_frames"])
+        self.assertIsNone(s["final_feature_error_px"])
         # Each side: 4 s of commands plus the base's deceleration.
         for t in s["tasks"]:
             expected = 4.0 if t["name"].startswith("side") else 3.14159265
