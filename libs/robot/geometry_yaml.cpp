@@ -4,13 +4,17 @@
 #include <regex>
 #include <stdexcept>
 
-#include "robot/strict_yaml.hpp"
+#include "strict_yaml/strict_map.hpp"
 
 #ifndef HIBRE_ROBOT_PRESETS_DIR
 #error "HIBRE_ROBOT_PRESETS_DIR must be defined by the build"
 #endif
 
 namespace hibre::robot {
+
+using strict_yaml::FileError;
+using strict_yaml::StrictMap;
+using strict_yaml::load_yaml_file;
 
 namespace {
 

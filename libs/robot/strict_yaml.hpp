@@ -1,7 +1,8 @@
 #pragma once
-// The strict YAML reader of the robot presets and world files now lives in
-// libs/strict_yaml (strict_yaml/strict_map.hpp), shared by every file
-// format; these names keep the robot's and the simulator's code as it was.
+// Old names of strict_yaml's StrictMap reader, left only for bench/barn's
+// code (another engineer's part while it changed): the robot's and the
+// simulator's own code uses strict_yaml/strict_map.hpp directly. To go
+// once bench/barn does too.
 #include "strict_yaml/strict_map.hpp"
 
 namespace hibre::robot {

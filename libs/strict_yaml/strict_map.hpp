@@ -1,6 +1,6 @@
 #pragma once
-// Strict reading of YAML parameter files (robot presets, world files; the
-// missions still read theirs with mission::YamlFields, to be merged here).
+// Strict reading of YAML parameter files key by key (robot presets, world
+// files; the missions read theirs with YamlFields, fields.hpp).
 //
 // A typo in a parameter file must not silently fall back to a default, and a
 // wrong value must be reported where the user can fix it. So every mapping is

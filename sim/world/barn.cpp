@@ -3,11 +3,11 @@
 #include <cmath>
 #include <fstream>
 
-#include "robot/strict_yaml.hpp"
+#include "strict_yaml/strict_map.hpp"
 
 namespace hibre::world {
 
-using robot::FileError;
+using strict_yaml::FileError;
 
 int BarnGrid::count() const {
   int n = 0;

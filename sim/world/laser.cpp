@@ -4,7 +4,7 @@
 #include <cmath>
 #include <stdexcept>
 
-#include "robot/strict_yaml.hpp"
+#include "strict_yaml/strict_map.hpp"
 
 namespace hibre::world {
 
@@ -21,7 +21,7 @@ void validate(const LaserConfig& c) {
 
 LaserConfig laser_config_from_yaml(const YAML::Node& node, const std::string& file,
                                    const std::string& where) {
-  robot::StrictMap m(node, file, where);
+  strict_yaml::StrictMap m(node, file, where);
   LaserConfig c;
   c.beams = m.integer_in("beams", 2, 100000, c.beams);
   c.fov = m.positive("fov", c.fov);

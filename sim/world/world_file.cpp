@@ -7,7 +7,7 @@
 #include <system_error>
 
 #include "robot/geometry_yaml.hpp"
-#include "robot/strict_yaml.hpp"
+#include "strict_yaml/strict_map.hpp"
 #include "world/barn.hpp"
 #include "world/collision.hpp"
 
@@ -15,8 +15,8 @@ namespace hibre::world {
 
 namespace {
 
-using robot::FileError;
-using robot::StrictMap;
+using strict_yaml::FileError;
+using strict_yaml::StrictMap;
 namespace fs = std::filesystem;
 
 std::string item(const std::string& list, std::size_t i) { return list + "[" + std::to_string(i) + "]"; }
@@ -221,7 +221,7 @@ void check_top(const YAML::Node& top, const std::string& path) {
     throw FileError(path, 1, "is empty: a world file needs at least 'robot:' (see sim/worlds/*.yaml)");
   }
   if (!top.IsMap()) {
-    throw FileError(path, robot::line_of(top),
+    throw FileError(path, strict_yaml::line_of(top),
                     "must be a mapping of the world's keys (robot:, walls:, targets:, ...)");
   }
 }
@@ -251,7 +251,7 @@ std::string obstacle_name(const World& w, const ObstacleRef& ref) {
 
 World load_world(const std::string& path) {
   check_size(path);
-  const YAML::Node root = robot::load_yaml_file(path);
+  const YAML::Node root = strict_yaml::load_yaml_file(path);
   check_top(root, path);
   StrictMap top(root, path, "");
   World w;

@@ -6,11 +6,18 @@
 #include <set>
 #include <sstream>
 
-#include "mission/yaml_fields.hpp"
+#include "strict_yaml/fields.hpp"
 #include "mission/yaml_json.hpp"
 #include "strict_yaml/load.hpp"
 
 namespace hibre::mission {
+
+using strict_yaml::YamlFields;
+using strict_yaml::as_integer;
+using strict_yaml::as_string;
+using strict_yaml::location;
+using strict_yaml::nearest;
+
 namespace {
 
 namespace fs = std::filesystem;

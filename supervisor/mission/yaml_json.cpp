@@ -7,9 +7,11 @@
 #include <set>
 
 #include "mission/mission_error.hpp"
-#include "mission/yaml_fields.hpp"
+#include "strict_yaml/fields.hpp"
 
 namespace hibre::mission {
+
+using strict_yaml::location;
 namespace {
 
 const std::regex& integer_pattern() {

@@ -6,7 +6,7 @@
 #include "hibre/lcmschema/decoder.hpp"
 #include "hibre/lcmschema/encoder.hpp"
 #include "mission/mission_error.hpp"
-#include "mission/yaml_fields.hpp"
+#include "strict_yaml/fields.hpp"
 #include "run/summary.hpp"
 
 namespace hibre::supervisor {
@@ -76,7 +76,7 @@ void InterfaceBook::check_request(const mission::Request& r, const std::string& 
   if (svc == nullptr) {
     std::string message = what + ".service: module '" + r.module + "' has no service '" +
                           r.service + "'";
-    const std::string hint = mission::nearest(r.service, name_list(it->second["services"]));
+    const std::string hint = strict_yaml::nearest(r.service, name_list(it->second["services"]));
     if (!hint.empty()) message += "; did you mean '" + hint + "'?";
     message += " (services: " + names_of(it->second["services"]) + ")";
     throw MissionError(where, message);
@@ -101,7 +101,7 @@ void InterfaceBook::check_parameters(const mission::ModuleSpec& m, const std::st
     if (spec == nullptr) {
       std::string message = what + ".parameters: module '" + m.name + "' has no parameter '" +
                             name + "'";
-      const std::string hint = mission::nearest(name, name_list(declared));
+      const std::string hint = strict_yaml::nearest(name, name_list(declared));
       if (!hint.empty()) message += "; did you mean '" + hint + "'?";
       message += " (parameters: " + names_of(declared) + ")";
       throw MissionError(m.where, message);

@@ -6,9 +6,11 @@
 #include <gtest/gtest.h>
 
 #include "robot/geometry_yaml.hpp"
-#include "robot/strict_yaml.hpp"
+#include "strict_yaml/strict_map.hpp"
 
 namespace hibre::robot {
+using strict_yaml::FileError;
+
 namespace {
 
 const char* kValid = R"(name: test

@@ -8,7 +8,7 @@
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
 
-#include "robot/strict_yaml.hpp"
+#include "strict_yaml/strict_map.hpp"
 #include "world/barn.hpp"
 
 namespace hibre::world {
@@ -84,7 +84,7 @@ TEST(WorldBarn, MalformedGridFiles) {
   try {
     load_barn_grid(write("# world 0\n" + row + "\n" + std::string(29, '0') + "\n"), 0);
     FAIL();
-  } catch (const robot::FileError& e) {
+  } catch (const strict_yaml::FileError& e) {
     EXPECT_EQ(e.line(), 3);
     EXPECT_NE(std::string(e.what()).find("30 cells"), std::string::npos);
   }
@@ -93,11 +93,11 @@ TEST(WorldBarn, MalformedGridFiles) {
   try {
     load_barn_grid(write(bad_char), 0);
     FAIL();
-  } catch (const robot::FileError& e) {
+  } catch (const strict_yaml::FileError& e) {
     EXPECT_EQ(e.line(), 2);
   }
-  EXPECT_THROW(load_barn_grid(write(ok), 5), robot::FileError);
-  EXPECT_THROW(load_barn_grid(write("# world 0\n" + row + "\n"), 0), robot::FileError);  // too few rows
+  EXPECT_THROW(load_barn_grid(write(ok), 5), strict_yaml::FileError);
+  EXPECT_THROW(load_barn_grid(write("# world 0\n" + row + "\n"), 0), strict_yaml::FileError);  // too few rows
 }
 
 }  // namespace

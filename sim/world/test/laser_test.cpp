@@ -6,7 +6,7 @@
 #include <gtest/gtest.h>
 
 #include "random_worlds.hpp"
-#include "robot/strict_yaml.hpp"
+#include "strict_yaml/strict_map.hpp"
 #include "world/laser.hpp"
 
 namespace hibre::world {
@@ -137,11 +137,11 @@ TEST(WorldLaser, ConfigValidationAndYaml) {
   try {
     laser_config_from_yaml(YAML::Load("beams: 361\nmax_rnge: 8\n"), "x.yaml");
     FAIL();
-  } catch (const robot::FileError& e) {
+  } catch (const strict_yaml::FileError& e) {
     EXPECT_EQ(e.line(), 2);
     EXPECT_NE(std::string(e.what()).find("unknown key 'laser.max_rnge'"), std::string::npos) << e.what();
   }
-  EXPECT_THROW(laser_config_from_yaml(YAML::Load("{noise_std: -1}"), "x.yaml"), robot::FileError);
+  EXPECT_THROW(laser_config_from_yaml(YAML::Load("{noise_std: -1}"), "x.yaml"), strict_yaml::FileError);
 }
 
 }  // namespace

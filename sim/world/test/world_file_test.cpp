@@ -6,7 +6,7 @@
 
 #include <gtest/gtest.h>
 
-#include "robot/strict_yaml.hpp"
+#include "strict_yaml/strict_map.hpp"
 #include "world/collision.hpp"
 #include "world/world_file.hpp"
 
@@ -26,7 +26,7 @@ void expect_error(const std::string& name, const std::string& text, int line, co
   try {
     load_world(path);
     FAIL() << name << ": no error";
-  } catch (const robot::FileError& e) {
+  } catch (const strict_yaml::FileError& e) {
     EXPECT_EQ(e.file(), path) << name;
     EXPECT_EQ(e.line(), line) << name << ": " << e.what();
     EXPECT_NE(std::string(e.what()).find(says), std::string::npos) << name << ": " << e.what();
@@ -174,7 +174,7 @@ TEST(WorldFile, AHugeFileIsRefusedUnread) {
   try {
     load_world(path);
     FAIL() << "no error";
-  } catch (const robot::FileError& e) {
+  } catch (const strict_yaml::FileError& e) {
     EXPECT_EQ(e.file(), path);
     EXPECT_NE(std::string(e.what()).find("MB"), std::string::npos) << e.what();
     EXPECT_NE(std::string(e.what()).find("at most"), std::string::npos) << e.what();
