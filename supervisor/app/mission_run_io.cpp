@@ -13,6 +13,7 @@
 #include <hibre/tick_ack_t.hpp>
 
 #include "app/mission_run.hpp"
+#include "safe_text/safe_text.hpp"
 #include "runtime/module.hpp"
 
 namespace hibre::supervisor {
@@ -183,7 +184,7 @@ void MissionRun::apply(const std::vector<mission::Action>& actions) {
                 return;
               }
               console_.line("task " + r.task + ": " + r.request.module + "." + r.request.service +
-                            " " + dump_json(r.request.args) +
+                            " " + safe_text::dump_json(r.request.args) +
                             (r.attempt > 1 ? " (attempt " + std::to_string(r.attempt) + ")" : ""));
             },
             [&](const mission::AbortRequest& a) {
@@ -225,18 +226,11 @@ double MissionRun::wall_s() const {
   return std::chrono::duration<double>(Clock::now() - start_).count();
 }
 
-double MissionRun::seq_now() const {
-  if (follower_) return acted_ ? static_cast<double>(acted_->utime) * 1e-6 : 0.0;
-  return wall_s();
-}
+double MissionRun::seq_now() const { return state_.sequencer_time(follower_.has_value(), wall_s()); }
 
 std::optional<double> MissionRun::sim_now_s() const {
-  if (follower_) {
-    if (!acted_) return std::nullopt;
-    return static_cast<double>(acted_->utime) * 1e-6;
-  }
-  if (!truth_) return std::nullopt;
-  return static_cast<double>(truth_->utime) * 1e-6;
+  return state_.sim_time(follower_.has_value(),
+                         truth_ ? std::optional<int64_t>(truth_->utime) : std::nullopt);
 }
 
 void MissionRun::fail_startup(const std::string& outcome, const std::string& message,
