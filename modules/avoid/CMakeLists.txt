@@ -15,3 +15,15 @@ hibre_gtest(hibre_avoid_test
   test/field_test.cpp
   test/avoid_test.cpp)
 target_link_libraries(hibre_avoid_test PRIVATE hibre_avoid_core)
+
+# The module process (avoid_module.hpp): the core behind the runtime.
+add_library(hibre_avoid_module STATIC avoid_module.cpp)
+target_link_libraries(hibre_avoid_module PUBLIC hibre_avoid_core hibre_robot_parameter hibre_runtime)
+hibre_warnings(hibre_avoid_module)
+
+add_executable(hibre-avoid main.cpp)
+target_link_libraries(hibre-avoid PRIVATE hibre_avoid_module)
+hibre_warnings(hibre-avoid)
+
+hibre_gtest(hibre_avoid_module_test test/avoid_module_test.cpp test/scan_builder.cpp)
+target_link_libraries(hibre_avoid_module_test PRIVATE hibre_avoid_module hibre_runtime_testing)

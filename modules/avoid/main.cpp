@@ -1,0 +1,7 @@
+#include "avoid/avoid_module.hpp"
+#include "runtime/module_main.hpp"
+
+int main(int argc, char** argv) {
+  auto spec = hibre::avoid::make_spec();
+  return hibre::rt::module_main(spec, argc, argv);
+}
