@@ -13,7 +13,7 @@ hibre_warnings(hibre_servo_core)
 
 # The module process: the core behind the component runtime (servo_module.hpp).
 add_library(hibre_servo_module STATIC goto_request.cpp servo_module.cpp)
-target_link_libraries(hibre_servo_module PUBLIC hibre_servo_core hibre_robot_parameter hibre_runtime)
+target_link_libraries(hibre_servo_module PUBLIC hibre_servo_core hibre_pancomp_core hibre_robot_parameter hibre_runtime)
 hibre_warnings(hibre_servo_module)
 
 add_executable(hibre-servo main.cpp)
@@ -41,5 +41,5 @@ function(hibre_servo_visp_targets)
 endfunction()
 hibre_servo_visp_targets()
 
-hibre_gtest(hibre_servo_module_test test/test_servo_module.cpp test/test_servo_tasks.cpp)
+hibre_gtest(hibre_servo_module_test test/test_servo_module.cpp test/test_servo_tasks.cpp test/test_servo_blend.cpp)
 target_link_libraries(hibre_servo_module_test PRIVATE hibre_servo_module hibre_runtime_testing)

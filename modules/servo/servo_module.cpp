@@ -11,9 +11,11 @@
 #include <hibre/goto_object_t.hpp>
 #include <hibre/goto_result_t.hpp>
 #include <hibre/odometry_t.hpp>
+#include <hibre/qrep_t.hpp>
 #include <hibre/servo_state_t.hpp>
 #include <hibre/wheel_command_t.hpp>
 
+#include "pancomp/mu_blend.hpp"
 #include "runtime/context.hpp"
 #include "robot/geometry_yaml.hpp"
 #include "robot/kinematics.hpp"
@@ -37,10 +39,13 @@ struct Ports {
   rt::Param<std::string> robot;
   rt::Param<double> px, py, u0, v0;
   rt::Param<double> max_features_age_s, max_odometry_age_s, acquire_s;
+  rt::Param<double> mu_scale, mu_min, mu_max, max_qrep_age_s;
+  rt::Param<std::string> blend_pan;
   rt::Poster<hibre::wheel_command_t> command;
   rt::Poster<hibre::servo_state_t> servo;
   rt::Input<hibre::features_t> features;
   rt::Input<hibre::odometry_t> odometry;
+  rt::Input<hibre::qrep_t> qrep;
 };
 using IO = std::shared_ptr<const Ports>;
 
@@ -145,6 +150,7 @@ class GotoObject : public rt::Activity<hibre::goto_object_t, hibre::goto_result_
     const ServoOptions& o = task_.options;
     const bool scalar = o.gain.shape == GainShape::scalar;
     poster_.state = "acquiring";
+    poster_.mu = 1;
     poster_.depth = depth_name(o.depth);
     poster_.solver = task_.solver_name;
     poster_.gain_shape = to_string(o.gain.shape);
@@ -215,6 +221,7 @@ class GotoObject : public rt::Activity<hibre::goto_object_t, hibre::goto_result_
     poster_.inverse_condition = out.inverse_condition;
     poster_.periods = periods_;
     for (int j = 0; j < 3; ++j) poster_.q_dot[j] = out.q_dot.size() > j ? out.q_dot(j) : 0.0;
+    const Eigen::Vector3d q = blended(ctx, in, Eigen::Vector3d(poster_.q_dot[0], poster_.q_dot[1], poster_.q_dot[2]));
     if (out.status == ServoStatus::singular)
       return end(ctx, "failed",
                  rt::Step::Fail(kSingular, "L J is singular: sigma_min / sigma_max = " +
@@ -230,11 +237,39 @@ class GotoObject : public rt::Activity<hibre::goto_object_t, hibre::goto_result_
     // one is not a step from rest.
     const double since = static_cast<double>(ctx.now_utime() - servo_start_utime_) * 1e-6;
     const double scale = soft_start(since, task_.ramp_s);
-    for (int j = 0; j < 3; ++j) poster_.command[j] = scale * poster_.q_dot[j];
+    for (int j = 0; j < 3; ++j) poster_.command[j] = scale * q(j);
     poster_.state = "servoing";
     publish_command(*io_, poster_.command[0], poster_.command[1], poster_.command[2]);
     io_->servo.publish(poster_);
     return rt::Step::Continue();
+  }
+
+  // Eq. 11: q = mu q_vs + (1 - mu) q^rep while pancomp's q^rep is recent and
+  // AVOID active, mu from the centroid's error (eq. 12); else the pure servo.
+  Eigen::Vector3d blended(rt::Context& ctx, const ServoInput& in, const Eigen::Vector3d& q_vs) {
+    for (int j = 0; j < 3; ++j) poster_.q_vs[j] = q_vs(j);
+    poster_.blending = false;
+    poster_.mu = 1;
+    poster_.q_rep[0] = poster_.q_rep[1] = poster_.q_rep[2] = 0;
+    const hibre::qrep_t* r = io_->qrep.latest();
+    if (r == nullptr || !r->active ||
+        static_cast<double>(ctx.now_utime() - r->header.utime) * 1e-6 > io_->max_qrep_age_s.get())
+      return q_vs;
+    const Eigen::Vector3d q_rep(r->q_rep[0], r->q_rep[1], r->q_rep[2]);
+    if (!q_rep.allFinite()) return q_vs;
+    const pancomp::MuParameters mp{io_->mu_scale.get(), io_->mu_min.get(), io_->mu_max.get()};
+    try {
+      poster_.mu = pancomp::blend_weight(in.s, in.s_star, mp);
+      const pancomp::PanSource pan = io_->blend_pan.get() == "servo" ? pancomp::PanSource::servo
+                                                                      : pancomp::PanSource::compensation;
+      const Eigen::VectorXd q = pancomp::blend(poster_.mu, q_vs, q_rep, pan);
+      poster_.blending = true;
+      for (int j = 0; j < 3; ++j) poster_.q_rep[j] = q_rep(j);
+      return q;
+    } catch (const std::invalid_argument&) {
+      poster_.mu = 1;  // mu_min > mu_max set one at a time: the pure servo until they agree
+      return q_vs;
+    }
   }
 
   // Ends the task: a zero command, the final poster, and the module idle.
@@ -281,6 +316,7 @@ rt::ModuleSpec make_spec() {
   namespace v = rt::validators;
   auto st = std::make_shared<State>();
   st->poster.state = "idle";
+  st->poster.mu = 1;
   rt::ModuleSpec spec("servo", "gain-scheduled image-based visual servoing on point features (paper, Section II)");
   spec.state(st).period(0.05);
   const IO io = std::make_shared<const Ports>(Ports{
@@ -297,11 +333,21 @@ rt::ModuleSpec make_spec() {
       spec.param<double>("acquire_s", 1.0,
                          "GotoObject waits this long for valid features and odometry before failing",
                          v::positive()),
+      spec.param<double>("mu_scale", 0.1, "eq. 12: the centroid error (normalized) at which mu = 0.63",
+                         v::positive()),
+      spec.param<double>("mu_min", 0.05, "eq. 12: the smallest mu (0 < mu_min <= mu_max < 1)",
+                         v::in_range(1e-6, 1 - 1e-6)),
+      spec.param<double>("mu_max", 0.95, "eq. 12: the largest mu", v::in_range(1e-6, 1 - 1e-6)),
+      spec.param<double>("max_qrep_age_s", 0.2, "an older q^rep is not blended (the pure servo)", v::positive()),
+      spec.param<std::string>("blend_pan", "compensation",
+                              "eq. 11 on the pan too (compensation) or the servo's pan only (servo)",
+                              v::one_of({"compensation", "servo"})),
       spec.poster<hibre::wheel_command_t>("command",
                                           "joint velocities (q_ri, q_le, q_pan) for the base, every period of a task"),
       spec.poster<hibre::servo_state_t>("servo", "e, every lambda_i, the law's output, the command and the options"),
       spec.input<hibre::features_t>("features", kDefaultFeaturesChannel, "the tracker's features poster"),
       spec.input<hibre::odometry_t>("odometry", kDefaultOdometryChannel, "the base's odometry (its pan angle)"),
+      spec.input<hibre::qrep_t>("qrep", kDefaultQrepChannel, "pancomp's q^rep, blended by eq. 11 while active"),
   });
   spec.exception(kFeaturesLost, "the tracker lost the target (or its features stopped coming)")
       .exception(kNoOdometry, "no recent odometry: the pan angle is unknown")

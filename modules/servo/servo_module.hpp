@@ -5,6 +5,7 @@
 //
 //   inputs    features  hibre.features_t   HIBRE/tracker/features (the tracker's poster)
 //             odometry  hibre.odometry_t   HIBRE/base/odometry (for the pan angle)
+//             qrep      hibre.qrep_t       HIBRE/pancomp/qrep: blended by eq. 11 while active
 //   posters   command   hibre.wheel_command_t  HIBRE/servo/command (what the base reads):
 //                         (q_ri, q_le, q_pan) every period of a GotoObject, then one zero
 //             servo     hibre.servo_state_t    HIBRE/servo/servo, every period: e, every
@@ -12,7 +13,8 @@
 //   services  GotoObject (activity, hibre.goto_object_t -> hibre.goto_result_t)
 //             Stop (activity, empty): a zero command; interrupts GotoObject
 //   params    robot (preset or file), px, py, u0, v0, max_features_age_s,
-//             max_odometry_age_s, acquire_s
+//             max_odometry_age_s, acquire_s, mu_scale, mu_min, mu_max (eq. 12),
+//             max_qrep_age_s, blend_pan
 //   period    50 ms
 //
 // GotoObject, every period: s from the latest features (their pixels, with
@@ -37,6 +39,7 @@ inline const char* const kSingular = "singular";
 
 inline const char* const kDefaultFeaturesChannel = "HIBRE/tracker/features";
 inline const char* const kDefaultOdometryChannel = "HIBRE/base/odometry";
+inline const char* const kDefaultQrepChannel = "HIBRE/pancomp/qrep";
 
 rt::ModuleSpec make_spec();
 
