@@ -10,6 +10,7 @@
 #include <hibre/avoid_result_t.hpp>
 #include <hibre/avoid_state_t.hpp>
 #include <hibre/empty_t.hpp>
+#include <hibre/nav_goal_t.hpp>
 #include <hibre/odometry_t.hpp>
 #include <hibre/scan_t.hpp>
 #include <hibre/wheel_command_t.hpp>
@@ -72,6 +73,8 @@ struct Ports {
   rt::Poster<hibre::wheel_command_t> command;
   rt::Input<hibre::scan_t> scan;
   rt::Input<hibre::odometry_t> odometry;
+  rt::Input<hibre::nav_goal_t> goal;
+  rt::Param<double> max_goal_age_s;
 };
 using IO = std::shared_ptr<const Ports>;
 
@@ -130,7 +133,16 @@ void every_period(rt::Context& ctx, const Ports& io) {
   in.odom = {odom->x, odom->y, odom->theta};
   in.scan = {scan->ranges.data(), scan->valid.data(), scan->n, scan->angle_min,
              scan->angle_increment, scan->range_max};
-  if (st.goal && !st.goal->arrived) in.goal = st.goal->point;
+  if (st.goal && !st.goal->arrived) {
+    in.goal = st.goal->point;
+  } else if (const hibre::nav_goal_t* g = io.goal.latest();
+             !st.goal && g != nullptr && g->valid &&
+             static_cast<double>(ctx.now_utime() - g->header.utime) * 1e-6 <= io.max_goal_age_s.get()) {
+    // The servo's goal view, estimated by pancomp: goal mode steers around
+    // what stands on the servo's way instead of only pushing back from it
+    // (pancomp/target_goal.hpp says why). Commands still come from the servo.
+    in.goal = Vec2(g->x, g->y);
+  }
   const Mode before = st.core->state().mode;
   try {
     st.last = st.core->step(in);
@@ -234,6 +246,9 @@ rt::ModuleSpec make_spec() {
       spec.poster<hibre::wheel_command_t>("command", "goal mode's wheel speeds while GotoGoal runs"),
       spec.input<hibre::scan_t>("scan", kDefaultScanChannel, "the laser driver's scans"),
       spec.input<hibre::odometry_t>("odometry", kDefaultOdometryChannel, "the base's odometry"),
+      spec.input<hibre::nav_goal_t>("goal", kDefaultGoalChannel,
+                                    "a goal for goal mode without a GotoGoal (pancomp's goal view estimate)"),
+      spec.param<double>("max_goal_age_s", 0.3, "an older goal poster is not used (repulse mode)", v::positive()),
   };
   const IO io = std::make_shared<const Ports>(std::move(ports));
   spec.on_parameters([io](rt::Context& ctx) { configure(ctx, *io); });

@@ -6,6 +6,8 @@
 //   inputs    scan      hibre.scan_t        HIBRE/sick/scan (the laser driver's poster)
 //             odometry  hibre.odometry_t    HIBRE/base/odometry (the pose for the goal and
 //                                           the point memory)
+//             goal      hibre.nav_goal_t    HIBRE/pancomp/goal: while recent and valid (and no
+//                                           GotoGoal runs), goal mode toward it, no command
 //   posters   avoid     hibre.avoid_state_t  for every scan: active, the repulsive force,
 //                         the nearest obstacle, v, omega, q_r^rep, the mode, the goal
 //             command   hibre.wheel_command_t  goal mode's wheel speeds (pan 0), every
@@ -24,6 +26,7 @@ namespace hibre::avoid {
 
 inline const char* const kDefaultScanChannel = "HIBRE/sick/scan";
 inline const char* const kDefaultOdometryChannel = "HIBRE/base/odometry";
+inline const char* const kDefaultGoalChannel = "HIBRE/pancomp/goal";
 inline const char* const kNoOdometry = "no_odometry";
 inline const char* const kTimeout = "timeout";
 inline const char* const kBadScan = "bad_scan";

@@ -10,7 +10,7 @@ target_include_directories(hibre_pancomp_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}
 target_link_libraries(hibre_pancomp_core PUBLIC Eigen3::Eigen PRIVATE hibre_checks)
 hibre_warnings(hibre_pancomp_core)
 
-add_library(hibre_pancomp_law STATIC repulsive_command.cpp)
+add_library(hibre_pancomp_law STATIC repulsive_command.cpp target_goal.cpp)
 target_link_libraries(hibre_pancomp_law PUBLIC hibre_pancomp_core hibre_servo_core hibre_robot)
 hibre_warnings(hibre_pancomp_law)
 

@@ -5,11 +5,13 @@
 
 #include <hibre/avoid_state_t.hpp>
 #include <hibre/features_t.hpp>
+#include <hibre/nav_goal_t.hpp>
 #include <hibre/odometry_t.hpp>
 #include <hibre/qrep_t.hpp>
 #include <hibre/servo_state_t.hpp>
 
 #include "pancomp/repulsive_command.hpp"
+#include "pancomp/target_goal.hpp"
 #include "robot/geometry_yaml.hpp"
 #include "runtime/context.hpp"
 #include "shared/robot_parameter.hpp"
@@ -30,6 +32,7 @@ struct Ports {
   rt::Param<std::string> robot, pan_law;
   rt::Param<double> depth, max_features_age_s;
   rt::Poster<hibre::qrep_t> qrep;
+  rt::Poster<hibre::nav_goal_t> goal;
   rt::Input<hibre::avoid_state_t> avoid;
   rt::Input<hibre::features_t> features;
   rt::Input<hibre::odometry_t> odometry;
@@ -70,10 +73,38 @@ bool usable_features(const Ports& io, int64_t now, RepulsiveInput& in) {
   return true;
 }
 
+// The goal view's place for AVOID's goal mode (target_goal.hpp), while the
+// servo runs a task (its s* and z* known) and the target is tracked.
+void publish_goal(const Ports& io, const State& st, int64_t now) {
+  const hibre::features_t* f = io.features.latest();
+  const hibre::servo_state_t* sv = io.servo.latest();
+  const hibre::odometry_t* odom = io.odometry.latest();
+  hibre::nav_goal_t out{};
+  RepulsiveInput in;
+  if (f != nullptr && sv != nullptr && odom != nullptr && (sv->state == "servoing" || sv->state == "acquiring") &&
+      sv->n_points == f->n_points && f->px > 0 && f->py > 0 && usable_features(io, now, in)) {
+    Eigen::VectorXd s_star(2 * sv->n_points);
+    for (int i = 0; i < sv->n_points; ++i) {
+      s_star(2 * i) = (sv->s_star_px[static_cast<size_t>(i)][0] - f->u0) / f->px;
+      s_star(2 * i + 1) = (sv->s_star_px[static_cast<size_t>(i)][1] - f->v0) / f->py;
+    }
+    if (const auto g = target_goal(st.geometry, {odom->x, odom->y, odom->theta}, odom->pan, in.s, s_star, sv->z_star)) {
+      out.valid = true;
+      out.x = g->goal.x();
+      out.y = g->goal.y();
+      out.target[0] = g->target.x();
+      out.target[1] = g->target.y();
+      out.depth = g->depth;
+    }
+  }
+  io.goal.publish(out);
+}
+
 void every_period(rt::Context& ctx, const Ports& io) {
   State& st = pancomp(ctx);
   const hibre::avoid_state_t* a = io.avoid.take_new();
   if (a == nullptr) return;
+  publish_goal(io, st, ctx.now_utime());
   hibre::qrep_t p{};
   p.avoid_utime = a->header.utime;
   p.active = a->active;
@@ -120,6 +151,7 @@ rt::ModuleSpec make_spec() {
       spec.param<double>("depth", 1.0, "depth of the points in L when the servo gives none (m)", v::positive()),
       spec.param<double>("max_features_age_s", 0.5, "older features are not used (eq. 18 instead)", v::positive()),
       spec.poster<hibre::qrep_t>("qrep", "q^rep = (q_ri, q_le, q_pan) and how q_pan was obtained"),
+      spec.poster<hibre::nav_goal_t>("goal", "where C should be for the servo's goal view (AVOID's goal mode)"),
       spec.input<hibre::avoid_state_t>("avoid", kDefaultAvoidChannel, "AVOID's poster (q_r^rep, active)"),
       spec.input<hibre::features_t>("features", kDefaultFeaturesChannel, "the tracker's features"),
       spec.input<hibre::odometry_t>("odometry", kDefaultOdometryChannel, "the base's odometry (the pan angle)"),
