@@ -108,6 +108,7 @@ void every_period(rt::Context& ctx, const Ports& io) {
   hibre::qrep_t p{};
   p.avoid_utime = a->header.utime;
   p.active = a->active;
+  p.nearest_range = a->has_nearest ? a->nearest_range : 0.0;
   p.pan_law = to_string(st.law);
   p.status = "ok";
   const hibre::odometry_t* odom = io.odometry.latest();

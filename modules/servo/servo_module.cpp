@@ -39,7 +39,7 @@ struct Ports {
   rt::Param<std::string> robot;
   rt::Param<double> px, py, u0, v0;
   rt::Param<double> max_features_age_s, max_odometry_age_s, acquire_s;
-  rt::Param<double> mu_scale, mu_min, mu_max, max_qrep_age_s;
+  rt::Param<double> mu_scale, mu_min, mu_max, max_qrep_age_s, proximity_stop, proximity_free;
   rt::Param<std::string> blend_pan;
   rt::Poster<hibre::wheel_command_t> command;
   rt::Poster<hibre::servo_state_t> servo;
@@ -260,6 +260,16 @@ class GotoObject : public rt::Activity<hibre::goto_object_t, hibre::goto_result_
     const pancomp::MuParameters mp{io_->mu_scale.get(), io_->mu_min.get(), io_->mu_max.get()};
     try {
       poster_.mu = pancomp::blend_weight(in.s, in.s_star, mp);
+      // Eq. 12 lets the servo take over when the target drifts, which it does
+      // most while the avoidance works hardest: near an obstacle, mu is also
+      // bounded by the clearance (mu_min at proximity_stop, no bound from
+      // proximity_free on), so that the servo cannot drive into what AVOID
+      // pushes away from.
+      const double d0 = io_->proximity_stop.get(), d1 = io_->proximity_free.get();
+      if (r->nearest_range > 0 && d1 > d0) {
+        const double k = std::clamp((r->nearest_range - d0) / (d1 - d0), 0.0, 1.0);
+        poster_.mu = std::min(poster_.mu, mp.mu_min + k * (mp.mu_max - mp.mu_min));
+      }
       const pancomp::PanSource pan = io_->blend_pan.get() == "servo" ? pancomp::PanSource::servo
                                                                       : pancomp::PanSource::compensation;
       const Eigen::VectorXd q = pancomp::blend(poster_.mu, q_vs, q_rep, pan);
@@ -339,6 +349,9 @@ rt::ModuleSpec make_spec() {
                          v::in_range(1e-6, 1 - 1e-6)),
       spec.param<double>("mu_max", 0.95, "eq. 12: the largest mu", v::in_range(1e-6, 1 - 1e-6)),
       spec.param<double>("max_qrep_age_s", 0.2, "an older q^rep is not blended (the pure servo)", v::positive()),
+      spec.param<double>("proximity_stop", 0.1, "clearance (m) at which mu is bounded to mu_min", v::in_range(0, 10)),
+      spec.param<double>("proximity_free", 0.4, "clearance (m) from which proximity does not bound mu",
+                         v::in_range(0, 10)),
       spec.param<std::string>("blend_pan", "compensation",
                               "eq. 11 on the pan too (compensation) or the servo's pan only (servo)",
                               v::one_of({"compensation", "servo"})),
