@@ -18,8 +18,9 @@ namespace {
 
 using namespace testing;  // NOLINT: the rig and its tasks
 
-void send_qrep(Rig& rig, double q_ri, double q_le, double q_pan, bool active, int64_t stamp) {
+void send_qrep(Rig& rig, double q_ri, double q_le, double q_pan, bool active, int64_t stamp, double nearest = 0) {
   hibre::qrep_t q{};
+  q.nearest_range = nearest;
   q.header.utime = stamp;
   q.active = active;
   q.q_rep[0] = q_ri;
@@ -87,6 +88,22 @@ TEST(ServoBlend, AtTheGoalsCentreOfGravityAvoidanceDrives) {
   send_qrep(rig, 3, -3, 1, true, rig.utime);
   const hibre::servo_state_t& m = step(rig, moved(30, 0, 0.7));
   EXPECT_NEAR(m.mu, 1 - std::exp(-(30.0 / 600) / 0.1), 1e-12);
+}
+
+TEST(ServoBlend, NearAnObstacleMuIsBoundedByTheClearance) {
+  Rig rig;
+  start(rig, diagonal_task());
+  // Far from the goal's centre of gravity eq. 12 gives mu_max; at 0.1 m
+  // (proximity_stop) the clearance bounds it to mu_min, half way (0.25 m) to
+  // the middle, and from 0.4 m (proximity_free) not at all.
+  const double clearances[] = {0.05, 0.1, 0.25, 0.4, 0.8};
+  const double want[] = {0.05, 0.05, 0.5, 0.95, 0.95};
+  for (int i = 0; i < 5; ++i) {
+    send_qrep(rig, 3, -3, 1, true, rig.utime, clearances[i]);
+    const hibre::servo_state_t& s = step(rig, moved(200, 60, 0.5));
+    ASSERT_TRUE(s.blending);
+    EXPECT_NEAR(s.mu, want[i], 1e-12) << "clearance " << clearances[i];
+  }
 }
 
 TEST(ServoBlend, AStaleQRepIsNotBlended) {
