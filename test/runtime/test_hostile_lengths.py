@@ -25,7 +25,7 @@ from lcm_raw import RawPublisher
 SOURCE = os.environ.get("HIBRE_SOURCE_DIR", os.path.join(os.path.dirname(__file__), "..", ".."))
 WORLD = os.path.join(SOURCE, "sim", "worlds", "empty_room.yaml")
 HOSTILE = os.environ.get("HIBRE_LCM_HOSTILE", os.path.join(BIN, "hibre-lcm-hostile"))
-MODULES = ["sim", "base", "sick", "tracker", "servo", "example"]
+MODULES = ["sim", "base", "sick", "tracker", "servo", "avoid", "pancomp", "example"]
 BATCH = 10                # LCM queues 30 messages per subscription between two handle()s
 MAX_GROWTH_KB = 32 * 1024  # "flat": far below one hostile allocation (2 GB)
 
@@ -172,6 +172,12 @@ class NoPacketStallsAModule(unittest.TestCase):
     def test_servo(self):
         self.attack("servo")
 
+    def test_avoid(self):
+        self.attack("avoid")
+
+    def test_pancomp(self):
+        self.attack("pancomp")
+
     def test_example(self):
         self.attack("example")
 
@@ -180,7 +186,9 @@ class NoPacketStallsAModule(unittest.TestCase):
         self.assertEqual(inputs["base"], ["command", "encoders"])
         self.assertEqual(inputs["sick"], ["laser"])
         self.assertEqual(inputs["tracker"], ["image"])
-        self.assertEqual(inputs["servo"], ["features", "odometry"])
+        self.assertEqual(inputs["servo"], ["features", "odometry", "qrep"])
+        self.assertEqual(inputs["avoid"], ["goal", "odometry", "scan"])
+        self.assertEqual(inputs["pancomp"], ["avoid", "features", "odometry", "servo"])
         self.assertEqual(inputs["example"], ["upstream"])
 
 
