@@ -77,7 +77,14 @@ void set_parameter(avoid::Config& c, const std::string& assignment) {
       {"cost_open", &c.cost_open}, {"min_open", &c.min_open}, {"repulsion_weight", &c.repulsion_weight},
       {"progress_window", &c.progress_window}, {"follow_distance", &c.follow_distance},
       {"follow_max", &c.follow_max}, {"leave_open", &c.leave_open}, {"turn_gain", &c.turn_gain},
-      {"v_back", &c.v_back}, {"back_up_time", &c.back_up_time}, {"memory_radius", &c.memory_radius}};
+      {"v_back", &c.v_back}, {"back_up_time", &c.back_up_time}, {"memory_radius", &c.memory_radius},
+      {"tight_margin", &c.tight_margin}, {"back_up_loss", &c.back_up_loss}, {"leave_margin", &c.leave_margin},
+      {"loop_radius", &c.loop_radius}, {"progress_distance", &c.progress_distance},
+      {"follow_retreat", &c.follow_retreat}};
+  if (name == "back_up_on_trail") {
+    c.back_up_on_trail = v != 0;
+    return;
+  }
   for (const auto& [key, field] : table) {
     if (name == key) {
       *field = v;

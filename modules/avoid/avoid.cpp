@@ -58,6 +58,13 @@ Output Avoid::step(const Input& in) {
   const double fov_max = in.scan.angle_min + std::max(0, in.scan.n - 1) * in.scan.angle_increment;
   state_.memory.update(in.odom, scan_pts_, robot_.laser, fov_min, fov_max, config_.memory_radius,
                        config_.memory_max);
+  // The trail: a point per trail_step of travel, the oldest dropped.
+  const Vec2 here(in.odom.x, in.odom.y);
+  auto& trail = state_.trail;
+  if (trail.empty() || (here - trail.back()).norm() >= 0.05) {
+    trail.push_back(here);
+    if (static_cast<int>(trail.size()) > 60) trail.erase(trail.begin());
+  }
   all_pts_ = scan_pts_;
   state_.memory.recalled(in.odom, all_pts_);
 
@@ -167,7 +174,11 @@ void Avoid::goal_mode(const Input& in, const std::vector<Vec2>& pts, const Repul
       // long on one side: the other side.
       const double from_hit = (here - s.hit_point).norm();
       if (from_hit > 2.5 * c.loop_radius) s.left_hit = true;
-      if ((s.left_hit && from_hit < c.loop_radius) || in.time - s.follow_since > c.follow_max) {
+      // Also when the boundary leads away from the goal: in a walled room (BARN's
+      // start area) the boundary is a loop around the room, and the side that
+      // retreats is the one that circles it.
+      if ((s.left_hit && from_hit < c.loop_radius) || in.time - s.follow_since > c.follow_max ||
+          dist > s.hit_distance + c.follow_retreat) {
         mode = mode == Mode::follow_left ? Mode::follow_right : Mode::follow_left;
         s.follow_since = in.time;
         s.left_hit = false;
@@ -205,20 +216,34 @@ void Avoid::goal_mode(const Input& in, const std::vector<Vec2>& pts, const Repul
   out.heading = phi;
 
   if (mode == Mode::back_up) {
-    if (back_up(pts, rep, out)) return;
-    mode = s.before_back_up;
+    // A back-up is to gain clearance: where it loses some, it is backing into
+    // something the laser never saw (behind a 180-degree laser), so it stops.
+    if (rep.seen && rep.nearest < s.back_up_nearest - c.back_up_loss) {
+      mode = s.before_back_up;
+    } else {
+      if (back_up(pts, rep, c.margin, in.odom, out)) return;
+      mode = s.before_back_up;
+    }
   }
   out.mode = mode;
-  if (drive_toward(phi, pts, rep, out)) return;
-  // Nothing forward or in place is safe: back up, or stand still.
+  if (s.spin_sign != 0) s.spin_turned += std::abs(wrap(in.odom.theta - s.spin_theta));
+  if (s.spin_turned > 2 * M_PI) s.spin_sign = 0;
+  if (drive_toward(phi, pts, rep, c.margin, in.odom, out)) return;
+  // Nothing forward or in place is safe: back up, or, wedged, the same with a
+  // tighter margin (still no contact), or stand still.
   s.before_back_up = mode;
   s.back_up_since = in.time;
-  if (back_up(pts, rep, out)) return;
+  s.back_up_nearest = rep.seen ? rep.nearest : 0;
+  if (back_up(pts, rep, c.margin, in.odom, out)) return;
+  if (drive_toward(phi, pts, rep, c.tight_margin, in.odom, out)) return;
+  if (back_up(pts, rep, c.tight_margin, in.odom, out)) return;
   out.v = out.omega = 0;
 }
 
-bool Avoid::drive_toward(double phi, const std::vector<Vec2>& pts, const Repulsion& rep, Output& out) {
+bool Avoid::drive_toward(double phi, const std::vector<Vec2>& pts, const Repulsion& rep, double margin,
+                         const robot::BasePose& odom, Output& out) {
   const Config& c = config_;
+  AvoidState& s = state_;
   // The attractive pull along phi, bent by the repulsion (the potential
   // field's sum), gives the heading error to steer.
   const Vec2 f = Vec2(std::cos(phi), std::sin(phi)) + c.repulsion_weight * rep.force / c.v_max;
@@ -226,29 +251,71 @@ bool Avoid::drive_toward(double phi, const std::vector<Vec2>& pts, const Repulsi
   const double omega = std::clamp(c.turn_gain * psi, -c.omega_max, c.omega_max);
   double v = std::abs(psi) > 1.2 ? 0.0 : c.v_max * std::cos(psi);
   const double ahead = open_[static_cast<size_t>(direction_index(0, c.directions))];
-  v = std::min(v, std::sqrt(2 * c.accel * std::max(0.0, ahead - c.margin)));
-  if (rep.seen) v *= std::clamp((rep.nearest - c.margin) / c.slow_distance, 0.3, 1.0);
-  const double tries[][2] = {{v, omega}, {0.5 * v, omega}, {0.25 * v, omega}, {0, omega},
-                             {0, sign(psi) * c.omega_max}};
+  v = std::min(v, std::sqrt(2 * c.accel * std::max(0.0, ahead - margin)));
+  if (rep.seen) v *= std::clamp((rep.nearest - margin) / c.slow_distance, 0.3, 1.0);
+  // Turning on the spot keeps its way until it has turned a full turn: the
+  // wanted heading, seen from a turning 180-degree laser, can swap sides
+  // every few degrees, and a robot that follows each swap rocks in place for
+  // good. Kept one way, it sweeps every heading once and takes the first one
+  // it can drive along.
+  const double spin = s.spin_sign != 0 ? s.spin_sign * c.omega_max : sign(psi) * c.omega_max;
+  const double tries[][2] = {{v, omega}, {0.5 * v, omega}, {0.25 * v, omega}, {0, s.spin_sign != 0 ? spin : omega},
+                             {0, spin}};
   for (const auto& t : tries) {
-    if (time_to_contact(pts, outline_, t[0], t[1], c.margin, c.horizon) > c.horizon) {
+    if (t[0] == 0 && s.spin_sign != 0 && t[1] * s.spin_sign < 0) continue;
+    if (time_to_contact(pts, outline_, t[0], t[1], margin, c.horizon) > c.horizon) {
       out.v = t[0];
       out.omega = t[1];
+      if (t[0] > 0) {
+        s.spin_sign = 0;
+      } else if (s.spin_sign == 0 && std::abs(t[1]) > 1e-9) {
+        s.spin_sign = t[1] < 0 ? -1 : 1;
+        s.spin_turned = 0;
+      }
+      s.spin_theta = odom.theta;
       return true;
     }
   }
   return false;
 }
 
-bool Avoid::back_up(const std::vector<Vec2>& pts, const Repulsion& rep, Output& out) {
+bool Avoid::on_trail(const robot::BasePose& odom, double v, double omega, double t) const {
+  const auto& trail = state_.trail;
+  if (trail.size() < 2) return false;
+  // The pose after t on the arc, then the rear corners in the odometry frame:
+  // each must lie within the body's half width of the trail's polyline.
+  const double th = omega * t;
+  const double x = std::abs(omega) < 1e-9 ? v * t : v / omega * std::sin(th);
+  const double y = std::abs(omega) < 1e-9 ? 0 : v / omega * (1 - std::cos(th));
+  const double c0 = std::cos(odom.theta), s0 = std::sin(odom.theta);
+  const Vec2 at(odom.x + c0 * x - s0 * y, odom.y + s0 * x + c0 * y);
+  const double h = odom.theta + th, ch = std::cos(h), sh = std::sin(h);
+  const double w = outline_.half_width();
+  for (double side : {-1.0, 1.0}) {
+    const Vec2 corner = at + Vec2(ch * outline_.back() - sh * side * w, sh * outline_.back() + ch * side * w);
+    double best = 1e18;
+    for (size_t i = 1; i < trail.size(); ++i) {
+      const Vec2 a = trail[i - 1], ab = trail[i] - a;
+      const double u = std::clamp((corner - a).dot(ab) / std::max(ab.squaredNorm(), 1e-12), 0.0, 1.0);
+      best = std::min(best, (a + u * ab - corner).norm());
+    }
+    if (best > w + config_.margin) return false;
+  }
+  return true;
+}
+
+bool Avoid::back_up(const std::vector<Vec2>& pts, const Repulsion& rep, double margin, const robot::BasePose& odom,
+                    Output& out) {
   const Config& c = config_;
   // Reversing while turning the nose away from the nearest point opens the way ahead.
   const double turn = rep.seen ? -sign(rep.nearest_bearing) * 0.5 * c.omega_max : 0.0;
   for (double w : {turn, 0.0}) {
-    if (time_to_contact(pts, outline_, -c.v_back, w, c.margin, 0.5 * c.horizon) > 0.5 * c.horizon) {
+    if (c.back_up_on_trail && !on_trail(odom, -c.v_back, w, 0.5 * c.horizon)) continue;
+    if (time_to_contact(pts, outline_, -c.v_back, w, margin, 0.5 * c.horizon) > 0.5 * c.horizon) {
       out.v = -c.v_back;
       out.omega = w;
       out.mode = Mode::back_up;
+      state_.spin_sign = 0;
       return true;
     }
   }

@@ -65,8 +65,17 @@ struct AvoidState {
   double follow_since = 0;
   int traps = 0;                 // how many times a follow started (alternates the side)
   double back_up_since = 0;
+  double back_up_nearest = 0;    // clearance when the back-up began: it must not shrink
   Mode before_back_up = Mode::goal;
+  int spin_sign = 0;             // turning on the spot: the way it turns (0: not spinning) ...
+  double spin_turned = 0;        // ... and how far it has turned that way (rad)
+  double spin_theta = 0;         // heading at the last spinning step
   PointMemory memory;
+  // Where C has been (odometry frame, one point per trail_step, the latest
+  // last): the robot's own body swept that corridor, so it is free, and a
+  // back-up stays inside it instead of reversing into what the 180-degree
+  // laser has never seen.
+  std::vector<Vec2> trail;
 };
 
 class Avoid {
@@ -86,8 +95,13 @@ class Avoid {
   void goal_mode(const Input& in, const std::vector<Vec2>& pts, const Repulsion& rep, Output& out);
   void repulse_mode(const Repulsion& rep, Output& out);
   // Picks the safe command closest to heading psi (base frame); false if none.
-  bool drive_toward(double psi, const std::vector<Vec2>& pts, const Repulsion& rep, Output& out);
-  bool back_up(const std::vector<Vec2>& pts, const Repulsion& rep, Output& out);
+  // margin: the sweep's clearance (config's margin, or a tighter one when nothing else is safe).
+  bool drive_toward(double psi, const std::vector<Vec2>& pts, const Repulsion& rep, double margin,
+                    const robot::BasePose& odom, Output& out);
+  bool back_up(const std::vector<Vec2>& pts, const Repulsion& rep, double margin, const robot::BasePose& odom,
+               Output& out);
+  // Whether reversing at (v, omega) for t keeps the footprint's rear corners on the trail.
+  bool on_trail(const robot::BasePose& odom, double v, double omega, double t) const;
   double follow_heading(int side, const Repulsion& rep) const;
 
   Config config_;

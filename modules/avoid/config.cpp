@@ -35,6 +35,7 @@ void validate(const Config& c) {
   positive(c.v_back, "v_back");
   positive(c.accel, "accel");
   non_negative(c.margin, "margin");
+  non_negative(c.tight_margin, "tight_margin");
   positive(c.horizon, "horizon");
   positive(c.slow_distance, "slow_distance");
   positive(c.goal_tolerance, "goal_tolerance");
@@ -50,12 +51,14 @@ void validate(const Config& c) {
   positive(c.seen_half_angle, "seen_half_angle");
   positive(c.leave_open, "leave_open");
   positive(c.loop_radius, "loop_radius");
+  positive(c.follow_retreat, "follow_retreat");
   positive(c.progress_distance, "progress_distance");
   positive(c.progress_window, "progress_window");
   positive(c.follow_distance, "follow_distance");
   positive(c.follow_max, "follow_max");
   non_negative(c.leave_margin, "leave_margin");
   positive(c.back_up_time, "back_up_time");
+  non_negative(c.back_up_loss, "back_up_loss");
   non_negative(c.memory_radius, "memory_radius");
   count(c.memory_max, 0, 100000, "memory_max");
 }

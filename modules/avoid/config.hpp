@@ -32,6 +32,9 @@ struct Config {
   // Safety: a command is checked by sweeping the footprint, grown by margin,
   // along its arc for `horizon` seconds against the obstacle points.
   double margin = 0.04;    // m
+  double tight_margin = 0.025; // m: the margin of a last try when nothing is safe with `margin`
+                               // (wedged between posts, a robot that only accepts `margin`
+                               // freezes for good; contact is still excluded)
   double horizon = 0.6;    // s
   double slow_distance = 0.35;  // footprint clearance (m) below which the speed scales down
 
@@ -59,8 +62,13 @@ struct Config {
   double follow_max = 30.0;        // s: then it swaps sides
   double leave_margin = 0.3;       // m: leaves the wall this much closer than it met it ...
   double leave_open = 1.0;         // m: ... with the goal's heading open this far
+  double follow_retreat = 2.0;     // m: a follow that gets this much farther from the goal than
+                                   // where it met the wall swaps sides (it circles a room)
   double loop_radius = 0.4;        // m: back this near where it met the wall: a full loop
   double back_up_time = 1.5;       // s: longest back-up
+  bool back_up_on_trail = true;    // a back-up keeps the rear corners on the way the robot came
+  double back_up_loss = 0.02;      // m: a back-up stops when the clearance shrinks this much
+                                   // (it is backing into what the 180-degree laser never saw)
 
   // Short memory of obstacle points out of the laser's view (m around C).
   double memory_radius = 1.2;
