@@ -137,16 +137,72 @@ TEST(Avoid, WallAheadWithoutProgressStartsFollowingIt) {
   EXPECT_NEAR(a.state().hit_distance, 4, 1e-9);
 }
 
-TEST(Avoid, BoxedInItBacksUp) {
-  Avoid a(Config{}, jackal_like());
+// Posts hugging the front and both front corners: no turn and no forward move is safe.
+test::ScanBuilder boxed_in() {
   test::ScanBuilder s;
-  // Posts hugging the front and both front corners: no turn and no forward move is safe.
   s.wall_across(0.42).wall_along(0.26).wall_along(-0.26);
+  return s;
+}
+
+TEST(Avoid, BoxedInItBacksUpTheWayItCame) {
+  Avoid a(Config{}, jackal_like());
+  const test::ScanBuilder s = boxed_in();
+  // It drove in straight along x: the corridor behind it is its own trail.
+  Output o;
+  for (int i = 0; i <= 12; ++i) {
+    Input in = at(0.1 * i, s, {-0.6 + 0.05 * i, 0, 0});
+    in.goal = Vec2(4, 0.5);
+    o = a.step(in);
+  }
+  EXPECT_EQ(o.mode, Mode::back_up);
+  EXPECT_LT(o.v, 0);
+}
+
+TEST(Avoid, BoxedInWhereItNeverWasItDoesNotReverseBlind) {
+  // Set down boxed in (no trail behind it): what is behind a 180-degree
+  // laser is unknown, so it does not reverse into it.
+  Avoid a(Config{}, jackal_like());
+  const test::ScanBuilder s = boxed_in();
   Input in = at(0, s);
   in.goal = Vec2(4, 0.5);
   const Output o = a.step(in);
-  EXPECT_EQ(o.mode, Mode::back_up);
-  EXPECT_LT(o.v, 0);
+  EXPECT_NE(o.mode, Mode::back_up);
+  EXPECT_GE(o.v, 0);
+  // Turned askew to its trail, it does not reverse off it either.
+  Avoid b(Config{}, jackal_like());
+  Output ob;
+  for (int i = 0; i <= 12; ++i) {
+    Input bin = at(0.1 * i, s, {-0.6 + 0.05 * i, 0, i == 12 ? 1.2 : 0.0});
+    bin.goal = Vec2(4, 0.5);
+    ob = b.step(bin);
+  }
+  EXPECT_NE(ob.mode, Mode::back_up);
+}
+
+TEST(Avoid, FollowThatLeadsAwayFromTheGoalSwapsSides) {
+  Config c;
+  Avoid a(c, jackal_like());
+  test::ScanBuilder s;
+  s.wall_across(0.6);
+  Input in = at(0, s);
+  in.goal = Vec2(4, 0);
+  Mode mode = Mode::idle;
+  double t = 0;
+  for (; t <= c.progress_window + 0.5; t += 0.1) {
+    in.time = t;
+    mode = a.step(in).mode;
+  }
+  ASSERT_EQ(mode, Mode::follow_right);
+  // The boundary leads it away from the goal (odometry moves it back), 0.5 m
+  // farther and then 2.6 m farther than where it met the wall (the limit: 2 m).
+  ASSERT_LT(c.follow_retreat, 2.5);
+  in.time = t += 0.1;
+  in.odom = {-0.5, 0, 0};
+  EXPECT_EQ(a.step(in).mode, Mode::follow_right);
+  in.time = t += 0.1;
+  in.odom = {-2.6, 0, 0};
+  mode = a.step(in).mode;
+  EXPECT_EQ(mode, Mode::follow_left);
 }
 
 TEST(Avoid, BadInputIsAnErrorNotACrash) {
