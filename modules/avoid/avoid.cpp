@@ -163,6 +163,7 @@ void Avoid::goal_mode(const Input& in, const std::vector<Vec2>& pts, const Repul
     s.hit_point = here;
     s.left_hit = false;
     s.follow_since = in.time;
+    s.retreat_allowed = c.follow_retreat;
   }
   if ((mode == Mode::follow_left || mode == Mode::follow_right)) {
     if (dist < s.hit_distance - c.leave_margin && goal_open) {
@@ -176,9 +177,12 @@ void Avoid::goal_mode(const Input& in, const std::vector<Vec2>& pts, const Repul
       if (from_hit > 2.5 * c.loop_radius) s.left_hit = true;
       // Also when the boundary leads away from the goal: in a walled room (BARN's
       // start area) the boundary is a loop around the room, and the side that
-      // retreats is the one that circles it.
-      if ((s.left_hit && from_hit < c.loop_radius) || in.time - s.follow_since > c.follow_max ||
-          dist > s.hit_distance + c.follow_retreat) {
+      // retreats is the one that circles it. Each such swap doubles the retreat
+      // allowed (a zig-zag search of the boundary): a deep cup's arm, longer
+      // than the first allowance, is still gone around on a later try.
+      const bool retreat = dist > s.hit_distance + s.retreat_allowed;
+      if (retreat) s.retreat_allowed *= 2;
+      if ((s.left_hit && from_hit < c.loop_radius) || in.time - s.follow_since > c.follow_max || retreat) {
         mode = mode == Mode::follow_left ? Mode::follow_right : Mode::follow_left;
         s.follow_since = in.time;
         s.left_hit = false;

@@ -63,6 +63,7 @@ struct AvoidState {
   Vec2 hit_point{0, 0};          // where (odometry frame),
   bool left_hit = false;         // and whether it has been left since
   double follow_since = 0;
+  double retreat_allowed = 0;    // how much farther from the goal than the hit a follow may go
   int traps = 0;                 // how many times a follow started (alternates the side)
   double back_up_since = 0;
   double back_up_nearest = 0;    // clearance when the back-up began: it must not shrink

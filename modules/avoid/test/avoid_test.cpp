@@ -203,6 +203,13 @@ TEST(Avoid, FollowThatLeadsAwayFromTheGoalSwapsSides) {
   in.odom = {-2.6, 0, 0};
   mode = a.step(in).mode;
   EXPECT_EQ(mode, Mode::follow_left);
+  // The other side may retreat twice as far (a zig-zag search of the boundary).
+  in.time = t += 0.1;
+  in.odom = {-2 * c.follow_retreat + 0.2, 0, 0};
+  EXPECT_EQ(a.step(in).mode, Mode::follow_left);
+  in.time = t += 0.1;
+  in.odom = {-2 * c.follow_retreat - 0.2, 0, 0};
+  EXPECT_EQ(a.step(in).mode, Mode::follow_right);
 }
 
 TEST(Avoid, BadInputIsAnErrorNotACrash) {
