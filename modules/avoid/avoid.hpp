@@ -4,7 +4,7 @@
 // the time, the repulsive force, the nearest obstacle and the base's
 // repulsive velocities q_r^rep; with a goal, a goal-directed mode that drives
 // there on its own. No LCM, no clock: time and pose are inputs, and all state
-// (mode, hysteresis, progress monitor, point memory) is in AvoidState.
+// (mode, hysteresis, progress monitor, point memory, trail) is in AvoidState.
 //
 // Modes (README.md says why each exists):
 //  - idle: no obstacle within the influence distance, no goal: q_rep = 0.
