@@ -4,7 +4,7 @@
 // the time, the repulsive force, the nearest obstacle and the base's
 // repulsive velocities q_r^rep; with a goal, a goal-directed mode that drives
 // there on its own. No LCM, no clock: time and pose are inputs, and all state
-// (mode, hysteresis, progress monitor, point memory) is in AvoidState.
+// (mode, hysteresis, progress monitor, point memory, trail) is in AvoidState.
 //
 // Modes (README.md says why each exists):
 //  - idle: no obstacle within the influence distance, no goal: q_rep = 0.
@@ -63,10 +63,20 @@ struct AvoidState {
   Vec2 hit_point{0, 0};          // where (odometry frame),
   bool left_hit = false;         // and whether it has been left since
   double follow_since = 0;
+  double retreat_allowed = 0;    // how much farther from the goal than the hit a follow may go
   int traps = 0;                 // how many times a follow started (alternates the side)
   double back_up_since = 0;
+  double back_up_nearest = 0;    // clearance when the back-up began: it must not shrink
   Mode before_back_up = Mode::goal;
+  int spin_sign = 0;             // turning on the spot: the way it turns (0: not spinning) ...
+  double spin_turned = 0;        // ... and how far it has turned that way (rad)
+  double spin_theta = 0;         // heading at the last spinning step
   PointMemory memory;
+  // Where C has been (odometry frame, one point per trail_step, the latest
+  // last): the robot's own body swept that corridor, so it is free, and a
+  // back-up stays inside it instead of reversing into what the 180-degree
+  // laser has never seen.
+  std::vector<Vec2> trail;
 };
 
 class Avoid {
@@ -86,8 +96,13 @@ class Avoid {
   void goal_mode(const Input& in, const std::vector<Vec2>& pts, const Repulsion& rep, Output& out);
   void repulse_mode(const Repulsion& rep, Output& out);
   // Picks the safe command closest to heading psi (base frame); false if none.
-  bool drive_toward(double psi, const std::vector<Vec2>& pts, const Repulsion& rep, Output& out);
-  bool back_up(const std::vector<Vec2>& pts, const Repulsion& rep, Output& out);
+  // margin: the sweep's clearance (config's margin, or a tighter one when nothing else is safe).
+  bool drive_toward(double psi, const std::vector<Vec2>& pts, const Repulsion& rep, double margin,
+                    const robot::BasePose& odom, Output& out);
+  bool back_up(const std::vector<Vec2>& pts, const Repulsion& rep, double margin, const robot::BasePose& odom,
+               Output& out);
+  // Whether reversing at (v, omega) for t keeps the footprint's rear corners on the trail.
+  bool on_trail(const robot::BasePose& odom, double v, double omega, double t) const;
   double follow_heading(int side, const Repulsion& rep) const;
 
   Config config_;
