@@ -212,7 +212,7 @@ void MissionRun::publish_ack(int64_t tick) {
   // need, and on the next step when it has just sent requests (their replies
   // are then acted on one step later, as when every step was a tick).
   const int64_t sent_mark = client_.next_request_id();
-  ack.next_utime = sent_mark != acked_request_mark_ && acted_ ? acted_->utime + 1 : -1;
+  ack.next_utime = sent_mark != acked_request_mark_ && state_.acted() ? state_.acted()->utime + 1 : -1;
   acked_request_mark_ = sent_mark;
   bus_.publish(rt::kAckChannel, ack);
 }
