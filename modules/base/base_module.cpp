@@ -4,11 +4,13 @@
 #include <memory>
 
 #include <hibre/base_limits_t.hpp>
+#include <hibre/base_safety_t.hpp>
 #include <hibre/base_velocity_t.hpp>
 #include <hibre/empty_t.hpp>
 #include <hibre/hw_encoders_t.hpp>
 #include <hibre/hw_motors_t.hpp>
 #include <hibre/odometry_t.hpp>
+#include <hibre/scan_t.hpp>
 #include <hibre/text_t.hpp>
 #include <hibre/wheel_command_t.hpp>
 
@@ -42,6 +44,12 @@ struct Ports {
   rt::Poster<hibre::odometry_t> odometry;
   rt::Input<hibre::wheel_command_t> command;
   rt::Input<hibre::hw_encoders_t> encoders;
+  // The safety layer (safety.hpp).
+  rt::Param<bool> safety;
+  rt::Param<double> stop_margin, slowdown_distance, slowdown_speed, reaction_s, scan_timeout_s;
+  rt::Param<double> laser_x, laser_y, laser_yaw;
+  rt::Input<hibre::scan_t> scan;
+  rt::Poster<hibre::base_safety_t> safety_poster;
 };
 
 // A limit parameter: 0 means the robot's physical limit; a larger value than
@@ -67,6 +75,15 @@ void configure(rt::Context& ctx, const Ports& io) {
   l.wheel_accel_max = effective(io.max_wheel_accel.get(), phys.wheel_accel_max);
   l.pan_rate_max = effective(io.max_pan_rate.get(), phys.pan_rate_max);
   st.driver.set_limits(l);
+  SafetyConfig c;
+  c.enabled = io.safety.get();
+  c.stop_margin = io.stop_margin.get();
+  c.slowdown_distance = io.slowdown_distance.get();
+  c.slowdown_speed = io.slowdown_speed.get();
+  c.reaction_s = io.reaction_s.get();
+  c.scan_timeout_s = io.scan_timeout_s.get();
+  c.laser = {io.laser_x.get(), io.laser_y.get(), io.laser_yaw.get()};
+  st.driver.set_safety(c);  // each value was validated on its own: this cannot throw
 }
 
 void fill(rt::Context& ctx, hibre::odometry_t& o) {
@@ -104,6 +121,25 @@ void read_inputs(rt::Context& ctx, const Ports& io) {
     // The watchdog counts from this period: when the task first sees the command.
     if (!st.driver.on_command({c->q_ri, c->q_le, c->q_pan}, ctx.now_utime())) ++st.bad_commands;
   }
+  if (const auto* s = io.scan.take_new()) {
+    const int n = std::max<int>(0, s->n);
+    const std::vector<float> ranges(s->ranges.begin(), s->ranges.begin() + std::min<size_t>(n, s->ranges.size()));
+    const std::vector<bool> valid(s->valid.begin(), s->valid.begin() + std::min<size_t>(n, s->valid.size()));
+    st.driver.on_scan(scan_points(ranges, valid, s->angle_min, s->angle_increment, st.driver.safety().laser),
+                      ctx.now_utime());
+  }
+}
+
+void publish_safety(rt::Context& ctx, const Ports& io, const SafetyVerdict& v) {
+  const Driver& d = base(ctx).driver;
+  hibre::base_safety_t m{};
+  m.enabled = d.safety().enabled;
+  m.state = to_string(v.state);
+  m.scale = v.scale;
+  m.free_distance = std::isinf(v.free_distance) ? -1 : v.free_distance;
+  m.points = static_cast<int32_t>(d.scan_points().size());
+  m.scan_age_s = d.scan_utime() < 0 ? -1 : static_cast<double>(ctx.now_utime() - d.scan_utime()) * 1e-6;
+  io.safety_poster.publish(m);
 }
 
 void every_period(rt::Context& ctx, const Ports& io) {
@@ -121,6 +157,7 @@ void every_period(rt::Context& ctx, const Ports& io) {
   o.watchdog_tripped = out.watchdog_tripped;
   o.command_source = to_string(out.source);
   io.odometry.publish(o);
+  publish_safety(ctx, io, out.safety);
 }
 
 class SetVelocity : public rt::Activity<hibre::base_velocity_t, hibre::odometry_t> {
@@ -205,6 +242,29 @@ rt::ModuleSpec make_spec() {
                                          "wheel and pan velocity command (servo, avoid or a user)"),
       spec.input<hibre::hw_encoders_t>("encoders", kDefaultEncodersChannel,
                                        "wheel angles and speeds, pan angle and rate (hardware)"),
+      spec.param<bool>("safety", true,
+                       "the safety layer: cap any command so that the footprint stops before a laser point"),
+      spec.param<double>("safety_stop_margin", 0.05, "gap kept between the footprint and a point (m)",
+                         rt::validators::in_range(0.005, 1)),
+      spec.param<double>("safety_slowdown_distance", 0.5,
+                         "free arc length under which the speed is capped to safety_slowdown_speed (m)",
+                         rt::validators::in_range(0, 10)),
+      spec.param<double>("safety_slowdown_speed", 0.3, "speed cap in the slowdown zone (m/s)",
+                         rt::validators::in_range(0.01, 10)),
+      spec.param<double>("safety_reaction_s", 0.1,
+                         "time travelled at the current speed before braking starts: the scan's age, a period (s)",
+                         rt::validators::in_range(0, 2)),
+      spec.param<double>("safety_scan_timeout_s", 0.5, "an older scan is not used: the layer is inactive (s)",
+                         rt::validators::in_range(0.01, 10)),
+      spec.param<double>("laser_x", 0.0, "the laser's position in the base frame, forward (m)",
+                         rt::validators::in_range(-5, 5)),
+      spec.param<double>("laser_y", 0.0, "the laser's position in the base frame, left (m)",
+                         rt::validators::in_range(-5, 5)),
+      spec.param<double>("laser_yaw", 0.0, "the laser's yaw in the base frame (rad)",
+                         rt::validators::in_range(-M_PI, M_PI)),
+      spec.input<hibre::scan_t>("scan", kDefaultScanChannel, "validated laser scans, for the safety layer"),
+      spec.poster<hibre::base_safety_t>("safety",
+                                        "the safety layer's state, scale and free distance; every period"),
   });
   spec.exception(kDisabled, "the base is disabled (SetVelocity refused, or ended by Disable)")
       .exception(kLimit, "the requested velocity is beyond the current limits")

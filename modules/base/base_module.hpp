@@ -7,7 +7,9 @@
 //   inputs   command   hibre.wheel_command_t  HIBRE/servo/command
 //            encoders  hibre.hw_encoders_t    HIBRE_HW/encoders
 //   output   motors    hibre.hw_motors_t      HIBRE_HW/motors, every period
+//            scan      hibre.scan_t           HIBRE/sick/scan (the safety layer)
 //   poster   odometry  hibre.odometry_t       HIBRE/base/odometry, every period
+//            safety    hibre.base_safety_t    HIBRE/base/safety, every period
 //   period   10 ms
 #include <string>
 
@@ -20,6 +22,7 @@ namespace hibre::base {
 inline const char* const kDefaultMotorsChannel = "HIBRE_HW/motors";
 inline const char* const kDefaultCommandChannel = "HIBRE/servo/command";
 inline const char* const kDefaultEncodersChannel = "HIBRE_HW/encoders";
+inline const char* const kDefaultScanChannel = "HIBRE/sick/scan";
 
 // Exceptions of the base's services (besides the runtime's).
 inline const char* const kDisabled = "disabled";  // SetVelocity while disabled, or ended by Disable

@@ -3,6 +3,7 @@
 #include <cmath>
 #include <sstream>
 #include <stdexcept>
+#include <utility>
 
 namespace hibre::base {
 
@@ -70,6 +71,16 @@ bool Driver::on_command(const robot::WheelCommand& q, int64_t utime) {
   command_utime_ = utime;
   hold_ = false;
   return true;
+}
+
+void Driver::set_safety(const SafetyConfig& c) {
+  validate(c);
+  safety_ = c;
+}
+
+void Driver::on_scan(std::vector<Eigen::Vector2d> points, int64_t utime) {
+  scan_ = std::move(points);
+  scan_utime_ = utime;
 }
 
 bool Driver::on_encoders(const EncoderReading& e) {
@@ -172,6 +183,16 @@ PeriodOutput Driver::period(int64_t now_utime, double dt) {
       out.source = CommandSource::Input;
     } else {
       out.watchdog_tripped = true;
+    }
+  }
+  const bool scan_fresh =
+      scan_utime_ >= 0 && static_cast<double>(now_utime - scan_utime_) * 1e-6 <= safety_.scan_timeout_s;
+  if (scan_fresh) {
+    const double speed_now = robot::to_twist(geometry_, limiter_.last()).v;
+    out.safety = check(geometry_, safety_, scan_, wanted, speed_now, limiter_.limits().wheel_accel_max);
+    if (out.safety.scale < 1) {  // only then: a clear path leaves the command bit for bit
+      wanted.q_ri *= out.safety.scale;
+      wanted.q_le *= out.safety.scale;
     }
   }
   std::optional<double> pan;

@@ -15,12 +15,17 @@
 //    wheel_speed_max / wheel_accel_max seconds (0.6 s for hibre2bis).
 //  Stop and Disable also drop the current input command: the base stays
 //  stopped until a command newer than the stop comes.
+//
+// Safety (safety.hpp): whatever the source, the wanted command is capped
+// from the latest scan's points before the limits, so that the base brakes
+// before a contact; with no scan for scan_timeout_s the layer is inactive.
 #include <cstdint>
 #include <optional>
 #include <string>
 
 #include "base/limiter.hpp"
 #include "base/odometry.hpp"
+#include "base/safety.hpp"
 #include "robot/geometry.hpp"
 #include "robot/kinematics.hpp"
 
@@ -52,6 +57,7 @@ struct PeriodOutput {
   robot::WheelCommand motors;  // after the limits: what the motors get
   CommandSource source = CommandSource::None;
   bool watchdog_tripped = false;  // an input command came, but longer ago than the watchdog
+  SafetyVerdict safety;           // what the safety layer did to the wanted command
 };
 
 enum class DrivePhase {
@@ -75,6 +81,8 @@ class Driver {
   void set_geometry(const robot::Geometry& g);
   void set_limits(const Limits& l);       // std::invalid_argument unless check_within(physical)
   void set_watchdog(double watchdog_s);   // std::invalid_argument unless finite and > 0
+  void set_safety(const SafetyConfig& c);  // std::invalid_argument (validate)
+  const SafetyConfig& safety() const { return safety_; }
   const robot::Geometry& geometry() const { return geometry_; }
   const Limits& limits() const { return limiter_.limits(); }
   Limits physical_limits() const { return limits_of(geometry_); }
@@ -83,6 +91,8 @@ class Driver {
   // not finite is ignored and returns false.
   bool on_command(const robot::WheelCommand& q, int64_t utime);
   bool on_encoders(const EncoderReading& e);
+  // The latest scan's points in B (scan_points), seen at utime.
+  void on_scan(std::vector<Eigen::Vector2d> points, int64_t utime);
 
   // Services.
   void enable();
@@ -106,6 +116,8 @@ class Driver {
   const std::optional<EncoderReading>& encoders() const { return encoders_; }
   const robot::WheelCommand& last_command() const { return limiter_.last(); }
   double watchdog_s() const { return watchdog_s_; }
+  const std::vector<Eigen::Vector2d>& scan_points() const { return scan_; }
+  int64_t scan_utime() const { return scan_utime_; }
 
  private:
   struct Drive {
@@ -127,6 +139,9 @@ class Driver {
   int64_t command_utime_ = 0;
   bool hold_ = false;  // after Stop/Disable: wait for a newer command
   std::optional<EncoderReading> encoders_;
+  SafetyConfig safety_;
+  std::vector<Eigen::Vector2d> scan_;
+  int64_t scan_utime_ = -1;  // < 0: no scan yet
   std::optional<Drive> drive_;
   uint64_t next_token_ = 1;
 };
