@@ -58,3 +58,16 @@ target_link_libraries(hibre-bench-barn-core PRIVATE hibre_barn hibre_barn_bench 
 target_compile_definitions(hibre-bench-barn-core PRIVATE
   HIBRE_BARN_DATA_DIR="${PROJECT_SOURCE_DIR}/sim/worlds/barn")
 hibre_warnings(hibre-bench-barn-core)
+
+# BARN on the whole stack (`./hibre bench barn`): every trial a real `hibre
+# run`, judged from its log's ground truth (bench/barn/campaign.hpp).
+add_library(hibre_barn_campaign STATIC barn/campaign.cpp barn/truth_log.cpp)
+target_link_libraries(hibre_barn_campaign PUBLIC hibre_barn nlohmann_json::nlohmann_json PRIVATE hibre_lcmtypes)
+hibre_warnings(hibre_barn_campaign)
+add_executable(hibre-bench-barn barn/barn_runner_main.cpp)
+target_link_libraries(hibre-bench-barn PRIVATE hibre_barn_campaign CLI11::CLI11)
+target_compile_definitions(hibre-bench-barn PRIVATE HIBRE_BARN_DATA_DIR="${PROJECT_SOURCE_DIR}/sim/worlds/barn")
+hibre_warnings(hibre-bench-barn)
+hibre_gtest(hibre_barn_campaign_test barn/test/campaign_test.cpp)
+target_link_libraries(hibre_barn_campaign_test PRIVATE hibre_barn_campaign)
+target_compile_definitions(hibre_barn_campaign_test PRIVATE HIBRE_BARN_DATA_DIR="${PROJECT_SOURCE_DIR}/sim/worlds/barn")
