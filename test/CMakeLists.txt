@@ -35,3 +35,5 @@ hibre_process_test(process.sim_motor_limits sim/test_sim_motor_limits.py)
 hibre_process_test(process.sim_bad_input sim/test_sim_bad_input.py)
 # Issue 10: the base's safety layer (a user's full-speed command at a wall).
 hibre_process_test(process.nav_barn.safety_wall nav_barn/test_safety_wall.py)
+# Issue 10: `hibre bench barn` on a small grid file, shards and merge.
+hibre_process_test(process.nav_barn.bench_barn nav_barn/test_bench_barn.py)
