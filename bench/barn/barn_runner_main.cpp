@@ -34,7 +34,7 @@ namespace fs = std::filesystem;
 struct Options {
   std::string grids = std::string(HIBRE_BARN_DATA_DIR) + "/barn_grids_300.txt";
   std::string meta = std::string(HIBRE_BARN_DATA_DIR) + "/barn_meta.json";
-  std::string worlds, out, shard = "1/1", mission = "barn-straight", robot = "jackal";
+  std::string worlds, out, shard = "1/1", mission = "barn", robot = "jackal";
   int trials = 1, jobs = 2;
   uint32_t seed = 1;
 };

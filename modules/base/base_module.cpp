@@ -42,7 +42,7 @@ struct Ports {
   rt::Param<double> watchdog_s, max_wheel_speed, max_wheel_accel, max_pan_rate;
   rt::Output<hibre::hw_motors_t> motors;
   rt::Poster<hibre::odometry_t> odometry;
-  rt::Input<hibre::wheel_command_t> command;
+  rt::Input<hibre::wheel_command_t> command, goal_command;
   rt::Input<hibre::hw_encoders_t> encoders;
   // The safety layer (safety.hpp).
   rt::Param<bool> safety;
@@ -117,9 +117,14 @@ void read_inputs(rt::Context& ctx, const Ports& io) {
                                 e->right_wheel_speed, e->left_wheel_speed, e->pan_rate}))
       ++st.bad_encoders;
   }
-  if (const auto* c = io.command.take_new()) {
-    // The watchdog counts from this period: when the task first sees the command.
-    if (!st.driver.on_command({c->q_ri, c->q_le, c->q_pan}, ctx.now_utime())) ++st.bad_commands;
+  // Two command inputs, the newest wins (the goal's when both came this
+  // period): a go-to-goal (avoid's goal mode) and then the servo take turns
+  // without remapping the base between two tasks.
+  for (const auto* in : {&io.command, &io.goal_command}) {
+    if (const auto* c = in->take_new()) {
+      // The watchdog counts from this period: when the task first sees the command.
+      if (!st.driver.on_command({c->q_ri, c->q_le, c->q_pan}, ctx.now_utime())) ++st.bad_commands;
+    }
   }
   if (const auto* s = io.scan.take_new()) {
     const int n = std::max<int>(0, s->n);
@@ -240,6 +245,9 @@ rt::ModuleSpec make_spec() {
                                      "every period"),
       spec.input<hibre::wheel_command_t>("command", kDefaultCommandChannel,
                                          "wheel and pan velocity command (servo, avoid or a user)"),
+      spec.input<hibre::wheel_command_t>("goal_command", kDefaultGoalCommandChannel,
+                                         "wheel command of a go-to-goal (avoid's goal mode); the newest "
+                                         "of command and goal_command drives"),
       spec.input<hibre::hw_encoders_t>("encoders", kDefaultEncodersChannel,
                                        "wheel angles and speeds, pan angle and rate (hardware)"),
       spec.param<bool>("safety", true,
@@ -315,7 +323,7 @@ rt::ModuleSpec make_spec() {
       "Statistics", "inputs seen and ignored as not finite, the robot in force, as JSON",
       [io](rt::Context& ctx, const Empty&, hibre::text_t& out) {
         const State& s = base(ctx);
-        out.text = nlohmann::json{{"commands", io->command.count()},
+        out.text = nlohmann::json{{"commands", io->command.count() + io->goal_command.count()},
                                   {"bad_commands", s.bad_commands},
                                   {"encoders", io->encoders.count()},
                                   {"bad_encoders", s.bad_encoders},

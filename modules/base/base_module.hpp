@@ -5,6 +5,7 @@
 // driver.hpp (limiter.hpp, odometry.hpp).
 //
 //   inputs   command   hibre.wheel_command_t  HIBRE/servo/command
+//            goal_command hibre.wheel_command_t HIBRE/avoid/command (the newest command drives)
 //            encoders  hibre.hw_encoders_t    HIBRE_HW/encoders
 //   output   motors    hibre.hw_motors_t      HIBRE_HW/motors, every period
 //            scan      hibre.scan_t           HIBRE/sick/scan (the safety layer)
@@ -21,6 +22,7 @@ namespace hibre::base {
 
 inline const char* const kDefaultMotorsChannel = "HIBRE_HW/motors";
 inline const char* const kDefaultCommandChannel = "HIBRE/servo/command";
+inline const char* const kDefaultGoalCommandChannel = "HIBRE/avoid/command";
 inline const char* const kDefaultEncodersChannel = "HIBRE_HW/encoders";
 inline const char* const kDefaultScanChannel = "HIBRE/sick/scan";
 
