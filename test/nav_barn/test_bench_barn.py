@@ -1,9 +1,10 @@
-"""`hibre bench barn` on a grid file of its own, as a user runs it: two
+"""`hibre bench barn` as a user runs it. On a grid file of its own: two
 worlds (an open one, where the straight drive reaches the goal, and one with a
 row of cylinders across the way, where the base's safety layer stops it
 short: a timeout, no collision), each trial a real `hibre run` of the
 barn-straight mission; then the same as two shards and their merge, which
-must give the same barn.json figures. Bad input is refused with exit 2."""
+must give the same barn.json figures. On BARN's own file, two worlds of the
+default mission (go-to-goal with avoid). Bad input is refused with exit 2."""
 import json
 import os
 import subprocess
@@ -32,7 +33,7 @@ class BenchBarn(unittest.TestCase):
                 f.write(f"# world {i}\n" + "\n".join(rows) + "\n")
 
     def run_ok(self, *args):
-        r = bench("--grids", self.grids, *args)
+        r = bench("--grids", self.grids, "--mission", "barn-straight", *args)
         self.assertEqual(r.returncode, 0, r.stdout + r.stderr)
         return r
 
@@ -69,6 +70,23 @@ class BenchBarn(unittest.TestCase):
         # The lockstep runs repeat: each trial's figures are the whole run's.
         self.assertEqual([(w["outcome"], w["time"], w["path_length"]) for w in merged["worlds"]],
                          [(w["outcome"], w["time"], w["path_length"]) for w in whole["worlds"]])
+
+    def test_barns_own_worlds_with_go_to_goal(self):
+        out = os.path.join(self.tmp.name, "barn")
+        r = bench("--worlds", "0,6", "--out", out)
+        self.assertEqual(r.returncode, 0, r.stdout + r.stderr)
+        j = json.load(open(os.path.join(out, "barn.json")))
+        self.assertEqual(j["mission"], "barn")
+        self.assertEqual([(w["world"], w["trial"]) for w in j["worlds"]], [(0, 0), (6, 0)])
+        for w in j["worlds"]:
+            self.assertIn(w["outcome"], ("success", "collision", "timeout"), w)
+            summary = json.load(open(os.path.join(w["run_dir"], "summary.json")))
+            self.assertEqual(summary["world"].endswith(f"barn_{w['world']}.yaml"), True, summary["world"])
+            # The judge's path is the truth's up to the outcome: never more than the run's.
+            self.assertLessEqual(w["path_length"], summary["path_length_m"] + 0.05)
+            self.assertGreaterEqual(w["reference_length"], 9.99)  # our A*: no shorter than the 10 m line
+        rates = j["success_rate"] + j["collision_rate"] + j["timeout_rate"]
+        self.assertAlmostEqual(rates, 1.0)
 
     def test_bad_input_is_refused_with_the_file_and_line(self):
         bad = os.path.join(self.tmp.name, "bad.txt")
