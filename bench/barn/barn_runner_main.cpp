@@ -36,6 +36,7 @@ struct Options {
   std::string meta = std::string(HIBRE_BARN_DATA_DIR) + "/barn_meta.json";
   std::string worlds, out, shard = "1/1", mission = "barn", robot = "jackal";
   int trials = 1, jobs = 2;
+  bool drop_logs = false;
   uint32_t seed = 1;
 };
 
@@ -103,6 +104,8 @@ int run_campaign(const Options& o) {
     const auto truth = barn::read_truth((run_dir / "run.lcmlog").string(), &error);
     results[i] = barn::judge(t, truth, protocol, reference[t.world]);
     results[i].run_dir = run_dir.string();
+    // A camera run logs ~3 MB per simulated second: once judged, the log may go.
+    if (o.drop_logs) fs::remove(run_dir / "run.lcmlog");
     const int code = WIFEXITED(status) ? WEXITSTATUS(status) : 128 + WTERMSIG(status);
     if (code >= 2) results[i].message = "hibre run exited " + std::to_string(code) + " (see " + t.name + ".txt)";
     if (!error.empty()) results[i].message += (results[i].message.empty() ? "" : "; ") + error;
@@ -165,6 +168,7 @@ int main(int argc, char** argv) {
   app.add_option("--shard", o.shard, "run only shard K of N of the trials (merge the parts after)");
   app.add_option("--mission", o.mission, "the mission of a trial (a name in supervisor/missions/ or a file)");
   app.add_option("--robot", o.robot, "the robot preset of the worlds");
+  app.add_flag("--drop-logs", o.drop_logs, "delete each trial's run.lcmlog once judged (keeps summary.json)");
   app.add_option("--jobs", o.jobs, "trials at once")->check(CLI::Range(1, 64));
   std::string merge_out;
   std::vector<std::string> parts;

@@ -41,7 +41,9 @@ std::vector<RunPlan> plan_trials(const std::vector<int>& worlds, int trials, uin
                                    const Shard& shard);
 
 // The world file of a trial: the grid `index` of `grids` (an absolute path),
-// the robot preset, the protocol's start and goal.
+// the robot preset, the protocol's start and goal, and a 4-dot target plate
+// kPlateBehindGoal behind the goal (for the servo's last leg).
+inline constexpr double kPlateBehindGoal = 1.5;  // m, along the start-to-goal line
 std::string world_file_text(const std::string& grids, int index, const std::string& robot, const Protocol& p);
 
 // One sample of the simulator's ground truth.
