@@ -40,7 +40,12 @@ struct Options {
   uint32_t seed = 1;
 };
 
-std::string self_dir() { return fs::canonical("/proc/self/exe").parent_path().string(); }
+// Read once, at the start: a rebuild during a long campaign replaces the
+// executable, and /proc/self/exe then names a deleted file.
+const std::string& self_dir() {
+  static const std::string dir = fs::canonical("/proc/self/exe").parent_path().string();
+  return dir;
+}
 
 void write_file(const fs::path& p, const std::string& text) {
   std::ofstream f(p);
@@ -109,6 +114,16 @@ int run_campaign(const Options& o) {
     const int code = WIFEXITED(status) ? WEXITSTATUS(status) : 128 + WTERMSIG(status);
     if (code >= 2) results[i].message = "hibre run exited " + std::to_string(code) + " (see " + t.name + ".txt)";
     if (!error.empty()) results[i].message += (results[i].message.empty() ? "" : "; ") + error;
+    // Why a run ended short of the goal is the mission's outcome (an
+    // exception's name, a timeout, a dead module): said beside BARN's.
+    if (results[i].outcome != "success") {
+      std::ifstream f(run_dir / "summary.json");
+      const nlohmann::json sm = nlohmann::json::parse(f, nullptr, false);
+      if (sm.is_object() && sm.contains("outcome") && sm["outcome"].is_string()) {
+        const std::string why = "mission: " + sm["outcome"].get<std::string>();
+        results[i].message = results[i].message.empty() ? why : why + "; " + results[i].message;
+      }
+    }
     ++done;
     std::fprintf(stderr, "[%zu/%zu] world %d trial %d: %s in %.1f s%s\n", done, plan.size(), t.world, t.trial,
                  results[i].outcome.c_str(), results[i].time,
@@ -177,6 +192,7 @@ int main(int argc, char** argv) {
   merge->add_option("PARTS", parts, "barn.json files of the shards")->required();
   CLI11_PARSE(app, argc, argv);
   try {
+    self_dir();
     if (*merge) return run_merge(merge_out, parts);
     return run_campaign(o);
   } catch (const robot::FileError& e) {

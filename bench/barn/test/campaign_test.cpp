@@ -93,6 +93,8 @@ TEST(Campaign, TheWorldFileNamesTheGridAndTheProtocolsPoses) {
   EXPECT_NE(text.find("\"/data/my grids.txt\""), std::string::npos);
   EXPECT_NE(text.find("\"world\": 17"), std::string::npos);
   EXPECT_NE(text.find("\"preset\": \"jackal\""), std::string::npos);
+  EXPECT_NE(text.find("\"targets\""), std::string::npos);  // the plate behind the goal
+  EXPECT_NE(text.find("14.5"), std::string::npos);            // 1.5 m behind y = 13
 }
 
 }  // namespace
