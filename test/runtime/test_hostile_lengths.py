@@ -177,7 +177,7 @@ class NoPacketStallsAModule(unittest.TestCase):
 
     def test_every_module_has_its_inputs_attacked(self):
         inputs = {m: sorted(i["name"] for i in self.interfaces[m]["inputs"]) for m in MODULES}
-        self.assertEqual(inputs["base"], ["command", "encoders"])
+        self.assertEqual(inputs["base"], ["command", "encoders", "goal_command", "scan"])
         self.assertEqual(inputs["sick"], ["laser"])
         self.assertEqual(inputs["tracker"], ["image"])
         self.assertEqual(inputs["servo"], ["features", "odometry"])
