@@ -180,7 +180,7 @@ class NoPacketStallsAModule(unittest.TestCase):
         self.assertEqual(inputs["base"], ["command", "encoders", "goal_command", "scan"])
         self.assertEqual(inputs["sick"], ["laser"])
         self.assertEqual(inputs["tracker"], ["image"])
-        self.assertEqual(inputs["servo"], ["features", "odometry"])
+        self.assertEqual(inputs["servo"], ["features", "odometry", "qrep"])
         self.assertEqual(inputs["example"], ["upstream"])
 
 
