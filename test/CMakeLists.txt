@@ -49,3 +49,7 @@ hibre_process_test(process.replay.verify_core replay/test_verify_core.py)
 # obstacles: modules/servo/README.md, "Where the blend stands"): disabled, so
 # that ctest lists them as not run instead of hiding them.
 set_tests_properties(process.nav.fig13 process.nav.utrap process.nav.field PROPERTIES DISABLED TRUE)
+# Issue 10: the base's safety layer (a user's full-speed command at a wall).
+hibre_process_test(process.nav_barn.safety_wall nav_barn/test_safety_wall.py)
+# Issue 10: `hibre bench barn` on a small grid file, shards and merge.
+hibre_process_test(process.nav_barn.bench_barn nav_barn/test_bench_barn.py)
