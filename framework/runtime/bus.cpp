@@ -35,8 +35,8 @@ struct Bus::Subscription {
     // Before the handler, so that no handler decodes or copies it.
     if (rbuf->data_size > max_size) {
       if ((*oversize_dropped)++ == 0)
-        std::fprintf(stderr, "hibre: dropped a message of %u bytes on %s (at most %zu)\n",
-                     rbuf->data_size, channel.c_str(), max_size);
+        spdlog::warn("hibre: dropped a message of {} bytes on {} (at most {}); more are only counted",
+                     rbuf->data_size, channel, max_size);
       return;
     }
     // An exception must not cross LCM's C callback: it would abort the process.

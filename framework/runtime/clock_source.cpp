@@ -1,5 +1,6 @@
 #include "runtime/clock_source.hpp"
 
+#include <spdlog/spdlog.h>
 #include <algorithm>
 #include <chrono>
 #include <cmath>
@@ -54,8 +55,7 @@ ClockSourceResult run_clock_source(ModuleSpec& spec, Bus& bus, const ModuleOptio
         continue;
       }
       for (const auto& dead : clock->step_to(t))
-        std::fprintf(stderr, "hibre-%s: module '%s' stopped acknowledging ticks: declared dead\n",
-                     module.name().c_str(), dead.c_str());
+        spdlog::warn("hibre-{}: module '{}' stopped acknowledging ticks: declared dead", module.name(), dead);
       continue;
     }
     // Real time: sleep until this step's time has come, serving requests.

@@ -1,5 +1,6 @@
 #include "runtime/message_guard.hpp"
 
+#include <spdlog/spdlog.h>
 #include <algorithm>
 #include <cinttypes>
 #include <cstdio>
@@ -32,10 +33,9 @@ const lcmschema::Guard& guard_for(int64_t fingerprint, const char* type_name) {
     // Types with the same fingerprint have the same layout: any one will do.
     const auto types = registry.by_fingerprint(fingerprint);
     if (types.empty()) {
-      std::fprintf(stderr,
-                   "hibre: no schema for the LCM type %s (fingerprint 0x%016" PRIx64
-                   "): every type hibre decodes must be in lcmtypes/\n",
-                   type_name, static_cast<uint64_t>(fingerprint));
+      spdlog::critical("hibre: no schema for the LCM type {} (fingerprint {:#018x}): every type hibre "
+                       "decodes must be in lcmtypes/",
+                       type_name, static_cast<uint64_t>(fingerprint));
       std::abort();
     }
     guard = std::make_unique<lcmschema::Guard>(*types.front(), type_size_limit(*types.front()));
