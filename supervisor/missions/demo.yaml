@@ -1,75 +1,64 @@
-# demo: what `./hibre demo` runs. For now the same mission as
-# drive-square.yaml (a test checks that they stay equal); it becomes the
-# paper's Fig. 14 mission (follow-wall, turn-corner, go-to-object) later.
-description: Drive a 1 m square with timed velocity requests (no sensing in the loop).
-world: empty_room           # sim/worlds/empty_room.yaml (start at x = -2.5 m, facing +x)
-clock: sim                  # lockstep (the default); `wall` for real time
-timeout_s: 60               # the whole mission
+# demo: what `./hibre demo` runs: the most complete mission so far, the same as
+# fig12.yaml (a test checks that they stay equal): every module of the loop its
+# own process, visual servoing with obstacle avoidance and the mu-blend. It
+# becomes the paper's Fig. 14 mission (follow-wall, turn-corner, go-to-object) later.
+description: "Fig. 12: fig05's task through several obstacles, the target in view in every frame."
+world: nav_fig12
+clock: sim
+timeout_s: 180
 seed: 1
 
 modules:
-  - name: sim               # the simulator: the robot's hardware and the world
+  - name: sim               # the robot's hardware and the world (camera 10 frames/s, laser 40 Hz)
     binary: hibre-sim
-  - name: base              # the base driver: velocity limits, watchdog, odometry
+  - name: base              # wheel and pan driver: limits, watchdog, odometry
     binary: hibre-base
-  - name: sick              # the laser driver; not needed to drive, so it may restart
+  - name: sick              # the laser driver: validated scans
     binary: hibre-sick
-    restart: {when: on_failure, max_restarts: 2, initial_delay_s: 0.5}
+  - name: tracker           # the 4-dot target in the camera frames
+    binary: hibre-tracker
+  - name: avoid             # AVOID's repulsive field (repulse mode: no goal): q_r^rep
+    binary: hibre-avoid
+    parameters: {v_max: 0.4, omega_max: 0.8, influence_distance: 0.6}
+  - name: pancomp           # q^rep = (q_r^rep, the pan of eq. 10 with e = 0)
+    binary: hibre-pancomp
+  - name: servo             # eq. 4-7 and the blend (eq. 11-12), commands on HIBRE/servo/command
+    binary: hibre-servo
+    parameters: {mu_scale: 0.3}
 
-# A 1 m square, counter-clockwise: four times a side then a quarter turn.
-# SetVelocity (lcmtypes/base_velocity_t: v [m/s], w [rad/s], pan_rate [rad/s],
-# duration_s [s]) drives at (v, w) and pans at pan_rate for duration_s, then
-# stops, and replies DONE.
 tasks:
-  - name: side-1
-    module: base
-    service: SetVelocity
-    args: {v: 0.25, w: 0.0, pan_rate: 0.0, duration_s: 4.0}        # 1 m straight
-    timeout_s: 6
-  - name: turn-1
-    module: base
-    service: SetVelocity
-    args: {v: 0.0, w: 0.5, pan_rate: 0.0, duration_s: 3.14159265}  # pi/2 to the left
-    timeout_s: 6
-  - name: side-2
-    module: base
-    service: SetVelocity
-    args: {v: 0.25, w: 0.0, pan_rate: 0.0, duration_s: 4.0}        # 1 m straight
-    timeout_s: 6
-  - name: turn-2
-    module: base
-    service: SetVelocity
-    args: {v: 0.0, w: 0.5, pan_rate: 0.0, duration_s: 3.14159265}  # pi/2 to the left
-    timeout_s: 6
-  - name: side-3
-    module: base
-    service: SetVelocity
-    args: {v: 0.25, w: 0.0, pan_rate: 0.0, duration_s: 4.0}        # 1 m straight
-    timeout_s: 6
-  - name: turn-3
-    module: base
-    service: SetVelocity
-    args: {v: 0.0, w: 0.5, pan_rate: 0.0, duration_s: 3.14159265}  # pi/2 to the left
-    timeout_s: 6
-  - name: side-4
-    module: base
-    service: SetVelocity
-    args: {v: 0.25, w: 0.0, pan_rate: 0.0, duration_s: 4.0}        # 1 m straight
-    timeout_s: 6
-  - name: turn-4
-    module: base
-    service: SetVelocity
-    args: {v: 0.0, w: 0.5, pan_rate: 0.0, duration_s: 3.14159265}  # pi/2 to the left
-    timeout_s: 6
+  - name: track-target
+    module: tracker
+    service: Track          # DONE at the first detection; tracking goes on
+    args: {n_dots: 4, threshold: 0, timeout_s: 2.0}
+    timeout_s: 3
+  - name: go-to-object
+    module: servo
+    service: GotoObject
+    args:
+      # The goal view: the 0.2 m square of dots 1 m ahead, centred
+      # (hibre-sim's intrinsics: f = 600 px, centre (320, 240)); points
+      # top-left, top-right, bottom-right, bottom-left, as the tracker orders them.
+      s_star_px: [[260, 180], [380, 180], [380, 300], [260, 300]]
+      z_star: 1.0
+      depth: desired
+      solver: svd
+      gain_shape: diagonal
+      gain_u: {kind: exponential, beta: 2.0, gamma: 10.0, delta: 0.05}
+      gain_v: {kind: exponential, beta: 0.5, gamma: 10.0, delta: 0.1}
+      tolerance_px: 2.0
+      timeout_s: 170
+    timeout_s: 175
 
 on_exception:
-  default: abort            # any exception (or timeout) of any task ends the mission
-
-stop: {module: base, service: Stop}   # sent whenever the mission ends
+  default: abort
 
 success:
   outcome: reached
   max_collisions: 0
-  # Back where it started, by the simulator's ground truth (loose: the base's
-  # acceleration limits shorten each segment a little).
-  max_final_distance_from_start_m: 0.3
+  max_features_out_of_view_frames: 0
+  # The true dots (simulator) against s* at the end: within the tolerance (2 px
+  # per component, so up to 2.8 px per point) and the tracker's error.
+  max_final_feature_error_px: 3.0
+  # Never near touching (the true footprint's clearance, from the simulator).
+  min_clearance_m: 0.05

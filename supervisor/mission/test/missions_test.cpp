@@ -1,5 +1,5 @@
 // The shipped missions (supervisor/missions/*.yaml) are valid, drive-square
-// drives a closed square, demo equals drive-square, and missions and worlds
+// drives a closed square, demo equals fig12, and missions and worlds
 // are found by name.
 #include <gtest/gtest.h>
 #include <unistd.h>
@@ -94,11 +94,11 @@ nlohmann::json essence(const Mission& m) {
   return j;
 }
 
-TEST(Missions, DemoIsDriveSquareForNow) {
+TEST(Missions, DemoIsFig12ForNow) {
   const Mission demo = parse_mission_file(find_mission("demo", kMissions));
-  const Mission square = parse_mission_file(find_mission("drive-square", kMissions));
+  const Mission fig12 = parse_mission_file(find_mission("fig12", kMissions));
   EXPECT_EQ(demo.name, "demo");
-  EXPECT_EQ(essence(demo), essence(square));
+  EXPECT_EQ(essence(demo), essence(fig12));
 }
 
 class TempDir {
