@@ -45,6 +45,7 @@ hibre_process_test(process.replay.fig05 replay/test_replay_fig05.py)
 hibre_process_test(process.replay.drive_square replay/test_replay_drive_square.py)
 hibre_process_test(process.replay.video replay/test_video.py)
 hibre_process_test(process.replay.verify_core replay/test_verify_core.py)
+hibre_process_test(process.replay.verify_loop replay/test_verify_loop.py)
 # Not passing yet (the target is lost while the loop goes around these
 # obstacles: modules/servo/README.md, "Where the blend stands"): disabled, so
 # that ctest lists them as not run instead of hiding them. nav.gap reaches
