@@ -46,7 +46,8 @@ class Video(unittest.TestCase):
         self.assertEqual(r.returncode, 0, r.stdout + r.stderr)
         s = probe(mp4)
         frames = camera_frames(LOG)
-        self.assertEqual(frames, 300)
+        # 30 s at 10 frames/s; the run's end (the supervisor's stop) may come a step later.
+        self.assertIn(frames, (300, 301))
         self.assertEqual(int(s["nb_read_frames"]), frames)
         self.assertEqual(s["codec_name"], "h264")
         num, den = (int(x) for x in s["avg_frame_rate"].split("/"))
