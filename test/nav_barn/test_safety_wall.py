@@ -5,6 +5,7 @@ layer on, the robot slows, stops before contact and the drive still ends
 DONE; with it off (the control case) the same call hits the wall, so the
 scenario can fail."""
 import json
+import time
 import os
 import tempfile
 import unittest
@@ -53,6 +54,10 @@ class WallAhead(unittest.TestCase):
                         json.dumps({"v": FULL_SPEED, "w": 0.0, "pan_rate": 0.0, "duration_s": 3.0}),
                         "--timeout", "60")
                 truth = output(cli("call", "sim", "GetTruth"))
+                # The robot stays where it stopped and the base keeps posting
+                # its state every period: give the watcher time to read the
+                # last ones before it is ended (not a timing assertion).
+                time.sleep(1.5)
                 watch.terminate()
                 seen = [json.loads(line)["value"] for line in watch.communicate(timeout=10)[0].splitlines()]
                 self.assertTrue(seen, "no safety poster seen")
