@@ -5,11 +5,11 @@
 
 #include <nlohmann/json.hpp>
 
-#include "robot/strict_yaml.hpp"
+#include "strict_yaml/strict_map.hpp"
 
 namespace hibre::barn {
 
-using robot::FileError;
+using strict_yaml::FileError;
 
 Protocol load_protocol(const std::string& path) {
   std::ifstream in(path);
