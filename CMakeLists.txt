@@ -68,6 +68,7 @@ set(HIBRE_ALL_PARTS
     libs/strict_yaml libs/checks libs/robot libs/render
     framework/example
     modules/shared modules/base modules/sick modules/tracker modules/servo modules/avoid modules/pancomp
+    modules/lines
     sim supervisor tools bench test)
 # Empty means every part, so that a part added later is built by an existing
 # build folder too (a cached list of parts would leave it out).

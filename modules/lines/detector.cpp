@@ -1,0 +1,83 @@
+#include "lines/detector.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <vector>
+
+#include <opencv2/imgproc.hpp>
+
+namespace hibre::lines {
+
+bool line_of_side(const ImageLine& l, Side side, double min_slope_deg) {
+  const double m = std::sin(min_slope_deg * M_PI / 180);
+  const double c = std::cos(l.theta), s = std::sin(l.theta);
+  if (!(s <= -m)) return false;       // the wall's side is up; not (nearly) vertical
+  if (std::abs(c) < m) return false;  // nearly horizontal: no side to tell
+  return side == Side::left ? c < 0 : c > 0;
+}
+
+double floor_reference(const GrayView& img) {
+  const int rows = std::max(1, img.height / 50);
+  std::vector<uint8_t> v;
+  v.reserve(static_cast<size_t>(rows) * static_cast<size_t>(img.width));
+  for (int r = img.height - rows; r < img.height; ++r) v.insert(v.end(), img.row(r), img.row(r) + img.width);
+  std::nth_element(v.begin(), v.begin() + static_cast<long>(v.size() / 2), v.end());
+  return v[v.size() / 2];
+}
+
+std::optional<Detection> detect_boundary(const GrayView& img, const LineConfig& c) {
+  img.validate("detect_boundary");
+  const DetectorConfig& d = c.detector;
+  const cv::Mat view(img.height, img.width, CV_8UC1, const_cast<uint8_t*>(img.data),
+                     static_cast<size_t>(img.stride));  // read only
+  cv::Mat smooth, edges;
+  if (d.blur_sigma > 0)
+    cv::GaussianBlur(view, smooth, cv::Size(0, 0), d.blur_sigma);
+  else
+    smooth = view;
+  cv::Canny(smooth, edges, d.canny_low, d.canny_high);
+  std::vector<cv::Vec4i> segments;
+  cv::HoughLinesP(edges, segments, 1, M_PI / 180, d.hough_votes, d.hough_min_length, d.hough_max_gap);
+
+  const double floor_gray = floor_reference(img);
+  std::optional<Detection> best;
+  for (const cv::Vec4i& sg : segments) {
+    const Eigen::Vector2d a(sg[0], sg[1]), b(sg[2], sg[3]);
+    if (std::min(a.y(), b.y()) <= c.camera.v0) continue;  // a floor line lies below the horizon
+    const Eigen::Vector2d dir = (b - a).normalized();
+    // The pixel line through the segment, then canonical (normal up).
+    const std::optional<ImageLine> nl = normalized_line(-dir.y(), dir.x(), dir.y() * a.x() - dir.x() * a.y(), c.camera);
+    if (!nl || !line_of_side(*nl, c.side, d.min_slope_deg)) continue;
+    const PixelLine pl = pixel_line(*nl, c.camera);
+    const LineFrame f = line_frame(pl, (a + b) / 2);
+    const double contrast = signed_contrast(img, f, 0, c.probe);
+    if (std::abs(contrast) < c.probe.min_contrast) continue;
+    const double sign = contrast > 0 ? 1.0 : -1.0;
+    const double floor_side = floor_side_gray(img, f, 0, c.probe);
+    if (std::abs(floor_side - floor_gray) > d.floor_tolerance) continue;
+    const Extent e = find_extent(img, f, sign, std::abs(contrast) / 2, c.camera.v0, c.probe, (b - a).norm() / 2);
+    if (!e.found || e.length < d.hough_min_length) continue;
+    if (best && best->extent.length >= e.length) continue;
+    Detection det;
+    det.line = pl;
+    det.frame = f;
+    det.extent = e;
+    det.sign = sign;
+    det.contrast = std::abs(contrast);
+    det.floor_gray = floor_side;
+    best = det;
+  }
+  if (!best) return best;
+  best->candidates = static_cast<int>(segments.size());
+  // The Hough segment's line is good to a pixel; fit the edge itself.
+  if (auto fit = fit_edge(img, best->frame, best->extent, best->sign, 4, 2.0, 5)) {
+    best->line = fit->line;
+    best->frame = line_frame(fit->line, best->frame.at((best->extent.s_near + best->extent.s_far) / 2));
+    const Extent e = find_extent(img, best->frame, best->sign, best->contrast / 2, c.camera.v0, c.probe,
+                                 best->extent.length / 2);
+    if (e.found) best->extent = e;
+  }
+  return best;
+}
+
+}  // namespace hibre::lines

@@ -1,0 +1,190 @@
+#include "lines/line_tracker.hpp"
+
+#include <cmath>
+#include <stdexcept>
+#include <string>
+
+#include <visp3/core/vpException.h>
+#include <visp3/core/vpImage.h>
+#include <visp3/core/vpImagePoint.h>
+#include <visp3/me/vpMe.h>
+#include <visp3/me/vpMeLine.h>
+
+#include "lines/boundary.hpp"
+#include "lines/detector.hpp"
+
+namespace hibre::lines {
+
+namespace {
+
+// A non-owning vpImage over the frame (vpImage's (array, h, w, false)
+// constructor; the tracker never writes to it).
+vpImage<unsigned char> as_vpimage(const tracker::GrayView& g) {
+  return vpImage<unsigned char>(const_cast<unsigned char*>(g.data), static_cast<unsigned int>(g.height),
+                                static_cast<unsigned int>(g.width), false);
+}
+
+bool inside(const Eigen::Vector2d& p, int w, int h, double m) {
+  return p.x() >= m && p.y() >= m && p.x() <= w - 1 - m && p.y() <= h - 1 - m;
+}
+
+}  // namespace
+
+LineTracker::LineTracker(const LineConfig& config) : config_(config), me_(std::make_unique<vpMe>()) {
+  if (const std::string e = validate(config); !e.empty()) throw std::invalid_argument("LineTracker: " + e);
+  if (config.track.me_sample_step * 1.0 < 1) throw std::invalid_argument("LineTracker: me_sample_step < 1");
+  me_->setRange(static_cast<unsigned int>(config.track.me_range));
+  me_->setThreshold(config.track.me_threshold);
+  me_->setSampleStep(config.track.me_sample_step);
+  me_->setMaskSize(static_cast<unsigned int>(config.track.me_mask_size));
+  me_->setMaskNumber(180);
+}
+
+LineTracker::~LineTracker() = default;
+
+void LineTracker::reset() {
+  state_ = LineState::detecting;
+  me_line_.reset();
+}
+
+bool LineTracker::start_moving_edges(const tracker::GrayView& frame, const Eigen::Vector2d& far,
+                                     const Eigen::Vector2d& near) {
+  vpImage<unsigned char> I = as_vpimage(frame);
+  auto line = std::make_unique<vpMeLine>();
+  line->setMe(me_.get());
+  line->setDisplay(vpMeSite::NONE);
+  line->computeRhoSignFromIntensity(false);  // hibre orients the line itself
+  // Two points a little inside the boundary's ends: ViSP's (i, j) is (v, u).
+  const Eigen::Vector2d d = (far - near).normalized() * 2.0;
+  const vpImagePoint ip1((far - d).y(), (far - d).x()), ip2((near + d).y(), (near + d).x());
+  try {
+    line->initTracking(I, ip1, ip2);
+  } catch (const vpException&) {
+    return false;
+  }
+  me_line_ = std::move(line);
+  return true;
+}
+
+std::string LineTracker::measure(const tracker::GrayView& frame, const PixelLine& line, const Eigen::Vector2d& seed,
+                                 double seed_range, LineOutput& out) {
+  const ProbeConfig& pc = config_.probe;
+  const TrackConfig& tc = config_.track;
+  const double threshold = std::max(contrast_ / 2, pc.min_contrast / 2.0);
+  // The guess (the moving edges' line, or the detector's) is good to a few
+  // pixels: fit the edge over its own segment first, then find the
+  // boundary's extent along the fitted line, and fit again over all of it.
+  LineFrame f = line_frame(line, seed);
+  Extent guess;
+  guess.found = true;
+  guess.area = probe_interval(f, frame.width, frame.height, config_.camera.v0, pc);
+  guess.s_near = std::max(-seed_range, guess.area.lo);
+  guess.s_far = std::min(seed_range, guess.area.hi);
+  if (guess.s_far - guess.s_near < 2 * tc.min_sites) return "out_of_view";
+  std::optional<EdgeFit> fit = fit_edge(frame, f, guess, sign_, 6, 2.0, tc.min_sites);
+  if (!fit) return "too_few_edges";
+  f = line_frame(fit->line, seed);
+  Extent e = find_extent(frame, f, sign_, threshold, config_.camera.v0, pc, seed_range);
+  if (!e.found) return "no_contrast";
+  fit = fit_edge(frame, f, e, sign_, 4, 1.0, tc.min_sites);
+  if (!fit) return "too_few_edges";
+  f = line_frame(fit->line, f.at((e.s_near + e.s_far) / 2));
+  e = find_extent(frame, f, sign_, threshold, config_.camera.v0, pc, e.length / 2 + 1);
+  if (!e.found) return "no_contrast";
+  const std::optional<ImageLine> nl = normalized_line(fit->line.A, fit->line.B, fit->line.C, config_.camera);
+  if (!nl || !line_of_side(*nl, config_.side, config_.detector.min_slope_deg)) return "wrong_side";
+  if (e.length < tc.min_length_px) {
+    // The boundary runs out of the frame (the probe area is short) or is cut short.
+    return e.area.hi - e.area.lo < tc.min_length_px ? "out_of_view" : "too_short";
+  }
+  out.valid = true;
+  out.line = *nl;
+  out.pixel = pixel_line(*nl, config_.camera);
+  out.far = refine_end(frame, f, e, sign_, floor_gray_ + sign_ * contrast_ / 2, 6.0).value_or(e.far);
+  out.near = e.near;
+  out.fit_rms_px = fit->rms_px;
+  out.contrast = contrast_;
+  // The wall's end: the boundary stops inside the image, with line left
+  // beyond it in the probe area, short of the horizon.
+  out.end_visible = e.area.hi - e.s_far > tc.end_margin_px &&
+                    inside(e.far, frame.width, frame.height, tc.end_margin_px) &&
+                    e.far.y() > config_.camera.v0 + tc.end_horizon_margin_px;
+  // Keep the moving edges on the whole boundary: re-seed them when they
+  // cover less of it than reinit_ratio (they grow by a few sites a frame).
+  if (me_line_) {
+    vpImagePoint i1, i2;
+    me_line_->getExtremities(i1, i2);
+    const double covered = std::hypot(i1.get_u() - i2.get_u(), i1.get_v() - i2.get_v());
+    if (covered < tc.reinit_ratio * e.length) start_moving_edges(frame, e.far, e.near);
+  }
+  return "";
+}
+
+LineOutput LineTracker::process(const tracker::GrayView& frame, double stamp_s) {
+  frame.validate("LineTracker::process");
+  if (!std::isfinite(stamp_s) || (have_stamp_ && stamp_s <= last_stamp_))
+    throw std::invalid_argument("LineTracker::process: stamp " + std::to_string(stamp_s) +
+                                " does not increase (last " + std::to_string(last_stamp_) + ")");
+  last_stamp_ = stamp_s;
+  have_stamp_ = true;
+  LineOutput out;
+  if (state_ == LineState::tracking) {
+    std::string why;
+    PixelLine line;
+    Eigen::Vector2d seed;
+    double range = 0;
+    try {
+      vpImage<unsigned char> I = as_vpimage(frame);
+      me_line_->track(I);
+      if (me_line_->numberOfSignal() < static_cast<unsigned int>(config_.track.min_sites)) why = "too_few_edges";
+      // ViSP's line: a i + b j + c = 0 with (i, j) = (v, u).
+      const double A = me_line_->getB(), B = me_line_->getA(), C = me_line_->getC();
+      const double n = std::hypot(A, B);
+      if (why.empty() && !(n > 0)) why = "not_found";
+      if (why.empty()) {
+        line = {A / n, B / n, C / n};
+        if (line.B > 0) line = {-line.A, -line.B, -line.C};  // normal up, as the probes expect
+        vpImagePoint i1, i2;
+        me_line_->getExtremities(i1, i2);
+        seed = Eigen::Vector2d((i1.get_u() + i2.get_u()) / 2, (i1.get_v() + i2.get_v()) / 2);
+        range = std::hypot(i1.get_u() - i2.get_u(), i1.get_v() - i2.get_v()) / 2 + 1;
+      }
+    } catch (const vpException&) {
+      why = "not_found";  // the moving edges found too few points
+    }
+    if (why.empty()) why = measure(frame, line, seed, range, out);
+    if (why.empty()) {
+      out.state = state_;
+      out.sites = static_cast<int>(me_line_->numberOfSignal());
+      return out;
+    }
+    state_ = LineState::lost;
+    me_line_.reset();
+    out = LineOutput{};
+    out.state = state_;
+    out.lost_this_frame = true;
+    out.reason = why;
+    return out;  // re-detection starts with the next frame
+  }
+  // detecting or lost: search the whole frame.
+  out.state = state_;
+  const std::optional<Detection> det = detect_boundary(frame, config_);
+  if (!det) return out;
+  sign_ = det->sign;
+  contrast_ = det->contrast;
+  floor_gray_ = det->floor_gray;
+  if (!start_moving_edges(frame, det->extent.far, det->extent.near)) return out;
+  LineOutput m;
+  const Eigen::Vector2d mid = (det->extent.far + det->extent.near) / 2;
+  if (!measure(frame, det->line, mid, det->extent.length / 2 + 1, m).empty()) {
+    me_line_.reset();
+    return out;
+  }
+  state_ = LineState::tracking;
+  m.state = state_;
+  m.detected_this_frame = true;
+  m.sites = static_cast<int>(me_line_->numberOfSignal());
+  return m;
+}
+
+}  // namespace hibre::lines

@@ -1,0 +1,142 @@
+// The line tracker on rendered sequences: detection, tracking along an
+// approach, accuracy against the projected boundary, noise, the wall's end,
+// loss and re-detection, bad frames.
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <stdexcept>
+
+#include <gtest/gtest.h>
+
+#include "frames.hpp"
+#include "lines/line_tracker.hpp"
+
+namespace hibre::lines::test {
+namespace {
+
+double angle_diff(double a, double b) { return std::abs(std::remainder(a - b, 2 * M_PI)); }
+
+// The worst distance (px) between two lines over the rows where the boundary shows.
+double line_error_px(const ImageLine& a, const ImageLine& b, const LineOutput& out, const Intrinsics& k) {
+  double worst = 0;
+  for (double v : {out.far.y(), out.near.y()}) worst = std::max(worst, pixel_distance_at_row(a, b, v, k));
+  return worst;
+}
+
+TEST(LineTracker, DetectsThenTracksAlongAnApproach) {
+  const render::Scene scene = wall_scene({-5, 1}, {60, 1});
+  LineTracker tracker(config(Side::left));
+  double worst_px = 0, worst_theta = 0;
+  int detections = 0;
+  for (int i = 0; i <= 60; ++i) {
+    // The robot drives along the wall, drifting toward it, the pan turning.
+    const double x = 0.05 * i, y = 0.004 * i, yaw = 0.35 + 0.002 * i;
+    const WallFrame f = render_wall(scene, camera_at(x, y, yaw));
+    const LineOutput out = tracker.process(view(f.image), 0.04 * i);
+    ASSERT_EQ(out.state, LineState::tracking) << "frame " << i << " reason " << out.reason;
+    ASSERT_TRUE(out.valid);
+    if (out.detected_this_frame) ++detections;
+    worst_px = std::max(worst_px, line_error_px(out.line, f.truth, out, tracker.config().camera));
+    worst_theta = std::max(worst_theta, angle_diff(out.line.theta, f.truth.theta));
+    if (getenv("LINES_DEBUG")) std::printf("%d err %.3f rms %.3f far %.1f %.1f near %.1f %.1f sites %d\n", i, line_error_px(out.line, f.truth, out, tracker.config().camera), out.fit_rms_px, out.far.x(), out.far.y(), out.near.x(), out.near.y(), out.sites);
+    EXPECT_FALSE(out.end_visible) << "frame " << i;  // the wall runs on to 60 m
+    EXPECT_GT(out.sites, 6);
+  }
+  EXPECT_EQ(detections, 1);
+  std::printf("approach: worst line error %.3f px, theta %.5f rad\n", worst_px, worst_theta);
+  // Hard-edged frames (sampled at pixel centres, no blur): where the line's
+  // slope is a simple ratio (frame 3, 45 degrees) the staircase's error has
+  // one phase all along and does not average out: 0.6 px at worst, 0.1 px
+  // typically. Blurred frames (NoisyFrames) do better.
+  EXPECT_LT(worst_px, 0.7);
+  EXPECT_LT(worst_theta, 0.003);
+}
+
+TEST(LineTracker, NoisyFrames) {
+  const render::Scene scene = wall_scene({-5, 1}, {60, 1});
+  LineTracker tracker(config(Side::left));
+  double worst_px = 0;
+  for (int i = 0; i <= 40; ++i) {
+    render::RenderOptions o;
+    o.noise_sigma = 10;
+    o.blur_sigma = 0.8;
+    o.noise_seed = 100 + static_cast<uint64_t>(i);
+    const WallFrame f = render_wall(scene, camera_at(0.05 * i, 0, 0.35), o);
+    const LineOutput out = tracker.process(view(f.image), 0.04 * i);
+    ASSERT_EQ(out.state, LineState::tracking) << "frame " << i << " reason " << out.reason;
+    worst_px = std::max(worst_px, line_error_px(out.line, f.truth, out, tracker.config().camera));
+    EXPECT_FALSE(out.end_visible) << "frame " << i;
+  }
+  std::printf("noise sigma 10: worst line error %.3f px\n", worst_px);
+  EXPECT_LT(worst_px, 1.0);
+}
+
+TEST(LineTracker, TheWallsEndIsSeen) {
+  // The wall ends 7 m ahead: its end shows inside the image.
+  const render::Scene scene = wall_scene({-5, 1}, {7, 1});
+  LineTracker tracker(config(Side::left));
+  double worst = 0;
+  for (int i = 0; i <= 30; ++i) {
+    const WallFrame f = render_wall(scene, camera_at(0.05 * i, 0, 0.35));
+    const LineOutput out = tracker.process(view(f.image), 0.04 * i);
+    ASSERT_EQ(out.state, LineState::tracking) << "frame " << i << " reason " << out.reason;
+    ASSERT_TRUE(f.end_px.has_value());
+    ASSERT_TRUE(out.end_visible) << "frame " << i << " far " << out.far.transpose() << " truth "
+                                 << f.end_px->transpose();
+    worst = std::max(worst, (out.far - *f.end_px).norm());
+  }
+  std::printf("wall end: worst distance to the true corner %.2f px\n", worst);
+  EXPECT_LT(worst, 3.0);
+}
+
+TEST(LineTracker, LostWhenTheWallLeavesTheViewThenRedetected) {
+  const render::Scene scene = wall_scene({-5, 1}, {60, 1});
+  LineTracker tracker(config(Side::left));
+  int losses = 0, detections = 0;
+  std::string reason;
+  double t = 0;
+  auto run = [&](double yaw) {
+    const WallFrame f = render_wall(scene, camera_at(0, 0, yaw));
+    const LineOutput out = tracker.process(view(f.image), t += 0.04);
+    if (out.lost_this_frame) {
+      ++losses;
+      reason = out.reason;
+    }
+    if (out.detected_this_frame) ++detections;
+    return out;
+  };
+  // The pan turns right, away from the wall, and back.
+  for (double yaw = 0.35; yaw > -0.6; yaw -= 0.03) run(yaw);
+  EXPECT_EQ(losses, 1);
+  EXPECT_FALSE(reason.empty());
+  EXPECT_EQ(tracker.state(), LineState::lost);
+  for (double yaw = -0.6; yaw < 0.35; yaw += 0.03) run(yaw);
+  EXPECT_EQ(tracker.state(), LineState::tracking);
+  EXPECT_EQ(detections, 2);
+  std::printf("loss reason: %s\n", reason.c_str());
+}
+
+TEST(LineTracker, BadFramesChangeNothing) {
+  const render::Scene scene = wall_scene({-5, 1}, {60, 1});
+  LineTracker tracker(config(Side::left));
+  const WallFrame f = render_wall(scene, camera_at(0, 0, 0.35));
+  ASSERT_EQ(tracker.process(view(f.image), 1.0).state, LineState::tracking);
+  EXPECT_THROW(tracker.process(view(f.image), 1.0), std::invalid_argument);  // same stamp
+  EXPECT_THROW(tracker.process(view(f.image), NAN), std::invalid_argument);
+  EXPECT_THROW(tracker.process(hibre::tracker::GrayView(nullptr, 640, 480), 2.0), std::invalid_argument);
+  EXPECT_THROW(tracker.process(hibre::tracker::GrayView(f.image.data.data(), 640, 480, 100), 2.0), std::invalid_argument);
+  EXPECT_EQ(tracker.state(), LineState::tracking);
+  EXPECT_TRUE(tracker.process(view(f.image), 2.0).valid);
+}
+
+TEST(LineTracker, BadConfigThrows) {
+  LineConfig c = config(Side::left);
+  c.camera.px = 0;
+  EXPECT_THROW(LineTracker{c}, std::invalid_argument);
+  c = config(Side::left);
+  c.probe.min_contrast = 0;
+  EXPECT_THROW(LineTracker{c}, std::invalid_argument);
+}
+
+}  // namespace
+}  // namespace hibre::lines::test
