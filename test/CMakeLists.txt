@@ -41,6 +41,8 @@ hibre_process_test(process.nav.field nav/test_nav_field.py)
 hibre_process_test(process.sim_drivers sim/test_sim_drivers_processes.py)
 hibre_process_test(process.sim_motor_limits sim/test_sim_motor_limits.py)
 hibre_process_test(process.sim_bad_input sim/test_sim_bad_input.py)
+# Issue 11: the wall/floor boundary tracked by hibre-lines on the simulator's frames.
+hibre_process_test(process.lines test_lines.py)
 hibre_process_test(process.replay.fig05 replay/test_replay_fig05.py)
 hibre_process_test(process.replay.drive_square replay/test_replay_drive_square.py)
 hibre_process_test(process.replay.video replay/test_video.py)

@@ -27,6 +27,7 @@ std::string validate(const LineConfig& c) {
     return "detector: hough_votes >= 1, hough_min_length > 0, hough_max_gap >= 0";
   if (!(d.min_slope_deg >= 0 && d.min_slope_deg < 45)) return "detector.min_slope_deg must be in [0, 45)";
   if (!positive(d.floor_tolerance)) return "detector.floor_tolerance must be > 0";
+  if (!(d.floor_share >= 0 && d.floor_share <= 1)) return "detector.floor_share must be in [0, 1]";
   const ProbeConfig& p = c.probe;
   if (p.min_contrast < 1 || p.min_contrast > 255) return "min_contrast must be in 1..255";
   if (!(p.offset_min >= 1 && p.offset_max >= p.offset_min && p.offset_max <= 20))

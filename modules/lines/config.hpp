@@ -21,7 +21,8 @@ struct DetectorConfig {
   double hough_min_length = 30; // px: shorter segments are not candidates
   double hough_max_gap = 8;     // px
   double min_slope_deg = 5;     // a boundary is at least this far from horizontal and vertical
-  double floor_tolerance = 40;  // gray levels: the floor side matches the floor at the image bottom
+  double floor_tolerance = 25;  // gray levels: the floor side's gray goes on down to the frame's bottom...
+  double floor_share = 0.7;     // ...in this share of the column below the boundary at least
 };
 
 struct ProbeConfig {

@@ -16,13 +16,12 @@ bool line_of_side(const ImageLine& l, Side side, double min_slope_deg) {
   return side == Side::left ? c < 0 : c > 0;
 }
 
-double floor_reference(const GrayView& img) {
-  const int rows = std::max(1, img.height / 50);
-  std::vector<uint8_t> v;
-  v.reserve(static_cast<size_t>(rows) * static_cast<size_t>(img.width));
-  for (int r = img.height - rows; r < img.height; ++r) v.insert(v.end(), img.row(r), img.row(r) + img.width);
-  std::nth_element(v.begin(), v.begin() + static_cast<long>(v.size() / 2), v.end());
-  return v[v.size() / 2];
+double share_below(const GrayView& img, const Eigen::Vector2d& p, double from_px, double gray, double tolerance) {
+  const int u = std::clamp(static_cast<int>(std::lround(p.x())), 0, img.width - 1);
+  int in = 0, n = 0;
+  for (int v = static_cast<int>(std::ceil(p.y() + from_px)); v < img.height; v += 2, ++n)
+    if (std::abs(img.at(u, v) - gray) <= tolerance) ++in;
+  return n > 0 ? static_cast<double>(in) / n : 1.0;
 }
 
 std::optional<Detection> detect_boundary(const GrayView& img, const LineConfig& c) {
@@ -39,7 +38,6 @@ std::optional<Detection> detect_boundary(const GrayView& img, const LineConfig& 
   std::vector<cv::Vec4i> segments;
   cv::HoughLinesP(edges, segments, 1, M_PI / 180, d.hough_votes, d.hough_min_length, d.hough_max_gap);
 
-  const double floor_gray = floor_reference(img);
   std::optional<Detection> best;
   for (const cv::Vec4i& sg : segments) {
     const Eigen::Vector2d a(sg[0], sg[1]), b(sg[2], sg[3]);
@@ -54,7 +52,7 @@ std::optional<Detection> detect_boundary(const GrayView& img, const LineConfig& 
     if (std::abs(contrast) < c.probe.min_contrast) continue;
     const double sign = contrast > 0 ? 1.0 : -1.0;
     const double floor_side = floor_side_gray(img, f, 0, c.probe);
-    if (std::abs(floor_side - floor_gray) > d.floor_tolerance) continue;
+    if (share_below(img, f.at(0), c.probe.offset_max + 1, floor_side, d.floor_tolerance) < d.floor_share) continue;
     const Extent e = find_extent(img, f, sign, std::abs(contrast) / 2, c.camera.v0, c.probe, (b - a).norm() / 2);
     if (!e.found || e.length < d.hough_min_length) continue;
     if (best && best->extent.length >= e.length) continue;

@@ -3,9 +3,11 @@
 // Gaussian blur, Canny, HoughLinesP (OpenCV), then each segment is kept when
 // it is a boundary of the asked side (its normal toward the wall points left
 // or right and up), lies below the horizon, and its gray levels are wall on
-// one side and floor on the other (the floor side matches the floor seen at
-// the bottom of the frame, and differs from the wall side by at least
-// min_contrast). The longest boundary along its line wins.
+// one side and floor on the other: the two sides differ by at least
+// min_contrast, and the floor side's gray goes on straight down to the
+// bottom of the frame (the floor reaches the robot; the lower edge of a plate
+// on a wall has the wall below it, then the floor). The longest boundary
+// along its line wins.
 #include <optional>
 
 #include "lines/boundary.hpp"
@@ -30,7 +32,8 @@ std::optional<Detection> detect_boundary(const GrayView& img, const LineConfig& 
 // within min_slope_deg of horizontal or vertical.
 bool line_of_side(const ImageLine& l, Side side, double min_slope_deg);
 
-// The floor's gray: the median of the frame's bottom rows (2% of them, >= 1).
-double floor_reference(const GrayView& img);
+// The share of the pixels in the column below p (from `from_px` under it to
+// the frame's bottom, every other row) within `tolerance` of `gray`.
+double share_below(const GrayView& img, const Eigen::Vector2d& p, double from_px, double gray, double tolerance);
 
 }  // namespace hibre::lines
