@@ -15,7 +15,6 @@
 #include "barn/reference_path.hpp"
 #include "report/report.hpp"
 #include "robot/geometry_yaml.hpp"
-#include "strict_yaml/strict_map.hpp"
 
 namespace {
 

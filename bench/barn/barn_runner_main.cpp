@@ -22,7 +22,7 @@
 #include "barn/campaign.hpp"
 #include "barn/reference_path.hpp"
 #include "barn/truth_log.hpp"
-#include "strict_yaml/strict_map.hpp"
+#include "strict_yaml/error.hpp"
 
 extern char** environ;
 
@@ -195,7 +195,7 @@ int main(int argc, char** argv) {
     self_dir();
     if (*merge) return run_merge(merge_out, parts);
     return run_campaign(o);
-  } catch (const strict_yaml::FileError& e) {
+  } catch (const strict_yaml::Error& e) {
     std::fprintf(stderr, "hibre bench barn: %s\n", e.what());
     return 2;
   } catch (const std::invalid_argument& e) {

@@ -5,31 +5,31 @@
 
 #include <nlohmann/json.hpp>
 
-#include "strict_yaml/strict_map.hpp"
+#include "strict_yaml/error.hpp"
 
 namespace hibre::barn {
 
-using strict_yaml::FileError;
+using strict_yaml::Error;
 
 Protocol load_protocol(const std::string& path) {
   std::ifstream in(path);
-  if (!in) throw FileError(path, 0, "cannot open BARN meta file");
+  if (!in) throw Error({path, 0, 0}, "cannot open BARN meta file");
   nlohmann::json j;
   try {
     j = nlohmann::json::parse(in);
   } catch (const nlohmann::json::parse_error& e) {
-    throw FileError(path, 0, std::string("not JSON: ") + e.what());
+    throw Error({path, 0, 0}, std::string("not JSON: ") + e.what());
   }
   Protocol p;
   auto get = [&](const char* key) -> const nlohmann::json& {
-    if (!j.is_object() || !j.contains(key)) throw FileError(path, 0, std::string("missing key '") + key + "'");
+    if (!j.is_object() || !j.contains(key)) throw Error({path, 0, 0}, std::string("missing key '") + key + "'");
     return j.at(key);
   };
   try {
     const auto& start = get("start");
     const auto& goal = get("goal");
     if (start.size() != 3 || goal.size() != 2)
-      throw FileError(path, 0, "'start' needs [x, y, heading] and 'goal' [x, y]");
+      throw Error({path, 0, 0}, "'start' needs [x, y, heading] and 'goal' [x, y]");
     p.start = {start[0].get<double>(), start[1].get<double>()};
     p.start_heading = start[2].get<double>();
     p.goal = {goal[0].get<double>(), goal[1].get<double>()};
@@ -38,10 +38,10 @@ Protocol load_protocol(const std::string& path) {
     p.eval_worlds = get("eval_worlds").get<std::vector<int>>();
     p.path_length = get("L_runpy_init_x_-2.25").get<std::vector<double>>();
   } catch (const nlohmann::json::exception& e) {
-    throw FileError(path, 0, std::string("wrong type: ") + e.what());
+    throw Error({path, 0, 0}, std::string("wrong type: ") + e.what());
   }
   if (!(p.success_radius > 0) || !(p.timeout > 0))
-    throw FileError(path, 0, "'success_radius_m' and 'timeout_s' must be > 0");
+    throw Error({path, 0, 0}, "'success_radius_m' and 'timeout_s' must be > 0");
   return p;
 }
 

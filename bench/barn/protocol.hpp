@@ -21,7 +21,7 @@ struct Protocol {
 };
 
 // The protocol's values as barn_meta.json gives them; errors are
-// robot::FileError naming the file (and the key).
+// strict_yaml::Error naming the file (and the key).
 Protocol load_protocol(const std::string& meta_path);
 
 enum class Outcome { success, collision, timeout };

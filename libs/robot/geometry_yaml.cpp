@@ -4,7 +4,8 @@
 #include <regex>
 #include <stdexcept>
 
-#include "strict_yaml/strict_map.hpp"
+#include "strict_yaml/load.hpp"
+#include "strict_yaml/map.hpp"
 
 #ifndef HIBRE_ROBOT_PRESETS_DIR
 #error "HIBRE_ROBOT_PRESETS_DIR must be defined by the build"
@@ -12,13 +13,12 @@
 
 namespace hibre::robot {
 
-using strict_yaml::FileError;
-using strict_yaml::StrictMap;
-using strict_yaml::load_yaml_file;
+using strict_yaml::Error;
+using strict_yaml::Map;
 
 namespace {
 
-Footprint footprint_from(StrictMap m) {
+Footprint footprint_from(const Map& m) {
   Footprint f;
   const bool circle = m.has("radius"), polygon = m.has("polygon");
   if (circle == polygon) m.fail_here("needs exactly one of 'radius' or 'polygon'");
@@ -27,7 +27,6 @@ Footprint footprint_from(StrictMap m) {
   } else {
     f.polygon = m.points("polygon");
   }
-  m.finish();
   return f;
 }
 
@@ -35,34 +34,36 @@ Footprint footprint_from(StrictMap m) {
 
 Geometry geometry_from_yaml(const YAML::Node& node, const std::string& file,
                             const std::string& where) {
-  StrictMap m(node, file, where);
+  const Map m(node, file, where,
+              {"name", "wheel_radius", "half_axle", "pan_axis_forward", "camera_forward", "camera_left",
+               "camera_height", "footprint", "wheel_speed_max", "wheel_accel_max", "pan_min", "pan_max",
+               "pan_rate_max"});
   Geometry g;
-  g.name = m.text("name", g.name);
+  g.name = m.optional_text("name").value_or(g.name);
   g.wheel_radius = m.positive("wheel_radius");
   g.half_axle = m.positive("half_axle");
   g.pan_axis_forward = m.number("pan_axis_forward");
   g.camera_forward = m.number("camera_forward");
   g.camera_left = m.number("camera_left");
   g.camera_height = m.positive("camera_height");
-  g.footprint = footprint_from(m.map("footprint"));
+  g.footprint = footprint_from(m.map("footprint", {"radius", "polygon"}));
   g.wheel_speed_max = m.positive("wheel_speed_max");
   g.wheel_accel_max = m.positive("wheel_accel_max");
   g.pan_min = m.number("pan_min");
   g.pan_max = m.number("pan_max");
   g.pan_rate_max = m.positive("pan_rate_max");
-  m.finish();
   try {
     validate(g);
   } catch (const GeometryError& e) {
     // Point at the key the check names ("footprint.polygon" -> "footprint").
     const std::string key = e.field().substr(0, e.field().find('.'));
-    throw FileError(file, m.key_line(key), "'" + m.path_of(e.field()) + "' " + e.detail());
+    throw Error(m.where(key), m.path(e.field()) + ": " + e.detail());
   }
   return g;
 }
 
 Geometry load_geometry(const std::string& path) {
-  return geometry_from_yaml(load_yaml_file(path), path);
+  return geometry_from_yaml(strict_yaml::load_file(path), path);
 }
 
 std::string presets_dir() { return HIBRE_ROBOT_PRESETS_DIR; }

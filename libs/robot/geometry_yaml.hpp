@@ -16,7 +16,7 @@
 //   pan_rate_max: 1.0        # rad/s
 //
 // All keys except name are required: a preset says every number it relies on.
-// Errors are strict_yaml::FileError ("file:line: what").
+// Errors are strict_yaml::Error ("file:line:col: path: what").
 #include <string>
 
 #include <yaml-cpp/yaml.h>

@@ -4,9 +4,9 @@
 # printable by libs/safe_text.
 add_library(hibre_strict_yaml STATIC
   error.cpp
-  fields.cpp
   load.cpp
-  strict_map.cpp)
+  node.cpp
+  map.cpp)
 # Included as "strict_yaml/<name>.hpp".
 target_include_directories(hibre_strict_yaml PUBLIC ${PROJECT_SOURCE_DIR}/libs)
 target_link_libraries(hibre_strict_yaml PUBLIC yaml-cpp Eigen3::Eigen hibre_safe_text)
@@ -14,6 +14,6 @@ hibre_warnings(hibre_strict_yaml)
 
 hibre_gtest(hibre_strict_yaml_test
   test/load_test.cpp
-  test/strict_map_test.cpp
+  test/map_test.cpp
   test/error_test.cpp)
 target_link_libraries(hibre_strict_yaml_test PRIVATE hibre_strict_yaml)

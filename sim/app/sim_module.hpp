@@ -42,7 +42,7 @@ rt::ModuleSpec make_sim_spec();
 SimConfig config_from_parameters(const rt::Parameters& p);
 
 // Builds the simulator of `world` with the spec's parameters and sets the
-// spec's period to its step. Throws robot::FileError or std::invalid_argument.
+// spec's period to its step. Throws strict_yaml::Error or std::invalid_argument.
 void prepare_simulator(rt::ModuleSpec& spec, const std::string& world_file);
 
 // The process: rt::module_main with the simulator's own options (--world,

@@ -3,11 +3,11 @@
 #include <cmath>
 #include <fstream>
 
-#include "strict_yaml/strict_map.hpp"
+#include "strict_yaml/error.hpp"
 
 namespace hibre::world {
 
-using strict_yaml::FileError;
+using strict_yaml::Error;
 
 int BarnGrid::count() const {
   int n = 0;
@@ -19,7 +19,7 @@ int BarnGrid::count() const {
 
 std::vector<BarnGrid> load_barn_grids(const std::string& path) {
   std::ifstream in(path);
-  if (!in) throw FileError(path, 0, "cannot open BARN grids file");
+  if (!in) throw Error({path, 0, 0}, "cannot open BARN grids file");
   std::vector<BarnGrid> grids;
   std::string line;
   int line_no = 0, row = kBarnSize;
@@ -27,31 +27,31 @@ std::vector<BarnGrid> load_barn_grids(const std::string& path) {
     ++line_no;
     if (!line.empty() && line.back() == '\r') line.pop_back();
     if (line.rfind("# world", 0) == 0) {
-      if (row != kBarnSize) throw FileError(path, line_no, "world header before the previous world's 30 rows");
+      if (row != kBarnSize) throw Error({path, line_no, 0}, "world header before the previous world's 30 rows");
       BarnGrid g;
       try {
         g.index = std::stoi(line.substr(7));
       } catch (const std::exception&) {
-        throw FileError(path, line_no, "expected '# world <index>'");
+        throw Error({path, line_no, 0}, "expected '# world <index>'");
       }
       grids.push_back(g);
       row = 0;
       continue;
     }
     if (line.empty()) continue;
-    if (row >= kBarnSize) throw FileError(path, line_no, "row outside a world (a missing '# world i' line?)");
+    if (row >= kBarnSize) throw Error({path, line_no, 0}, "row outside a world (a missing '# world i' line?)");
     if (line.size() != kBarnSize) {
-      throw FileError(path, line_no, "a row needs 30 cells, got " + std::to_string(line.size()));
+      throw Error({path, line_no, 0}, "a row needs 30 cells, got " + std::to_string(line.size()));
     }
     for (int c = 0; c < kBarnSize; ++c) {
       if (line[c] != '0' && line[c] != '1') {
-        throw FileError(path, line_no, std::string("cells are '0' or '1', got '") + line[c] + "'");
+        throw Error({path, line_no, 0}, std::string("cells are '0' or '1', got '") + line[c] + "'");
       }
       grids.back().occupied[row][c] = line[c] == '1';
     }
     ++row;
   }
-  if (row != kBarnSize) throw FileError(path, line_no, "the last world has fewer than 30 rows");
+  if (row != kBarnSize) throw Error({path, line_no, 0}, "the last world has fewer than 30 rows");
   return grids;
 }
 
@@ -59,7 +59,7 @@ BarnGrid load_barn_grid(const std::string& path, int index) {
   for (const auto& g : load_barn_grids(path)) {
     if (g.index == index) return g;
   }
-  throw FileError(path, 0, "no BARN world " + std::to_string(index) + " in this file");
+  throw Error({path, 0, 0}, "no BARN world " + std::to_string(index) + " in this file");
 }
 
 std::vector<Vec2> barn_cylinder_centres(const BarnGrid& grid) {

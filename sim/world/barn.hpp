@@ -21,7 +21,7 @@ struct BarnGrid {
   int count() const;
 };
 
-// Reads world `index` from a grids file; errors are strict_yaml::FileError naming
+// Reads world `index` from a grids file; errors are strict_yaml::Error naming
 // the file and line (missing world, short row, a character other than 0/1).
 BarnGrid load_barn_grid(const std::string& path, int index);
 // All worlds of a grids file, in file order.

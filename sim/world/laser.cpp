@@ -4,7 +4,7 @@
 #include <cmath>
 #include <stdexcept>
 
-#include "strict_yaml/strict_map.hpp"
+#include "strict_yaml/map.hpp"
 
 namespace hibre::world {
 
@@ -21,20 +21,18 @@ void validate(const LaserConfig& c) {
 
 LaserConfig laser_config_from_yaml(const YAML::Node& node, const std::string& file,
                                    const std::string& where) {
-  strict_yaml::StrictMap m(node, file, where);
+  const strict_yaml::Map m(node, file, where,
+                           {"beams", "fov", "max_range", "noise_std", "mount_x", "mount_y", "mount_yaw", "seed"});
   LaserConfig c;
-  c.beams = m.integer_in("beams", 2, 100000, c.beams);
-  c.fov = m.positive("fov", c.fov);
+  c.beams = static_cast<int>(m.optional_integer_in("beams", 2, 100000).value_or(c.beams));
+  c.fov = m.optional_positive("fov").value_or(c.fov);
   if (c.fov > 2 * M_PI) m.fail("fov", "must be <= 2 pi");
-  c.max_range = m.positive("max_range", c.max_range);
-  c.noise_std = m.non_negative("noise_std", c.noise_std);
-  c.mount_x = m.number("mount_x", c.mount_x);
-  c.mount_y = m.number("mount_y", c.mount_y);
-  c.mount_yaw = m.number("mount_yaw", c.mount_yaw);
-  const int seed = m.integer("seed", 1);
-  if (seed < 0) m.fail("seed", "must be >= 0");
-  c.seed = static_cast<uint32_t>(seed);
-  m.finish();
+  c.max_range = m.optional_positive("max_range").value_or(c.max_range);
+  c.noise_std = m.optional_non_negative("noise_std").value_or(c.noise_std);
+  c.mount_x = m.optional_number("mount_x").value_or(c.mount_x);
+  c.mount_y = m.optional_number("mount_y").value_or(c.mount_y);
+  c.mount_yaw = m.optional_number("mount_yaw").value_or(c.mount_yaw);
+  c.seed = static_cast<uint32_t>(m.optional_integer_in("seed", 0, UINT32_MAX).value_or(1));
   return c;
 }
 

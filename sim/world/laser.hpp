@@ -28,7 +28,7 @@ struct LaserConfig {
 
 // Throws std::invalid_argument naming the bad field.
 void validate(const LaserConfig& c);
-// Reads the keys above (all optional) from a mapping; errors are strict_yaml::FileError.
+// Reads the keys above (all optional) from a mapping; errors are strict_yaml::Error.
 LaserConfig laser_config_from_yaml(const YAML::Node& node, const std::string& file,
                                    const std::string& where = "laser");
 

@@ -3,11 +3,13 @@
 #include <algorithm>
 #include <cmath>
 #include <filesystem>
+#include <limits>
 #include <optional>
 #include <system_error>
 
 #include "robot/geometry_yaml.hpp"
-#include "strict_yaml/strict_map.hpp"
+#include "strict_yaml/load.hpp"
+#include "strict_yaml/map.hpp"
 #include "world/barn.hpp"
 #include "world/collision.hpp"
 
@@ -15,14 +17,14 @@ namespace hibre::world {
 
 namespace {
 
-using strict_yaml::FileError;
-using strict_yaml::StrictMap;
+using strict_yaml::Error;
+using strict_yaml::Map;
 namespace fs = std::filesystem;
 
 std::string item(const std::string& list, std::size_t i) { return list + "[" + std::to_string(i) + "]"; }
 
-uint8_t gray(StrictMap& m, const std::string& key, uint8_t fallback) {
-  return static_cast<uint8_t>(m.integer_in(key, 0, 255, fallback));
+uint8_t gray(const Map& m, const std::string& key, uint8_t fallback) {
+  return static_cast<uint8_t>(m.optional_integer_in(key, 0, 255).value_or(fallback));
 }
 
 // Relative paths in a world file are relative to the file itself, so that a
@@ -36,14 +38,14 @@ std::string resolve(const std::string& path, const std::string& world_file) {
 // and the laser's 8 m would make no sense, and doubles lose the millimetres.
 constexpr double kMaxExtent = 10000;  // m from the origin
 
-void check_extent(const StrictMap& m, const std::string& key, const Vec2& p) {
+void check_extent(const Map& m, const std::string& key, const Vec2& p) {
   if (std::abs(p.x()) > kMaxExtent || std::abs(p.y()) > kMaxExtent) {
     m.fail(key, "is more than " + std::to_string(static_cast<int>(kMaxExtent)) +
                     " m from the origin: a world must fit within 10 km");
   }
 }
 
-void check_boundary_visible(StrictMap& m, uint8_t g, const Appearance& a) {
+void check_boundary_visible(const Map& m, uint8_t g, const Appearance& a) {
   if (std::abs(int(g) - int(a.floor_gray)) < kMinBoundaryContrast) {
     m.fail("gray", "is " + std::to_string(g) + ", too close to floor_gray " + std::to_string(a.floor_gray) +
                        ": the wall/floor boundary must be visible (|difference| >= " +
@@ -51,7 +53,7 @@ void check_boundary_visible(StrictMap& m, uint8_t g, const Appearance& a) {
   }
 }
 
-RobotSetup read_robot(StrictMap m, const std::string& file) {
+RobotSetup read_robot(const Map& m, const std::string& file) {
   RobotSetup r;
   const bool preset = m.has("preset"), geometry_file = m.has("file");
   if (preset && geometry_file) m.fail("file", "cannot be given together with 'preset'");
@@ -60,44 +62,41 @@ RobotSetup read_robot(StrictMap m, const std::string& file) {
     r.file = resolve(m.text("file"), file);
     r.geometry = robot::load_geometry(r.file);
   } else {
-    r.preset = m.text("preset", r.preset);
+    r.preset = m.optional_text("preset").value_or(r.preset);
     try {
       r.geometry = robot::load_preset(r.preset);
     } catch (const std::invalid_argument& e) {
       m.fail("preset", std::string("names no usable robot preset: ") + e.what());
     }
   }
-  StrictMap start = m.map("start");
+  const Map start = m.map("start", {"x", "y", "theta", "pan"});
   r.start.x = start.number("x");
   r.start.y = start.number("y");
-  r.start.theta = start.number("theta", 0);
-  r.start_pan = start.number("pan", 0);
+  r.start.theta = start.optional_number("theta").value_or(0);
+  r.start_pan = start.optional_number("pan").value_or(0);
   check_extent(start, "x", Vec2(r.start.x, 0));
   check_extent(start, "y", Vec2(0, r.start.y));
   if (r.start_pan < r.geometry.pan_min || r.start_pan > r.geometry.pan_max) {
     start.fail("pan", "is outside the robot's pan limits");
   }
-  start.finish();
-  m.finish();
   return r;
 }
 
-Wall read_wall(StrictMap m, const Appearance& a) {
+Wall read_wall(const Map& m, const Appearance& a) {
   Wall w;
   w.from = m.vec2("from");
   w.to = m.vec2("to");
   check_extent(m, "from", w.from);
   check_extent(m, "to", w.to);
   if ((w.to - w.from).norm() < 1e-9) m.fail("to", "must differ from 'from'");
-  w.thickness = m.positive("thickness", w.thickness);
-  w.height = m.positive("height", w.height);
+  w.thickness = m.optional_positive("thickness").value_or(w.thickness);
+  w.height = m.optional_positive("height").value_or(w.height);
   w.gray = gray(m, "gray", w.gray);
   check_boundary_visible(m, w.gray, a);
-  m.finish();
   return w;
 }
 
-PolygonObstacle read_polygon(StrictMap m, const Appearance& a) {
+PolygonObstacle read_polygon(const Map& m, const Appearance& a) {
   PolygonObstacle p;
   p.vertices = m.points("vertices");
   for (const Vec2& v : p.vertices) check_extent(m, "vertices", v);
@@ -105,40 +104,35 @@ PolygonObstacle read_polygon(StrictMap m, const Appearance& a) {
   if (!is_simple(p.vertices)) m.fail("vertices", "must form a simple polygon (no crossing or repeated edges)");
   if (std::abs(signed_area(p.vertices)) < 1e-12) m.fail("vertices", "enclose no area");
   if (signed_area(p.vertices) < 0) std::reverse(p.vertices.begin(), p.vertices.end());
-  p.height = m.positive("height", p.height);
+  p.height = m.optional_positive("height").value_or(p.height);
   p.gray = gray(m, "gray", p.gray);
   check_boundary_visible(m, p.gray, a);
-  m.finish();
   return p;
 }
 
-CircleObstacle read_circle(StrictMap m) {
+CircleObstacle read_circle(const Map& m) {
   CircleObstacle c;
   c.circle.centre = m.vec2("centre");
   c.circle.radius = m.positive("radius");
   check_extent(m, "centre", c.circle.centre);
   check_extent(m, "radius", Vec2(c.circle.radius, 0));
-  c.height = m.positive("height", c.height);
+  c.height = m.optional_positive("height").value_or(c.height);
   c.gray = gray(m, "gray", c.gray);
-  m.finish();
   return c;
 }
 
-void read_barn(StrictMap m, const std::string& file, World& w) {
+void read_barn(const Map& m, const std::string& file, World& w) {
   BarnSource b;
   b.grids_file = resolve(m.text("grids"), file);
-  b.index = m.integer("world");
-  if (b.index < 0) m.fail("world", "must be >= 0");
-  b.containment = m.boolean("containment", true);
-  const double height = m.positive("height", 1.0);
+  b.index = static_cast<int>(m.integer_in("world", 0, std::numeric_limits<int>::max()));
+  b.containment = m.optional_boolean("containment").value_or(true);
+  const double height = m.optional_positive("height").value_or(1.0);
   const uint8_t g = gray(m, "gray", 90);
-  m.finish();
   BarnGrid grid;
   try {
     grid = load_barn_grid(b.grids_file, b.index);
-  } catch (const FileError& e) {
-    // Say which world file asked for it, and where.
-    throw FileError(file, m.line(), "barn: " + std::string(e.what()));
+  } catch (const Error& e) {
+    m.fail_here(e.what());  // which world file asked for it, and where
   }
   auto add = [&](const Vec2& centre) { w.circles.push_back({Circle{centre, kBarnRadius}, height, g}); };
   for (const auto& c : barn_cylinder_centres(grid)) add(c);
@@ -148,13 +142,13 @@ void read_barn(StrictMap m, const std::string& file, World& w) {
   w.barn = b;
 }
 
-Target read_target(StrictMap m) {
+Target read_target(const Map& m) {
   Target t;
   t.centre = m.vec3("centre");
   check_extent(m, "centre", t.centre.head<2>());
   t.yaw = m.number("yaw");
-  t.width = m.positive("width", t.width);
-  t.height = m.positive("height", t.height);
+  t.width = m.optional_positive("width").value_or(t.width);
+  t.height = m.optional_positive("height").value_or(t.height);
   t.gray = gray(m, "gray", t.gray);
   if (t.centre.z() - t.height / 2 < 0) m.fail("centre", "puts the plate below the floor (z - height/2 < 0)");
   if (!m.has("dots") || m.node("dots").IsMap()) {
@@ -162,23 +156,21 @@ Target read_target(StrictMap m) {
     double spacing = 0.2, radius = 0.02;
     uint8_t dot_gray = 20;
     if (m.has("dots")) {
-      StrictMap d = m.map("dots");
-      spacing = d.positive("spacing", spacing);
-      radius = d.positive("radius", radius);
+      const Map d = m.map("dots", {"spacing", "radius", "gray"});
+      spacing = d.optional_positive("spacing").value_or(spacing);
+      radius = d.optional_positive("radius").value_or(radius);
       dot_gray = gray(d, "gray", dot_gray);
-      d.finish();
     }
     const double s = spacing / 2;
     for (const Vec2& c : {Vec2(-s, -s), Vec2(s, -s), Vec2(s, s), Vec2(-s, s)}) {
       t.dots.push_back({c, radius, dot_gray});
     }
   } else {
-    const YAML::Node list = m.sequence("dots");
+    const YAML::Node list = m.list("dots");
     if (list.size() == 0) m.fail("dots", "needs at least one dot");
     for (std::size_t i = 0; i < list.size(); ++i) {
-      StrictMap d(list[i], m.file(), m.path_of(item("dots", i)));
-      t.dots.push_back({d.vec2("at"), d.positive("radius", 0.02), gray(d, "gray", 20)});
-      d.finish();
+      const Map d(list[i], m.file(), m.path(item("dots", i)), {"at", "radius", "gray"});
+      t.dots.push_back({d.vec2("at"), d.optional_positive("radius").value_or(0.02), gray(d, "gray", 20)});
     }
   }
   for (std::size_t i = 0; i < t.dots.size(); ++i) {
@@ -187,15 +179,16 @@ Target read_target(StrictMap m) {
       m.fail("dots", "dot " + std::to_string(i) + " does not fit on the plate");
     }
   }
-  m.finish();
   return t;
 }
 
+// Each item of the list `key` (if written), read as a map of `known` keys.
 template <class F>
-void read_list(StrictMap& top, const std::string& key, F read_one) {
+void read_list(const Map& top, const std::string& key, const std::vector<std::string>& known,
+               F read_one) {
   if (!top.has(key)) return;
-  const YAML::Node list = top.sequence(key);
-  for (std::size_t i = 0; i < list.size(); ++i) read_one(StrictMap(list[i], top.file(), item(key, i)));
+  const YAML::Node list = top.list(key);
+  for (std::size_t i = 0; i < list.size(); ++i) read_one(Map(list[i], top.file(), item(key, i), known));
 }
 
 // A world file is a few kB; thousands of obstacles belong in a grids file
@@ -207,9 +200,9 @@ constexpr std::uintmax_t kMaxFileBytes = 1u << 20;
 void check_size(const std::string& path) {
   std::error_code ec;
   const std::uintmax_t size = fs::file_size(path, ec);
-  if (ec) return;  // missing or unreadable: load_yaml_file says which
+  if (ec) return;  // missing or unreadable: load_file says which
   if (size > kMaxFileBytes) {
-    throw FileError(path, 0, "is " + std::to_string(size / 1000000) + " MB: a world file may have at most " +
+    throw Error({path, 0, 0}, "is " + std::to_string(size / 1000000) + " MB: a world file may have at most " +
                                  std::to_string(kMaxFileBytes >> 20) +
                                  " MB (many obstacles belong in a grids file, see 'barn')");
   }
@@ -218,11 +211,11 @@ void check_size(const std::string& path) {
 // Refuses a file that is not a mapping at all, saying so in words.
 void check_top(const YAML::Node& top, const std::string& path) {
   if (top.IsNull() || !top.IsDefined()) {
-    throw FileError(path, 1, "is empty: a world file needs at least 'robot:' (see sim/worlds/*.yaml)");
+    throw Error({path, 1, 0}, "is empty: a world file needs at least 'robot:' (see sim/worlds/*.yaml)");
   }
   if (!top.IsMap()) {
-    throw FileError(path, strict_yaml::line_of(top),
-                    "must be a mapping of the world's keys (robot:, walls:, targets:, ...)");
+    throw Error(strict_yaml::mark_of(top, path),
+                "must be a mapping of the world's keys (robot:, walls:, targets:, ...)");
   }
 }
 
@@ -251,49 +244,48 @@ std::string obstacle_name(const World& w, const ObstacleRef& ref) {
 
 World load_world(const std::string& path) {
   check_size(path);
-  const YAML::Node root = strict_yaml::load_yaml_file(path);
+  const YAML::Node root = strict_yaml::load_file(path);
   check_top(root, path);
-  StrictMap top(root, path, "");
+  const Map top(root, path, "",
+                {"name", "appearance", "robot", "walls", "polygons", "circles", "barn", "targets", "goal"});
   World w;
   w.file = path;
-  w.name = top.text("name", fs::path(path).stem().string());
+  w.name = top.optional_text("name").value_or(fs::path(path).stem().string());
   if (top.has("appearance")) {
-    StrictMap a = top.map("appearance");
+    const Map a = top.map("appearance", {"floor_gray", "background_gray"});
     w.appearance.floor_gray = gray(a, "floor_gray", w.appearance.floor_gray);
     w.appearance.background_gray = gray(a, "background_gray", w.appearance.background_gray);
-    a.finish();
   }
-  w.robot = read_robot(top.map("robot"), path);
-  read_list(top, "walls", [&](StrictMap m) { w.walls.push_back(read_wall(std::move(m), w.appearance)); });
-  read_list(top, "polygons", [&](StrictMap m) { w.polygons.push_back(read_polygon(std::move(m), w.appearance)); });
-  read_list(top, "circles", [&](StrictMap m) { w.circles.push_back(read_circle(std::move(m))); });
-  if (top.has("barn")) {
-    read_barn(top.map("barn"), path, w);
-  }
-  read_list(top, "targets", [&](StrictMap m) { w.targets.push_back(read_target(std::move(m))); });
+  const Map robot = top.map("robot", {"preset", "file", "start"});
+  w.robot = read_robot(robot, path);
+  read_list(top, "walls", {"from", "to", "thickness", "height", "gray"},
+            [&](const Map& m) { w.walls.push_back(read_wall(m, w.appearance)); });
+  read_list(top, "polygons", {"vertices", "height", "gray"},
+            [&](const Map& m) { w.polygons.push_back(read_polygon(m, w.appearance)); });
+  read_list(top, "circles", {"centre", "radius", "height", "gray"},
+            [&](const Map& m) { w.circles.push_back(read_circle(m)); });
+  if (top.has("barn")) read_barn(top.map("barn", {"grids", "world", "containment", "height", "gray"}), path, w);
+  read_list(top, "targets", {"centre", "yaw", "width", "height", "gray", "dots"},
+            [&](const Map& m) { w.targets.push_back(read_target(m)); });
   if (top.has("goal")) {
-    StrictMap g = top.map("goal");
-    w.goal = Goal{g.vec2("position"), g.positive("radius", 1.0)};
+    const Map g = top.map("goal", {"position", "radius"});
+    w.goal = Goal{g.vec2("position"), g.optional_positive("radius").value_or(1.0)};
     check_extent(g, "position", w.goal->position);
-    g.finish();
   }
-  top.finish();
 
   // A run that starts in collision would fail at once: say so here instead.
   const ObstacleMap map = build_obstacle_map(w);
   if (const auto hit = first_collision(map, w.robot.geometry.footprint, w.robot.start)) {
-    StrictMap robot_map = top.map("robot");
-    throw FileError(path, robot_map.key_line("start"),
-                    "'robot.start' puts the robot's footprint in collision with " + obstacle_name(w, *hit));
+    robot.fail("start", "puts the robot's footprint in collision with " + obstacle_name(w, *hit));
   }
   // A start outside the walls (a wrong coordinate, most often) lets the robot
   // leave the world. A room with a door is open too, and legitimate: a
   // warning. Worlds without walls (BARN's cylinders) are open by design.
   if (!w.walls.empty()) {
     if (const auto heading = open_heading(map, Vec2(w.robot.start.x, w.robot.start.y))) {
-      const FileError warning(path, top.map("robot").key_line("start"),  // formatted as errors are
-                              "'robot.start' is not enclosed by the walls: nothing stops the robot heading " +
-                                  std::to_string(*heading) + " rad (is it outside the room, or the room open?)");
+      const Error warning(robot.where("start"),  // formatted as errors are
+                          robot.path("start") + ": is not enclosed by the walls: nothing stops the robot heading " +
+                              std::to_string(*heading) + " rad (is it outside the room, or the room open?)");
       w.warnings.push_back(warning.what());
     }
   }

@@ -1,7 +1,7 @@
 #pragma once
 // World files (sim/worlds/*.yaml). Every key below is checked: unknown keys,
 // wrong types, NaN/inf, out-of-range values and missing fields are
-// strict_yaml::FileError "file:line: what", and so are a file over 1 MB (not even
+// strict_yaml::Error "file:line:col: path: what", and so are a file over 1 MB (not even
 // parsed), an empty one, coordinates beyond 10 km and a start in collision.
 // A start the walls do not enclose is a warning (World::warnings).
 // Units: metres, radians, gray levels 0-255.

@@ -6,17 +6,16 @@
 #include <set>
 #include <sstream>
 
-#include "strict_yaml/fields.hpp"
 #include "mission/yaml_json.hpp"
 #include "strict_yaml/load.hpp"
+#include "strict_yaml/map.hpp"
+#include "strict_yaml/node.hpp"
 
 namespace hibre::mission {
 
-using strict_yaml::YamlFields;
+using strict_yaml::Map;
 using strict_yaml::as_integer;
 using strict_yaml::as_string;
-using strict_yaml::location;
-using strict_yaml::nearest;
 
 namespace {
 
@@ -27,10 +26,10 @@ const std::regex kServiceName("[A-Za-z][A-Za-z0-9_]*");
 const std::regex kTaskName("[A-Za-z0-9][A-Za-z0-9_.-]*");
 const std::regex kExceptionName("[A-Za-z_][A-Za-z0-9_]*");
 
-void require_name(const YamlFields& f, const std::string& key, const std::string& value,
+void require_name(const Map& f, const std::string& key, const std::string& value,
                   const std::regex& pattern, const char* rule) {
   if (!std::regex_match(value, pattern))
-    f.fail(key, f.name(key) + ": '" + value + "' is not a valid name (" + rule + ")");
+    f.fail(key, "'" + value + "' is not a valid name (" + rule + ")");
 }
 
 ExceptionPolicy::Action parse_action(const YAML::Node& node, const std::string& file,
@@ -38,12 +37,11 @@ ExceptionPolicy::Action parse_action(const YAML::Node& node, const std::string& 
   const std::string s = as_string(node, file, what);
   if (s == "abort") return ExceptionPolicy::Action::abort;
   if (s == "skip") return ExceptionPolicy::Action::skip;
-  if (s == "retry" && allow_retry)
-    throw MissionError(location(node, file), what + ": retry needs a count: {retry: N}");
-  throw MissionError(location(node, file),
-                     what + ": expected " +
-                         (allow_retry ? "abort, skip or {retry: N}" : "abort or skip") + ", got '" +
-                         s + "'");
+  if (s == "retry" && allow_retry) strict_yaml::fail(node, file, what, "retry needs a count: {retry: N}");
+  strict_yaml::fail(node, file, what,
+                    std::string("expected ") +
+                        (allow_retry ? "abort, skip or {retry: N}" : "abort or skip") + ", got '" + s +
+                        "'");
 }
 
 ExceptionPolicy parse_policy(const YAML::Node& node, const std::string& file,
@@ -53,13 +51,12 @@ ExceptionPolicy parse_policy(const YAML::Node& node, const std::string& file,
     p.action = parse_action(node, file, what, true);
     return p;
   }
-  YamlFields f(node, file, what, {"retry", "then"});
-  const YAML::Node count = f.required("retry");
-  const int64_t n = as_integer(count, file, f.name("retry"));
-  if (n < 1 || n > 1000) f.fail("retry", f.name("retry") + ": must be between 1 and 1000");
+  const Map f(node, file, what, {"retry", "then"});
+  const int64_t n = f.integer("retry");
+  if (n < 1 || n > 1000) f.fail("retry", "must be between 1 and 1000");
   p.action = ExceptionPolicy::Action::retry;
   p.retries = static_cast<int>(n);
-  if (f.has("then")) p.then = parse_action(f.required("then"), file, f.name("then"), false);
+  if (f.has("then")) p.then = parse_action(f.node("then"), file, f.path("then"), false);
   return p;
 }
 
@@ -67,16 +64,14 @@ PolicyTable parse_policy_table(const YAML::Node& node, const std::string& file,
                                const std::string& what) {
   PolicyTable table;
   if (!node.IsDefined() || node.IsNull()) return table;
-  if (!node.IsMap())
-    throw MissionError(location(node, file), what + ": expected a map of exception: policy");
+  if (!node.IsMap()) strict_yaml::fail(node, file, what, "expected a map of exception: policy");
   std::set<std::string> seen;
   for (auto it = node.begin(); it != node.end(); ++it) {
     const std::string name = as_string(it->first, file, what + " key");
-    if (!seen.insert(name).second)
-      throw MissionError(location(it->first, file), what + ": '" + name + "' appears twice");
+    if (!seen.insert(name).second) strict_yaml::fail(it->first, file, what, "key '" + name + "' appears twice");
     if (!std::regex_match(name, kExceptionName))
-      throw MissionError(location(it->first, file),
-                         what + ": '" + name + "' is not an exception name (letters, digits, _)");
+      strict_yaml::fail(it->first, file, what,
+                        "'" + name + "' is not an exception name (letters, digits, _)");
     const ExceptionPolicy p = parse_policy(it->second, file, what + "." + name);
     if (name == "default") {
       table.fallback = p;
@@ -95,58 +90,53 @@ RestartSpec parse_restart(const YAML::Node& node, const std::string& file,
     if (s == "never") return RestartSpec::When::never;
     if (s == "on_failure") return RestartSpec::When::on_failure;
     if (s == "always") return RestartSpec::When::always;
-    throw MissionError(location(n, file),
-                       w + ": expected never, on_failure or always, got '" + s + "'");
+    strict_yaml::fail(n, file, w, "expected never, on_failure or always, got '" + s + "'");
   };
   if (!node.IsMap()) {  // the short form: `restart: on_failure`
     r.when = when(node, what);
     return r;
   }
-  YamlFields f(node, file, what,
-               {"when", "max_restarts", "initial_delay_s", "max_delay_s", "factor"});
-  r.when = when(f.required("when"), f.name("when"));
+  const Map f(node, file, what, {"when", "max_restarts", "initial_delay_s", "max_delay_s", "factor"});
+  r.when = when(f.node("when"), f.path("when"));
   if (auto n = f.optional_integer("max_restarts")) {
-    if (*n < 0 || *n > 1000) f.fail("max_restarts", f.name("max_restarts") + ": must be 0..1000");
+    if (*n < 0 || *n > 1000) f.fail("max_restarts", "must be 0..1000");
     r.max_restarts = static_cast<int>(*n);
   }
-  if (auto d = f.optional_number("initial_delay_s")) {
-    if (*d < 0) f.fail("initial_delay_s", f.name("initial_delay_s") + ": must be >= 0");
-    r.initial_delay_s = *d;
-  }
+  if (auto d = f.optional_non_negative("initial_delay_s")) r.initial_delay_s = *d;
   if (auto d = f.optional_positive("max_delay_s")) r.max_delay_s = *d;
   if (r.max_delay_s < r.initial_delay_s)
     f.fail(f.has("max_delay_s") ? "max_delay_s" : "initial_delay_s",
-           what + ": max_delay_s is less than initial_delay_s");
+           "max_delay_s is less than initial_delay_s");
   if (auto x = f.optional_number("factor")) {
-    if (*x < 1) f.fail("factor", f.name("factor") + ": must be >= 1");
+    if (*x < 1) f.fail("factor", "must be >= 1");
     r.factor = *x;
   }
   return r;
 }
 
-nlohmann::json parse_object(const YamlFields& f, const std::string& key) {
+nlohmann::json parse_object(const Map& f, const std::string& key) {
   if (!f.has(key)) return nlohmann::json::object();
-  const YAML::Node node = f.required(key);
-  if (!node.IsMap()) f.fail(key, f.name(key) + ": expected a map of name: value");
-  return yaml_to_json(node, f.file(), f.name(key));
+  const YAML::Node node = f.node(key);
+  if (!node.IsMap()) f.fail(key, "expected a map of name: value");
+  return yaml_to_json(node, f.file(), f.path(key));
 }
 
 ModuleSpec parse_module(const YAML::Node& node, const std::string& file, size_t index) {
-  YamlFields f(node, file, "modules[" + std::to_string(index) + "]",
-               {"name", "binary", "parameters", "restart"});
+  const Map f(node, file, "modules[" + std::to_string(index) + "]",
+              {"name", "binary", "parameters", "restart"});
   ModuleSpec m;
   m.where = f.where();
-  m.name = f.string("name");
+  m.name = f.text("name");
   require_name(f, "name", m.name, kModuleName, "a letter, then letters, digits, _ or -");
-  m.binary = f.string("binary");
+  m.binary = f.text("binary");
   m.parameters = parse_object(f, "parameters");
-  if (f.has("restart")) m.restart = parse_restart(f.required("restart"), file, f.name("restart"));
+  if (f.has("restart")) m.restart = parse_restart(f.node("restart"), file, f.path("restart"));
   return m;
 }
 
-Request parse_request(const YamlFields& f, const std::vector<ModuleSpec>& modules) {
+Request parse_request(const Map& f, const std::vector<ModuleSpec>& modules) {
   Request r;
-  r.module = f.string("module");
+  r.module = f.text("module");
   bool known = false;
   std::vector<std::string> names;
   for (const auto& m : modules) {
@@ -154,15 +144,12 @@ Request parse_request(const YamlFields& f, const std::vector<ModuleSpec>& module
     names.push_back(m.name);
   }
   if (!known) {
-    std::string list;
-    for (const auto& n : names) list += (list.empty() ? "" : ", ") + n;
-    std::string message =
-        f.name("module") + ": '" + r.module + "' is not in the module list (" + list + ")";
-    const std::string hint = nearest(r.module, names);
+    std::string message = "'" + r.module + "' is not in the module list (" + strict_yaml::joined(names) + ")";
+    const std::string hint = strict_yaml::nearest(r.module, names);
     if (!hint.empty()) message += "; did you mean '" + hint + "'?";
     f.fail("module", message);
   }
-  r.service = f.string("service");
+  r.service = f.text("service");
   require_name(f, "service", r.service, kServiceName, "a letter, then letters, digits or _");
   r.args = parse_object(f, "args");
   return r;
@@ -170,17 +157,17 @@ Request parse_request(const YamlFields& f, const std::vector<ModuleSpec>& module
 
 TaskSpec parse_task(const YAML::Node& node, const std::string& file, size_t index,
                     const std::vector<ModuleSpec>& modules) {
-  YamlFields f(node, file, "tasks[" + std::to_string(index) + "]",
-               {"name", "module", "service", "args", "timeout_s", "on_exception"});
+  const Map f(node, file, "tasks[" + std::to_string(index) + "]",
+              {"name", "module", "service", "args", "timeout_s", "on_exception"});
   TaskSpec t;
   t.where = f.where();
   t.request = parse_request(f, modules);
-  if (auto name = f.optional_string("name")) {
+  if (auto name = f.optional_text("name")) {
     t.name = *name;
     require_name(f, "name", t.name, kTaskName, "letters, digits, _, . or -");
   }
   t.timeout_s = f.positive("timeout_s");
-  t.on_exception = parse_policy_table(f.get("on_exception"), file, f.name("on_exception"));
+  t.on_exception = parse_policy_table(f.get("on_exception"), file, f.path("on_exception"));
   return t;
 }
 
@@ -213,37 +200,31 @@ void name_tasks(std::vector<TaskSpec>& tasks) {
 SuccessCriteria parse_success(const YAML::Node& node, const std::string& file) {
   SuccessCriteria s;
   if (!node.IsDefined() || node.IsNull()) return s;
-  YamlFields f(
-      node, file, "success",
-      {"outcome", "max_collisions", "min_clearance_m", "max_final_feature_error_px",
-       "max_features_out_of_view_frames", "max_sim_time_s", "max_final_distance_from_start_m"});
-  if (auto o = f.optional_string("outcome")) {
+  const Map f(node, file, "success",
+              {"outcome", "max_collisions", "min_clearance_m", "max_final_feature_error_px",
+               "max_features_out_of_view_frames", "max_sim_time_s", "max_final_distance_from_start_m"});
+  if (auto o = f.optional_text("outcome")) {
     require_name(f, "outcome", *o, kExceptionName, "letters, digits, _");
     s.outcome = *o;
   }
-  auto count = [&](const char* key) -> std::optional<int64_t> {
+  auto count = [&](const char* key) {
     auto v = f.optional_integer(key);
-    if (v && *v < 0) f.fail(key, f.name(key) + ": must be >= 0");
-    return v;
-  };
-  auto non_negative = [&](const char* key) -> std::optional<double> {
-    auto v = f.optional_number(key);
-    if (v && *v < 0) f.fail(key, f.name(key) + ": must be >= 0");
+    if (v && *v < 0) f.fail(key, "must be >= 0, got " + std::to_string(*v));
     return v;
   };
   if (auto c = count("max_collisions")) s.max_collisions = *c;
-  s.min_clearance_m = non_negative("min_clearance_m");
-  s.max_final_feature_error_px = non_negative("max_final_feature_error_px");
+  s.min_clearance_m = f.optional_non_negative("min_clearance_m");
+  s.max_final_feature_error_px = f.optional_non_negative("max_final_feature_error_px");
   s.max_features_out_of_view_frames = count("max_features_out_of_view_frames");
   s.max_sim_time_s = f.optional_positive("max_sim_time_s");
-  s.max_final_distance_from_start_m = non_negative("max_final_distance_from_start_m");
+  s.max_final_distance_from_start_m = f.optional_non_negative("max_final_distance_from_start_m");
   return s;
 }
 
-std::vector<YAML::Node> list(const YamlFields& f, const std::string& key) {
-  const YAML::Node node = f.required(key);
-  if (!node.IsSequence()) f.fail(key, f.name(key) + ": expected a list (lines starting with -)");
-  if (node.size() == 0) f.fail(key, f.name(key) + ": must not be empty");
+std::vector<YAML::Node> list(const Map& f, const std::string& key) {
+  const YAML::Node node = f.node(key);
+  if (!node.IsSequence()) f.fail(key, "expected a list (lines starting with -)");
+  if (node.size() == 0) f.fail(key, "must not be empty");
   return {node.begin(), node.end()};
 }
 
@@ -254,28 +235,28 @@ Mission parse_mission_text(const std::string& yaml, const std::string& file) {
   // `parameters` are expanded into JSON.
   const YAML::Node root = strict_yaml::load_text(yaml, file);
   if (!root.IsDefined() || root.IsNull()) throw MissionError({file, 0, 0}, "the file is empty");
-  YamlFields f(root, file, "the mission",
-               {"name", "description", "world", "clock", "timeout_s", "seed", "modules", "tasks",
-                "on_exception", "stop", "success"});
+  const Map f(root, file, "",
+              {"name", "description", "world", "clock", "timeout_s", "seed", "modules", "tasks",
+               "on_exception", "stop", "success"});
   Mission m;
   m.file = file;
-  m.name = f.optional_string("name").value_or(fs::path(file).stem().string());
-  m.description = f.optional_string("description").value_or("");
-  m.world = f.string("world");
+  m.name = f.optional_text("name").value_or(fs::path(file).stem().string());
+  m.description = f.optional_text("description").value_or("");
+  m.world = f.text("world");
   m.world_where = f.where("world");
   m.clock_where = f.where("clock");
-  if (auto clock = f.optional_string("clock")) {
+  if (auto clock = f.optional_text("clock")) {
     if (*clock == "sim") {
       m.clock = ClockMode::sim;
     } else if (*clock == "wall") {
       m.clock = ClockMode::wall;
     } else {
-      f.fail("clock", "clock: expected sim (lockstep) or wall (real time), got '" + *clock + "'");
+      f.fail("clock", "expected sim (lockstep) or wall (real time), got '" + *clock + "'");
     }
   }
   m.timeout_s = f.positive("timeout_s");
   if (auto seed = f.optional_integer("seed")) {
-    if (*seed < 0) f.fail("seed", "seed: must be >= 0");
+    if (*seed < 0) f.fail("seed", "must be >= 0, got " + std::to_string(*seed));
     m.seed = *seed;
   }
 
@@ -299,8 +280,7 @@ Mission parse_mission_text(const std::string& yaml, const std::string& file) {
   if (stop.IsScalar() && stop.Scalar() == "none") {
     m.stop.reset();
   } else if (stop.IsDefined()) {
-    YamlFields s(stop, file, "stop", {"module", "service", "args"});
-    m.stop = parse_request(s, m.modules);
+    m.stop = parse_request(Map(stop, file, "stop", {"module", "service", "args"}), m.modules);
   } else if (m.module("base") != nullptr) {
     m.stop = Request{"base", "Stop", nlohmann::json::object()};
   }

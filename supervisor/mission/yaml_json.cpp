@@ -7,11 +7,11 @@
 #include <set>
 
 #include "mission/mission_error.hpp"
-#include "strict_yaml/fields.hpp"
+#include "strict_yaml/node.hpp"
 
 namespace hibre::mission {
 
-using strict_yaml::location;
+using strict_yaml::fail;
 namespace {
 
 const std::regex& integer_pattern() {
@@ -37,18 +37,17 @@ nlohmann::json plain_scalar(const YAML::Node& node, const std::string& file,
     errno = 0;
     const long long v = std::strtoll(s.c_str(), nullptr, 10);
     if (errno == ERANGE)
-      throw MissionError(location(node, file),
-                         what + ": integer " + s + " does not fit in 64 bits");
+      fail(node, file, what, "integer " + s + " does not fit in 64 bits");
     return static_cast<int64_t>(v);
   }
   if (std::regex_match(s, decimal_pattern())) {
     const double v = std::strtod(s.c_str(), nullptr);
     if (!std::isfinite(v))
-      throw MissionError(location(node, file), what + ": number " + s + " is out of range");
+      fail(node, file, what, "number " + s + " is out of range");
     return v;
   }
   if (std::regex_match(s, special_float_pattern()))
-    throw MissionError(location(node, file), what + ": " + s + " cannot be written in JSON");
+    fail(node, file, what, s + " cannot be written in JSON");
   return s;
 }
 
@@ -64,7 +63,7 @@ nlohmann::json yaml_to_json(const YAML::Node& node, const std::string& file,
     case YAML::NodeType::Scalar:
       if (tag == "!" || tag == "tag:yaml.org,2002:str") return node.Scalar();
       if (tag != "?")
-        throw MissionError(location(node, file), what + ": YAML tag " + tag + " is not supported");
+        fail(node, file, what, "YAML tag " + tag + " is not supported");
       return plain_scalar(node, file, what);
     case YAML::NodeType::Sequence: {
       nlohmann::json out = nlohmann::json::array();
@@ -77,10 +76,10 @@ nlohmann::json yaml_to_json(const YAML::Node& node, const std::string& file,
       nlohmann::json out = nlohmann::json::object();
       for (auto it = node.begin(); it != node.end(); ++it) {
         if (!it->first.IsScalar())
-          throw MissionError(location(it->first, file), what + ": keys must be plain words");
+          fail(it->first, file, what, "keys must be plain words");
         const std::string key = it->first.Scalar();
         if (out.contains(key))
-          throw MissionError(location(it->first, file), what + ": key '" + key + "' appears twice");
+          fail(it->first, file, what, "key '" + key + "' appears twice");
         out[key] = yaml_to_json(it->second, file, what + "." + key);
       }
       return out;

@@ -6,7 +6,7 @@
 #include "hibre/lcmschema/decoder.hpp"
 #include "hibre/lcmschema/encoder.hpp"
 #include "mission/mission_error.hpp"
-#include "strict_yaml/fields.hpp"
+#include "strict_yaml/node.hpp"
 #include "run/summary.hpp"
 
 namespace hibre::supervisor {

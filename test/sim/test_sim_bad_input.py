@@ -40,14 +40,14 @@ class BadInputIsRefused(unittest.TestCase):
 
     def test_bad_worlds(self):
         cases = [
-            ("nan.yaml", "robot:\n  preset: hibre2bis\n  start: {x: .nan, y: 0}\n", ":3: 'robot.start.x' must be finite"),
+            ("nan.yaml", "robot:\n  preset: hibre2bis\n  start: {x: .nan, y: 0}\n", ":3:14: robot.start.x: must be finite"),
             ("empty.yaml", "", ":1: is empty"),
             ("wall.yaml", ROBOT + "walls:\n  - {from: [-1, 0], to: [1, 0], thickness: 0.2}\n",
-             ":3: 'robot.start' puts the robot's footprint in collision with walls[0]"),
-            ("preset.yaml", "robot:\n  preset: nobody\n  start: {x: 0, y: 0}\n", ":2: 'robot.preset' names no usable"),
+             ":3:10: robot.start: puts the robot's footprint in collision with walls[0]"),
+            ("preset.yaml", "robot:\n  preset: nobody\n  start: {x: 0, y: 0}\n", ":2:11: robot.preset: names no usable"),
             ("target.yaml", ROBOT + "targets:\n  - {centre: [3, 0, 1], yaw: 0, width: 0}\n",
-             ":5: 'targets[0].width' must be > 0"),
-            ("point.yaml", ROBOT + "walls:\n  - {from: [2, 1], to: [2, 1]}\n", ":5: 'walls[0].to' must differ"),
+             ":5:40: targets[0].width: must be > 0"),
+            ("point.yaml", ROBOT + "walls:\n  - {from: [2, 1], to: [2, 1]}\n", ":5:24: walls[0].to: must differ"),
         ]
         for name, text, says in cases:
             with self.subTest(name):

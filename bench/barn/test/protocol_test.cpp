@@ -4,7 +4,7 @@
 #include <fstream>
 
 #include "barn/protocol.hpp"
-#include "strict_yaml/strict_map.hpp"
+#include "strict_yaml/error.hpp"
 
 namespace hibre::barn {
 namespace {
@@ -32,11 +32,11 @@ TEST(BarnProtocol, BadMetaFilesSayWhy) {
     try {
       load_protocol(path);
       ADD_FAILURE() << text;
-    } catch (const strict_yaml::FileError& e) {
+    } catch (const strict_yaml::Error& e) {
       EXPECT_EQ(std::string(e.what()).rfind(path + ":", 0), 0u) << e.what();
     }
   }
-  EXPECT_THROW(load_protocol("/nonexistent/meta.json"), strict_yaml::FileError);
+  EXPECT_THROW(load_protocol("/nonexistent/meta.json"), strict_yaml::Error);
 }
 
 TEST(BarnProtocol, OutcomeRules) {

@@ -6,10 +6,10 @@
 #include <gtest/gtest.h>
 
 #include "robot/geometry_yaml.hpp"
-#include "strict_yaml/strict_map.hpp"
+#include "strict_yaml/error.hpp"
 
 namespace hibre::robot {
-using strict_yaml::FileError;
+using strict_yaml::Error;
 
 namespace {
 
@@ -53,9 +53,9 @@ void expect_error(const std::string& name, const Expected& e) {
   try {
     load_geometry(path);
     FAIL() << name << ": no error";
-  } catch (const FileError& err) {
-    EXPECT_EQ(err.file(), path) << name;
-    EXPECT_EQ(err.line(), e.line) << name << ": " << err.what();
+  } catch (const Error& err) {
+    EXPECT_EQ(err.where().file, path) << name;
+    EXPECT_EQ(err.where().line, e.line) << name << ": " << err.what();
     EXPECT_NE(std::string(err.what()).find(e.says), std::string::npos) << name << ": " << err.what();
     EXPECT_EQ(std::string(err.what()).rfind(path + ":" + std::to_string(e.line) + ":", 0), 0u)
         << err.what();
@@ -87,13 +87,13 @@ TEST(RobotGeometryYaml, ValidFileReadsEveryField) {
 
 TEST(RobotGeometryYaml, ErrorsNameFileLineAndProblem) {
   expect_error("unknown_key", {std::string(kValid) + "wheel_radus: 0.1\n", 14, "unknown key 'wheel_radus'"});
-  expect_error("wrong_type", {with_line("half_axle", "half_axle: wide"), 3, "'half_axle' must be a number"});
-  expect_error("negative", {with_line("wheel_radius", "wheel_radius: -0.1"), 2, "'wheel_radius' must be > 0"});
+  expect_error("wrong_type", {with_line("half_axle", "half_axle: wide"), 3, "half_axle: expected a number"});
+  expect_error("negative", {with_line("wheel_radius", "wheel_radius: -0.1"), 2, "wheel_radius: must be > 0"});
   expect_error("nan", {with_line("camera_height", "camera_height: .nan"), 7, "must be finite"});
-  expect_error("missing", {with_line("pan_rate_max", "# no pan rate"), 1, "missing the field 'pan_rate_max'"});
+  expect_error("missing", {with_line("pan_rate_max", "# no pan rate"), 1, "missing required key 'pan_rate_max'"});
   expect_error("negative_footprint",
-               {with_line("footprint", "footprint: {radius: -1}"), 8, "'footprint.radius' must be > 0"});
-  expect_error("pan_order", {with_line("pan_min", "pan_min: 3"), 11, "'pan_min' must be < pan_max"});
+               {with_line("footprint", "footprint: {radius: -1}"), 8, "footprint.radius: must be > 0"});
+  expect_error("pan_order", {with_line("pan_min", "pan_min: 3"), 11, "pan_min: must be < pan_max"});
   expect_error("bowtie", {with_line("footprint", "footprint:\n  polygon: [[0,0],[3,0],[0,1],[1,1]]"), 9,
                           "not a simple polygon"});
   expect_error("clockwise", {with_line("footprint", "footprint: {polygon: [[0,0],[0,1],[1,1],[1,0]]}"), 8,
@@ -101,14 +101,14 @@ TEST(RobotGeometryYaml, ErrorsNameFileLineAndProblem) {
   expect_error("both", {with_line("footprint", "footprint: {radius: 1, polygon: [[0,0],[1,0],[0,1]]}"), 8,
                         "exactly one of"});
   expect_error("short_point", {with_line("footprint", "footprint: {polygon: [[0,0],[1],[0,1]]}"), 8,
-                               "sequence of 2 numbers"});
-  expect_error("duplicate", {std::string(kValid) + "half_axle: 0.3\n", 14, "duplicate key"});
+                               "footprint.polygon[1]: expected a list of 2 numbers"});
+  expect_error("duplicate", {std::string(kValid) + "half_axle: 0.3\n", 14, "key 'half_axle' appears twice"});
   expect_error("syntax", {"wheel_radius: [0.1\n", 2, "YAML syntax error"});
-  expect_error("not_a_map", {"- 1\n- 2\n", 1, "must be a mapping"});
+  expect_error("not_a_map", {"- 1\n- 2\n", 1, "expected a map (key: value lines), got a list"});
 }
 
 TEST(RobotGeometryYaml, MissingFileAndBadPresetName) {
-  EXPECT_THROW(load_geometry("/nonexistent/robot.yaml"), FileError);
+  EXPECT_THROW(load_geometry("/nonexistent/robot.yaml"), Error);
   EXPECT_THROW(load_preset("../etc/passwd"), std::invalid_argument);
   EXPECT_THROW(load_preset("no_such_robot"), std::invalid_argument);
 }

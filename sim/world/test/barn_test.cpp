@@ -8,7 +8,7 @@
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
 
-#include "strict_yaml/strict_map.hpp"
+#include "strict_yaml/error.hpp"
 #include "world/barn.hpp"
 
 namespace hibre::world {
@@ -84,8 +84,8 @@ TEST(WorldBarn, MalformedGridFiles) {
   try {
     load_barn_grid(write("# world 0\n" + row + "\n" + std::string(29, '0') + "\n"), 0);
     FAIL();
-  } catch (const strict_yaml::FileError& e) {
-    EXPECT_EQ(e.line(), 3);
+  } catch (const strict_yaml::Error& e) {
+    EXPECT_EQ(e.where().line, 3);
     EXPECT_NE(std::string(e.what()).find("30 cells"), std::string::npos);
   }
   std::string bad_char = ok;
@@ -93,11 +93,11 @@ TEST(WorldBarn, MalformedGridFiles) {
   try {
     load_barn_grid(write(bad_char), 0);
     FAIL();
-  } catch (const strict_yaml::FileError& e) {
-    EXPECT_EQ(e.line(), 2);
+  } catch (const strict_yaml::Error& e) {
+    EXPECT_EQ(e.where().line, 2);
   }
-  EXPECT_THROW(load_barn_grid(write(ok), 5), strict_yaml::FileError);
-  EXPECT_THROW(load_barn_grid(write("# world 0\n" + row + "\n"), 0), strict_yaml::FileError);  // too few rows
+  EXPECT_THROW(load_barn_grid(write(ok), 5), strict_yaml::Error);
+  EXPECT_THROW(load_barn_grid(write("# world 0\n" + row + "\n"), 0), strict_yaml::Error);  // too few rows
 }
 
 }  // namespace

@@ -6,7 +6,7 @@
 #include <gtest/gtest.h>
 
 #include "random_worlds.hpp"
-#include "strict_yaml/strict_map.hpp"
+#include "strict_yaml/error.hpp"
 #include "world/laser.hpp"
 
 namespace hibre::world {
@@ -137,11 +137,11 @@ TEST(WorldLaser, ConfigValidationAndYaml) {
   try {
     laser_config_from_yaml(YAML::Load("beams: 361\nmax_rnge: 8\n"), "x.yaml");
     FAIL();
-  } catch (const strict_yaml::FileError& e) {
-    EXPECT_EQ(e.line(), 2);
-    EXPECT_NE(std::string(e.what()).find("unknown key 'laser.max_rnge'"), std::string::npos) << e.what();
+  } catch (const strict_yaml::Error& e) {
+    EXPECT_EQ(e.where().line, 2);
+    EXPECT_NE(std::string(e.what()).find("laser: unknown key 'max_rnge' (did you mean 'max_range'?)"), std::string::npos) << e.what();
   }
-  EXPECT_THROW(laser_config_from_yaml(YAML::Load("{noise_std: -1}"), "x.yaml"), strict_yaml::FileError);
+  EXPECT_THROW(laser_config_from_yaml(YAML::Load("{noise_std: -1}"), "x.yaml"), strict_yaml::Error);
 }
 
 }  // namespace

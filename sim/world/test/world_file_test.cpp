@@ -6,7 +6,7 @@
 
 #include <gtest/gtest.h>
 
-#include "strict_yaml/strict_map.hpp"
+#include "strict_yaml/error.hpp"
 #include "world/collision.hpp"
 #include "world/world_file.hpp"
 
@@ -26,9 +26,9 @@ void expect_error(const std::string& name, const std::string& text, int line, co
   try {
     load_world(path);
     FAIL() << name << ": no error";
-  } catch (const strict_yaml::FileError& e) {
-    EXPECT_EQ(e.file(), path) << name;
-    EXPECT_EQ(e.line(), line) << name << ": " << e.what();
+  } catch (const strict_yaml::Error& e) {
+    EXPECT_EQ(e.where().file, path) << name;
+    EXPECT_EQ(e.where().line, line) << name << ": " << e.what();
     EXPECT_NE(std::string(e.what()).find(says), std::string::npos) << name << ": " << e.what();
   }
 }
@@ -86,15 +86,15 @@ TEST(WorldFile, BarnGridsPathIsRelativeToTheWorldFile) {
 TEST(WorldFile, ErrorsNameFileLineAndProblem) {
   expect_error("unknown_top", kRobot + "wals: []\n", 4, "unknown key 'wals'");
   expect_error("unknown_nested", kRobot + "circles:\n  - {centre: [1, 1], radius: 0.2, colour: 3}\n", 5,
-               "unknown key 'circles[0].colour'");
+               "circles[0]: unknown key 'colour'");
   expect_error("wrong_type", kRobot + "circles:\n  - centre: [1, 1]\n    radius: big\n", 6,
-               "'circles[0].radius' must be a number");
+               "circles[0].radius: expected a number");
   expect_error("negative_radius", kRobot + "circles:\n  - {centre: [1, 1], radius: -0.2}\n", 5,
-               "'circles[0].radius' must be > 0");
+               "circles[0].radius: must be > 0");
   expect_error("nan", kRobot + "circles:\n  - {centre: [1, .nan], radius: 0.2}\n", 5, "must be finite");
   expect_error("missing", kRobot + "walls:\n  - {from: [1, 1], thickness: 0.1}\n", 5,
-               "'walls[0]' is missing the field 'to'");
-  expect_error("no_robot", "walls: []\n", 1, "missing the field 'robot'");
+               "walls[0]: missing required key 'to'");
+  expect_error("no_robot", "walls: []\n", 1, "missing required key 'robot'");
   expect_error("gray_range", kRobot + "circles:\n  - {centre: [1, 1], radius: 0.2, gray: 300}\n", 5,
                "must be in [0, 255]");
   expect_error("invisible_wall", kRobot + "appearance: {floor_gray: 60}\nwalls:\n  - {from: [1, 1], to: [2, 1], gray: 70}\n",
@@ -102,7 +102,7 @@ TEST(WorldFile, ErrorsNameFileLineAndProblem) {
   expect_error("bow_tie", kRobot + "polygons:\n  - {vertices: [[2, 2], [3, 3], [3, 2], [2, 3]]}\n", 5,
                "simple polygon");
   expect_error("start_in_collision", kRobot + "circles:\n  - {centre: [0.1, 0], radius: 0.2}\n", 3,
-               "'robot.start' puts the robot's footprint in collision with the cylinder");
+               "robot.start: puts the robot's footprint in collision with the cylinder");
   expect_error("bad_preset", "robot:\n  preset: no_such_robot\n  start: {x: 0, y: 0}\n", 2, "no_such_robot");
   expect_error("pan_limit", "robot:\n  preset: hibre2bis\n  start: {x: 0, y: 0, pan: 4}\n", 3,
                "outside the robot's pan limits");
@@ -113,8 +113,8 @@ TEST(WorldFile, ErrorsNameFileLineAndProblem) {
                kRobot + "targets:\n  - {centre: [3, 0, 1], yaw: 0, width: 0.2, height: 0.2, dots: {spacing: 0.3}}\n", 5,
                "does not fit on the plate");
   expect_error("plate_underground", kRobot + "targets:\n  - {centre: [3, 0, 0.1], yaw: 0}\n", 5, "below the floor");
-  expect_error("duplicate", kRobot + "circles: []\ncircles: []\n", 5, "duplicate key 'circles'");
-  expect_error("not_a_list", kRobot + "circles: {centre: [1, 1]}\n", 4, "'circles' must be a sequence");
+  expect_error("duplicate", kRobot + "circles: []\ncircles: []\n", 5, "key 'circles' appears twice");
+  expect_error("not_a_list", kRobot + "circles: {centre: [1, 1]}\n", 4, "circles: expected a list");
   expect_error("syntax", kRobot + "circles: [\n", 5, "YAML syntax error");
 }
 
@@ -128,17 +128,17 @@ TEST(WorldFile, BadWorldsAreRefusedBeforeAnythingStarts) {
   expect_error("inf_yaw", kRobot + "targets:\n  - {centre: [3, 0, 1], yaw: .inf}\n", 5, "must be finite");
   expect_error("nan_goal", kRobot + "goal: {position: [1, .NaN]}\n", 4, "must be finite");
   expect_error("nan_gray", kRobot + "circles:\n  - {centre: [1, 1], radius: 0.2, gray: .nan}\n", 5,
-               "must be an integer");
+               "circles[0].gray: expected an integer");
   expect_error("inside_wall", kRobot + "walls:\n  - {from: [-1, 0], to: [1, 0], thickness: 0.2}\n", 3,
                "in collision with walls[0]");
   expect_error("missing_preset", "robot:\n  start: {x: 0, y: 0}\n  preset: nobody\n", 3, "no usable robot preset");
   expect_error("zero_target", kRobot + "targets:\n  - {centre: [3, 0, 1], yaw: 0, width: 0}\n", 5,
-               "'targets[0].width' must be > 0");
+               "targets[0].width: must be > 0");
   expect_error("zero_dots", kRobot + "targets:\n  - {centre: [3, 0, 1], yaw: 0, dots: {spacing: 0}}\n", 5,
-               "'targets[0].dots.spacing' must be > 0");
+               "targets[0].dots.spacing: must be > 0");
   expect_error("zero_dot_radius", kRobot + "targets:\n  - {centre: [3, 0, 1], yaw: 0, dots: {radius: 0}}\n", 5,
                "must be > 0");
-  expect_error("point_wall", kRobot + "walls:\n  - {from: [2, 1], to: [2, 1]}\n", 5, "'walls[0].to' must differ");
+  expect_error("point_wall", kRobot + "walls:\n  - {from: [2, 1], to: [2, 1]}\n", 5, "walls[0].to: must differ");
   expect_error("thin_wall", kRobot + "walls:\n  - {from: [2, 1], to: [3, 1], thickness: 0}\n", 5, "must be > 0");
   expect_error("flat_wall", kRobot + "walls:\n  - {from: [2, 1], to: [3, 1], height: -1}\n", 5, "must be > 0");
   expect_error("flat_polygon", kRobot + "polygons:\n  - {vertices: [[2, 0], [3, 0], [4, 0]]}\n", 5, "simple polygon");
@@ -146,12 +146,12 @@ TEST(WorldFile, BadWorldsAreRefusedBeforeAnythingStarts) {
   expect_error("zero_goal", kRobot + "goal: {position: [1, 1], radius: 0}\n", 4, "must be > 0");
   // Finite, but absurd: a typo for a coordinate.
   expect_error("far_start", "robot:\n  preset: hibre2bis\n  start: {x: 0, y: 1e30}\n", 3,
-               "'robot.start.y' is more than 10000 m");
-  expect_error("far_wall", kRobot + "walls:\n  - {from: [0, 1], to: [1e300, 1]}\n", 5, "'walls[0].to' is more than");
+               "robot.start.y: is more than 10000 m");
+  expect_error("far_wall", kRobot + "walls:\n  - {from: [0, 1], to: [1e300, 1]}\n", 5, "walls[0].to: is more than");
   expect_error("far_polygon", kRobot + "polygons:\n  - {vertices: [[2, 0], [3e5, 0], [3, 1]]}\n", 5, "within 10 km");
-  expect_error("huge_circle", kRobot + "circles:\n  - {centre: [1, 1], radius: 1e299}\n", 5, "'circles[0].radius'");
-  expect_error("far_target", kRobot + "targets:\n  - {centre: [-2e4, 0, 1], yaw: 0}\n", 5, "'targets[0].centre'");
-  expect_error("far_goal", kRobot + "goal: {position: [1, 1e5]}\n", 4, "'goal.position'");
+  expect_error("huge_circle", kRobot + "circles:\n  - {centre: [1, 1], radius: 1e299}\n", 5, "circles[0].radius: ");
+  expect_error("far_target", kRobot + "targets:\n  - {centre: [-2e4, 0, 1], yaw: 0}\n", 5, "targets[0].centre: ");
+  expect_error("far_goal", kRobot + "goal: {position: [1, 1e5]}\n", 4, "goal.position: ");
 }
 
 TEST(WorldFile, AnEmptyFileIsRefused) {
@@ -174,8 +174,8 @@ TEST(WorldFile, AHugeFileIsRefusedUnread) {
   try {
     load_world(path);
     FAIL() << "no error";
-  } catch (const strict_yaml::FileError& e) {
-    EXPECT_EQ(e.file(), path);
+  } catch (const strict_yaml::Error& e) {
+    EXPECT_EQ(e.where().file, path);
     EXPECT_NE(std::string(e.what()).find("MB"), std::string::npos) << e.what();
     EXPECT_NE(std::string(e.what()).find("at most"), std::string::npos) << e.what();
   }
@@ -194,7 +194,7 @@ TEST(WorldFile, ARobotOutsideItsWallsIsAWarning) {
   const std::string path = write("outside.yaml", outside_robot + room);
   const World outside = load_world(path);
   ASSERT_EQ(outside.warnings.size(), 1u);
-  EXPECT_EQ(outside.warnings[0].rfind(path + ":3: ", 0), 0u) << outside.warnings[0];
+  EXPECT_EQ(outside.warnings[0].rfind(path + ":3:10: robot.start: is not enclosed", 0), 0u) << outside.warnings[0];
   EXPECT_NE(outside.warnings[0].find("not enclosed"), std::string::npos) << outside.warnings[0];
   // A room with a door is open too; a world of obstacles without walls (BARN) is not a room.
   std::string door = room;
