@@ -22,9 +22,6 @@ std::vector<std::string> without(std::vector<std::string> names, const std::stri
   return out;
 }
 
-constexpr double kDeliveryWaitS = 1.0;   // for ACCEPTED before acknowledging a tick
-constexpr double kStopReplyWaitS = 1.5;  // for the stop request's reply at the end
-
 }  // namespace
 
 MissionRun::MissionRun(RunConfig config)
@@ -93,8 +90,7 @@ bool MissionRun::wait_until_ready() {
     pump(5);
     service();
     if (state_.ended()) return false;
-    if (signals_->load() > signals_seen_) {
-      signals_seen_ = signals_->load();
+    if (waits_.new_signal(signals_->load())) {
       fail_startup(mission::outcome::aborted, "interrupted by a signal while starting");
       return false;
     }
@@ -133,8 +129,7 @@ void MissionRun::start_mission() {
 
 void MissionRun::run_mission() {
   while (state_.phase() == Phase::running && !seq_.finished()) {
-    if (signals_->load() > signals_seen_) {
-      signals_seen_ = signals_->load();
+    if (waits_.new_signal(signals_->load())) {
       handle(mission::AbortMission{"interrupted by a signal (SIGINT or SIGTERM)"});
       break;
     }
@@ -178,8 +173,8 @@ void MissionRun::act(const std::vector<mission::Event>& replies, double now) {
 // A request sent at tick T must reach its module before tick T+1 for the
 // run to repeat: wait for its ACCEPTED (or answer) before acknowledging T.
 void MissionRun::wait_for_delivery() {
-  const double until = wall_s() + kDeliveryWaitS;
-  while (!link_.all_delivered() && wall_s() < until) {
+  waits_.deliveries_sent(wall_s());
+  while (waits_.await_delivery(link_.all_delivered(), wall_s())) {
     pump(1);
     service();
   }
@@ -194,45 +189,37 @@ void MissionRun::stop_robot(const std::string& outcome) {
       continue;
     }
     try {
-      stop_requests_.push_back({link_.send_plain(r), r.module + "." + r.service});
+      waits_.stop_sent(link_.send_plain(r), r.module + "." + r.service);
       console_.line("stopping the robot: " + r.module + "." + r.service);
     } catch (const std::exception& e) {
       console_.line("cannot send " + r.module + "." + r.service + ": " + e.what());
     }
   }
-  stop_requests_deadline_ = wall_s() + kStopReplyWaitS;
+  waits_.stop_requests_sent(wall_s());
 }
 
 void MissionRun::finish_stop_requests() {
-  if (!stop_requests_deadline_) return;
-  auto all_answered = [&] {
-    for (const auto& s : stop_requests_) {
-      auto r = link_.reply(s.id);
-      if (!r || !r->final()) return false;
-    }
-    return true;
-  };
-  while (!all_answered() && wall_s() < *stop_requests_deadline_) {
+  const RunWaits::Answers answers = [this](int64_t id) { return answer(id); };
+  while (waits_.await_stop_replies(answers, wall_s())) {
     pump(2);
     service();
     if (follower_) step_lockstep();
   }
-  for (const auto& s : stop_requests_) {
-    auto r = link_.reply(s.id);
-    if (!r || !r->final())
-      console_.line("no final reply to the stop request " + s.name);
-    else if (r->status != rt::Reply::Status::Done)
-      console_.line(s.name + ": " + rt::to_string(r->status) + " " + r->exception + " " +
-                    r->message);
-  }
+  for (const auto& line : waits_.stop_report(answers)) console_.line(line);
+}
+
+RunWaits::Answer MissionRun::answer(int64_t request_id) const {
+  const auto r = link_.reply(request_id);
+  if (!r || !r->final()) return {};
+  return {true, r->status == rt::Reply::Status::Done,
+          std::string(rt::to_string(r->status)) + " " + r->exception + " " + r->message};
 }
 
 void MissionRun::stop_processes() {
   state_.stopping();
   for (const auto& m : config_.plan.modules) liveness_.forget(m.name);
   auto hurry = [&] {
-    if (signals_->load() <= signals_seen_) return;
-    signals_seen_ = signals_->load();
+    if (!waits_.new_signal(signals_->load())) return;
     console_.line("a second signal: killing every module now");
     for (const auto& p : launcher_.processes())
       if (p.state == launcher::ProcessState::running || p.state == launcher::ProcessState::stopping)
@@ -241,17 +228,13 @@ void MissionRun::stop_processes() {
   // The order is RunState's; here it is carried out.
   std::vector<std::string> names;
   for (const auto& p : launcher_.processes()) names.push_back(p.name);
+  const auto stopping = [this](const std::string& n) {
+    return launcher_.info(n).state == launcher::ProcessState::stopping;
+  };
   for (const auto& stage : RunState::shutdown_order(names, kSimModule)) {
     for (const auto& n : stage.stop) launcher_.request_stop(n);
-    const std::optional<double> until =
-        stage.wait_s ? std::optional<double>(wall_s() + *stage.wait_s) : std::nullopt;
-    auto waiting = [&] {
-      if (!until) return launcher_.any_active();
-      for (const auto& n : stage.stop)
-        if (launcher_.info(n).state == launcher::ProcessState::stopping) return wall_s() < *until;
-      return false;
-    };
-    while (waiting()) {
+    waits_.stage_begins(stage, wall_s());
+    while (waits_.await_stage(stopping, launcher_.any_active(), wall_s())) {
       pump(2);
       service();
       if (stage.keep_lockstep && follower_) step_lockstep();
@@ -259,8 +242,8 @@ void MissionRun::stop_processes() {
     }
   }
   // The modules' last status posters and replies, published as they ended.
-  const double until = wall_s() + 0.1;
-  while (wall_s() < until) pump(5);
+  waits_.processes_ended(wall_s());
+  while (waits_.await_last_posters(wall_s())) pump(5);
   recorder_->drain();
   recorder_->close();
   if (recorder_->failed()) console_.line("WARNING: writing the log failed at least once (disk full?)");

@@ -31,6 +31,7 @@
 #include "run/lockstep_follower.hpp"
 #include "run/run_plan.hpp"
 #include "run/run_state.hpp"
+#include "run/run_waits.hpp"
 #include "run/summary.hpp"
 
 namespace hibre::supervisor {
@@ -94,6 +95,7 @@ class MissionRun {
   std::optional<double> sim_now_s() const;
   void show_progress();
   void fail_startup(const std::string& outcome, const std::string& message, bool bad_input = false);
+  RunWaits::Answer answer(int64_t request_id) const;
   std::string log_tail(const std::string& module) const;
 
   RunConfig config_;
@@ -112,18 +114,12 @@ class MissionRun {
   FigureMeter meter_;
   TaskClock task_clock_;
   const std::atomic<int>* signals_ = nullptr;
-  int signals_seen_ = 0;
 
   using Phase = RunState::Phase;
   RunState state_;  // what happened, what to do next (the decisions)
+  RunWaits waits_;  // how long each wait of the loop lasts (the decisions)
   Clock::time_point start_ = Clock::now();
   std::optional<TruthSample> truth_;  // the latest ground truth
-  struct StopRequest {
-    int64_t id;        // the client's
-    std::string name;  // "base.Stop", for messages
-  };
-  std::vector<StopRequest> stop_requests_;  // the stop request and Disable
-  std::optional<double> stop_requests_deadline_;
 };
 
 }  // namespace hibre::supervisor
