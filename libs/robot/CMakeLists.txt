@@ -3,9 +3,10 @@
 add_library(hibre_robot STATIC
   geometry.cpp
   geometry_yaml.cpp
+  joint_limits.cpp
   kinematics.cpp)
 target_include_directories(hibre_robot PUBLIC ${PROJECT_SOURCE_DIR}/libs)
-target_link_libraries(hibre_robot PUBLIC hibre_strict_yaml Eigen3::Eigen yaml-cpp)
+target_link_libraries(hibre_robot PUBLIC hibre_strict_yaml hibre_safe_text Eigen3::Eigen yaml-cpp)
 target_compile_definitions(hibre_robot PRIVATE
   HIBRE_ROBOT_PRESETS_DIR="${CMAKE_CURRENT_SOURCE_DIR}/presets")
 hibre_warnings(hibre_robot)

@@ -7,6 +7,7 @@
 // summary, a line of `hibre watch`), valid_utf8() for a string on its own,
 // printable() for messages (NUL and control bytes escaped, so "track\0x"
 // shows as 'track\x00x', not 'track').
+#include <sstream>
 #include <string>
 #include <string_view>
 
@@ -26,5 +27,14 @@ std::string printable(std::string_view s);
 // are written as U+FFFD (nlohmann's error_handler_t::replace), never thrown.
 // indent as nlohmann's dump(): -1 on one line.
 std::string dump_json(const nlohmann::json& j, int indent = -1);
+
+// A number as a message quotes it: operator<<'s shortest form ("0.5",
+// "1e+300", "inf", "42"), not std::to_string's fixed six decimals.
+template <class T>
+std::string number(T v) {
+  std::ostringstream s;
+  s << v;
+  return s.str();
+}
 
 }  // namespace hibre::safe_text

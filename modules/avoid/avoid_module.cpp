@@ -18,6 +18,7 @@
 #include "avoid/avoid.hpp"
 #include "robot/geometry_yaml.hpp"
 #include "runtime/context.hpp"
+#include "runtime/one_step.hpp"
 #include "shared/robot_parameter.hpp"
 
 namespace hibre::avoid {
@@ -210,19 +211,6 @@ class GotoGoal : public rt::Activity<hibre::avoid_goal_t, hibre::avoid_result_t>
   int64_t start_utime_ = 0, start_steps_ = 0;
 };
 
-class Stop : public rt::Activity<hibre::empty_t, hibre::empty_t> {
- public:
-  explicit Stop(IO io) : io_(std::move(io)) {}
-  rt::Step step(rt::Context&) override {
-    send_command(*io_, 0, 0);
-    return rt::Step::Done();
-  }
-  std::string state() const override { return "stopping"; }
-
- private:
-  IO io_;
-};
-
 }  // namespace
 
 rt::ModuleSpec make_spec() {
@@ -257,7 +245,9 @@ rt::ModuleSpec make_spec() {
   spec.activity<GotoGoal>("GotoGoal", "goal mode to (x, y) in the odometry frame; DONE on arrival",
                           [io] { return std::make_unique<GotoGoal>(io); })
       .raises({kNoOdometry, kTimeout});
-  spec.activity<Stop>("Stop", "a zero command; interrupts GotoGoal", [io] { return std::make_unique<Stop>(io); })
+  spec.activity<rt::OneStep>("Stop", "a zero command; interrupts GotoGoal", [io] {
+        return std::make_unique<rt::OneStep>("stopping", [io](rt::Context&) { send_command(*io, 0, 0); });
+      })
       .interrupts({"GotoGoal"});
   spec.every_period([io](rt::Context& ctx) { every_period(ctx, *io); });
   return spec;

@@ -1,23 +1,18 @@
 #include "base/driver.hpp"
 
 #include <cmath>
-#include <sstream>
 #include <stdexcept>
 #include <utility>
+
+#include "robot/joint_limits.hpp"
+#include "safe_text/safe_text.hpp"
 
 namespace hibre::base {
 
 namespace {
 
-bool finite(const robot::WheelCommand& q) {
-  return std::isfinite(q.q_ri) && std::isfinite(q.q_le) && std::isfinite(q.q_pl);
-}
-
-std::string number(double v) {
-  std::ostringstream s;
-  s << v;
-  return s.str();
-}
+using robot::finite;
+using safe_text::number;
 
 void check_watchdog(double s) {
   if (!std::isfinite(s) || !(s > 0))

@@ -1,43 +1,29 @@
 #include "base/limiter.hpp"
 
+#include "safe_text/safe_text.hpp"
+
 #include <algorithm>
 #include <cmath>
-#include <sstream>
 #include <stdexcept>
 
 namespace hibre::base {
 
 namespace {
 
-std::string number(double v) {
-  std::ostringstream s;
-  s << v;
-  return s.str();
-}
+using robot::finite;
+using safe_text::number;
 
 bool positive_finite(double v) { return std::isfinite(v) && v > 0; }
 
-bool finite(const robot::WheelCommand& q) {
-  return std::isfinite(q.q_ri) && std::isfinite(q.q_le) && std::isfinite(q.q_pl);
-}
-
 }  // namespace
 
-Limits limits_of(const robot::Geometry& g) {
-  return {g.wheel_speed_max, g.wheel_accel_max, g.pan_rate_max, g.pan_min, g.pan_max};
-}
-
 void validate(const Limits& l) {
+  robot::validate_rates(l, "base limits");
   auto require = [](bool ok, const char* field, double v, const char* what) {
     if (!ok)
       throw std::invalid_argument(std::string("base limits: '") + field + "' " + what + ", got " +
                                   number(v));
   };
-  require(positive_finite(l.wheel_speed_max), "wheel_speed_max", l.wheel_speed_max,
-          "must be finite and > 0");
-  require(positive_finite(l.wheel_accel_max), "wheel_accel_max", l.wheel_accel_max,
-          "must be finite and > 0");
-  require(positive_finite(l.pan_rate_max), "pan_rate_max", l.pan_rate_max, "must be finite and > 0");
   require(std::isfinite(l.pan_min), "pan_min", l.pan_min, "must be finite");
   require(std::isfinite(l.pan_max) && l.pan_max > l.pan_min, "pan_max", l.pan_max,
           "must be finite and > pan_min");

@@ -14,20 +14,17 @@
 #include <string>
 
 #include "robot/geometry.hpp"
+#include "robot/joint_limits.hpp"
 #include "robot/kinematics.hpp"
 
 namespace hibre::base {
 
-struct Limits {
-  double wheel_speed_max = 0;  // |q_ri|, |q_le| (rad/s)
-  double wheel_accel_max = 0;  // per wheel (rad/s^2)
-  double pan_rate_max = 0;     // |q_pl| (rad/s)
-  double pan_min = 0;          // pan angle range (rad)
-  double pan_max = 0;
-};
+// The limits the driver enforces: the robot's joint limits (libs/robot,
+// shared with the simulated motors), or lower ones set by SetLimits.
+using Limits = robot::JointLimits;
 
 // The robot's physical limits.
-Limits limits_of(const robot::Geometry& g);
+inline Limits limits_of(const robot::Geometry& g) { return robot::joint_limits(g); }
 
 // Throws std::invalid_argument naming the first unusable field (rates and
 // accelerations must be finite and > 0, pan_min < pan_max, both finite).

@@ -8,7 +8,7 @@ add_library(hibre_servo_core STATIC
   task_guard.cpp)
 # Headers are included as "servo/<name>.hpp".
 target_include_directories(hibre_servo_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/..)
-target_link_libraries(hibre_servo_core PUBLIC Eigen3::Eigen hibre_checks)
+target_link_libraries(hibre_servo_core PUBLIC Eigen3::Eigen hibre_checks hibre_safe_text)
 hibre_warnings(hibre_servo_core)
 
 # The module process: the core behind the component runtime (servo_module.hpp).

@@ -17,6 +17,7 @@
 
 #include "pancomp/mu_blend.hpp"
 #include "runtime/context.hpp"
+#include "runtime/one_step.hpp"
 #include "robot/geometry_yaml.hpp"
 #include "robot/kinematics.hpp"
 #include "shared/robot_parameter.hpp"
@@ -307,19 +308,6 @@ class GotoObject : public rt::Activity<hibre::goto_object_t, hibre::goto_result_
   int64_t last_frame_utime_ = -1;
 };
 
-class Stop : public rt::Activity<hibre::empty_t, hibre::empty_t> {
- public:
-  explicit Stop(IO io) : io_(std::move(io)) {}
-  rt::Step step(rt::Context&) override {
-    publish_command(*io_, 0, 0, 0);
-    return rt::Step::Done();
-  }
-  std::string state() const override { return "stopping"; }
-
- private:
-  IO io_;
-};
-
 }  // namespace
 
 rt::ModuleSpec make_spec() {
@@ -370,7 +358,9 @@ rt::ModuleSpec make_spec() {
                             "bring the tracked points to s* (goto_object_t); DONE below tolerance_px",
                             [io] { return std::make_unique<GotoObject>(io); })
       .raises({kFeaturesLost, kNoOdometry, kTimeout, kSingular});
-  spec.activity<Stop>("Stop", "a zero command; interrupts GotoObject", [io] { return std::make_unique<Stop>(io); })
+  spec.activity<rt::OneStep>("Stop", "a zero command; interrupts GotoObject", [io] {
+        return std::make_unique<rt::OneStep>("stopping", [io](rt::Context&) { publish_command(*io, 0, 0, 0); });
+      })
       .interrupts({"GotoObject"});
   spec.every_period([io](rt::Context& ctx) {
     State& s = shared(ctx);

@@ -2,15 +2,8 @@
 
 #include <algorithm>
 #include <cmath>
-#include <sstream>
 
 namespace hibre::servo {
-
-std::string format(double v) {
-  std::ostringstream o;
-  o << v;
-  return o.str();
-}
 
 namespace {
 double age_s(int64_t now_utime, int64_t stamp_utime) {

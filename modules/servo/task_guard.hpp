@@ -8,6 +8,8 @@
 #include <string>
 #include <vector>
 
+#include "safe_text/safe_text.hpp"
+
 namespace hibre::servo {
 
 // What the servo needs of the tracker's features poster.
@@ -48,6 +50,6 @@ Acquisition acquire(const std::string& features_problem, const std::string& odom
 double soft_start(double since_s, double ramp_s);
 
 // A number as the messages print it (shortest of ostream's default).
-std::string format(double v);
+inline std::string format(double v) { return safe_text::number(v); }
 
 }  // namespace hibre::servo

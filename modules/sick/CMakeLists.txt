@@ -3,6 +3,7 @@
 add_library(hibre_sick_core STATIC scan_filter.cpp)
 # Headers are included as "sick/<name>.hpp".
 target_include_directories(hibre_sick_core PUBLIC ${PROJECT_SOURCE_DIR}/modules)
+target_link_libraries(hibre_sick_core PUBLIC hibre_safe_text)
 hibre_warnings(hibre_sick_core)
 
 add_library(hibre_sick STATIC sick_module.cpp)

@@ -1,36 +1,28 @@
 #include "sick/scan_filter.hpp"
 
 #include <cmath>
-#include <sstream>
 #include <stdexcept>
+
+#include "safe_text/safe_text.hpp"
 
 namespace hibre::sick {
 
-namespace {
-
-template <class T>
-std::string str(T v) {
-  std::ostringstream s;
-  s << v;
-  return s.str();
-}
-
-}  // namespace
+using safe_text::number;
 
 void validate(const FilterConfig& c) {
   auto fail = [](const std::string& field, const std::string& what) {
     throw std::invalid_argument("scan filter: '" + field + "' " + what);
   };
   if (!std::isfinite(c.range_min) || c.range_min < 0)
-    fail("range_min", "must be finite and >= 0, got " + str(c.range_min));
+    fail("range_min", "must be finite and >= 0, got " + number(c.range_min));
   if (!std::isfinite(c.range_max) || c.range_max < 0)
-    fail("range_max", "must be finite and >= 0 (0: the sweep's), got " + str(c.range_max));
+    fail("range_max", "must be finite and >= 0 (0: the sweep's), got " + number(c.range_max));
   if (c.range_max > 0 && c.range_max <= c.range_min)
-    fail("range_max", "must be above range_min = " + str(c.range_min) + ", got " + str(c.range_max));
+    fail("range_max", "must be above range_min = " + number(c.range_min) + ", got " + number(c.range_max));
   if (c.beams < 0 || c.beams > kMaxBeams)
-    fail("beams", "must be in [0, " + str(kMaxBeams) + "] (0: any), got " + str(c.beams));
+    fail("beams", "must be in [0, " + number(kMaxBeams) + "] (0: any), got " + number(c.beams));
   if (!std::isfinite(c.fov) || c.fov < 0 || c.fov > 2 * M_PI)
-    fail("fov", "must be in [0, 2 pi] (0: any), got " + str(c.fov));
+    fail("fov", "must be in [0, 2 pi] (0: any), got " + number(c.fov));
 }
 
 ScanFilter::ScanFilter(const FilterConfig& config) : config_(config) { validate(config_); }
@@ -43,21 +35,21 @@ void ScanFilter::set_config(const FilterConfig& config) {
 std::optional<std::string> ScanFilter::check(float angle_min, float angle_increment, float range_max,
                                              int n, const std::vector<float>& ranges) const {
   if (n < 0 || static_cast<size_t>(n) != ranges.size())
-    return "sweep size: n = " + str(n) + " but " + str(ranges.size()) + " ranges";
+    return "sweep size: n = " + number(n) + " but " + number(ranges.size()) + " ranges";
   if (config_.beams > 0 && n != config_.beams)
-    return "sweep size: " + str(n) + " beams, expected " + str(config_.beams);
-  if (n < 1 || n > kMaxBeams) return "sweep size: " + str(n) + " beams";
+    return "sweep size: " + number(n) + " beams, expected " + number(config_.beams);
+  if (n < 1 || n > kMaxBeams) return "sweep size: " + number(n) + " beams";
   if (!std::isfinite(angle_min) || !std::isfinite(angle_increment))
-    return "sweep angles: angle_min " + str(angle_min) + ", angle_increment " + str(angle_increment) +
+    return "sweep angles: angle_min " + number(angle_min) + ", angle_increment " + number(angle_increment) +
            " are not finite";
-  if (!(angle_increment > 0)) return "sweep angles: angle_increment " + str(angle_increment) + " is not > 0";
+  if (!(angle_increment > 0)) return "sweep angles: angle_increment " + number(angle_increment) + " is not > 0";
   const double first = angle_min, span = static_cast<double>(n - 1) * angle_increment;
   if (first < -M_PI - kAngleTolerance || first + span > M_PI + kAngleTolerance)
-    return "sweep angles: from " + str(first) + " to " + str(first + span) + " rad, beyond +-pi";
+    return "sweep angles: from " + number(first) + " to " + number(first + span) + " rad, beyond +-pi";
   if (config_.fov > 0 && std::abs(span - config_.fov) > kAngleTolerance)
-    return "sweep angles: spans " + str(span) + " rad, expected fov " + str(config_.fov);
+    return "sweep angles: spans " + number(span) + " rad, expected fov " + number(config_.fov);
   if (!std::isfinite(range_max) || !(range_max > 0))
-    return "sweep range_max " + str(range_max) + " is not finite and > 0";
+    return "sweep range_max " + number(range_max) + " is not finite and > 0";
   return std::nullopt;
 }
 

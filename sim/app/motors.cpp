@@ -6,6 +6,8 @@
 #include <stdexcept>
 #include <string>
 
+#include "safe_text/safe_text.hpp"
+
 namespace hibre::sim {
 
 namespace {
@@ -20,26 +22,21 @@ double saturate(double q, double max) {
   return std::copysign(max, q);
 }
 
-bool finite(const robot::WheelCommand& q) {
-  return std::isfinite(q.q_ri) && std::isfinite(q.q_le) && std::isfinite(q.q_pl);
-}
+using robot::finite;
 
 }  // namespace
 
 MotorLimits motor_limits(const robot::Geometry& g, double accel_window_s, double timeout_s) {
-  return {g.wheel_speed_max, g.wheel_accel_max, g.pan_rate_max, accel_window_s, timeout_s};
+  return {robot::joint_limits(g), accel_window_s, timeout_s};
 }
 
 void validate(const MotorLimits& l) {
-  const std::pair<const char*, double> fields[] = {{"wheel_speed_max", l.wheel_speed_max},
-                                                   {"wheel_accel_max", l.wheel_accel_max},
-                                                   {"pan_rate_max", l.pan_rate_max},
-                                                   {"accel_window_s", l.accel_window_s},
-                                                   {"timeout_s", l.timeout_s}};
-  for (const auto& [name, v] : fields)
+  robot::validate_rates(l, "motor limits");
+  const std::pair<const char*, double> own[] = {{"accel_window_s", l.accel_window_s}, {"timeout_s", l.timeout_s}};
+  for (const auto& [name, v] : own)
     if (!(v > 0) || !std::isfinite(v))
       throw std::invalid_argument(std::string("motor limits: '") + name + "' must be finite and > 0, got " +
-                                  std::to_string(v));
+                                  safe_text::number(v));
 }
 
 // The budgets start full (infinite, cut to the window's at the first step):

@@ -27,14 +27,14 @@
 #include <cstdint>
 
 #include "robot/geometry.hpp"
+#include "robot/joint_limits.hpp"
 #include "robot/kinematics.hpp"
 
 namespace hibre::sim {
 
-struct MotorLimits {
-  double wheel_speed_max = 0;    // |q_ri|, |q_le| (rad/s)
-  double wheel_accel_max = 0;    // per wheel (rad/s^2)
-  double pan_rate_max = 0;       // |q_pl| (rad/s)
+// The robot's joint limits (libs/robot, those the base driver enforces; the
+// pan's angle range is world::integrate's), and the motors' own.
+struct MotorLimits : robot::JointLimits {
   double accel_window_s = 0.01;  // the acceleration budget's window (see above)
   double timeout_s = 0.5;        // no command for this long: the motors stop
 };

@@ -1,17 +1,13 @@
 #include "mission/success_criteria.hpp"
 
 #include <cmath>
-#include <sstream>
+
+#include "safe_text/safe_text.hpp"
 
 namespace hibre::mission {
 namespace {
 
-template <typename T>
-std::string text(T v) {
-  std::ostringstream out;
-  out << v;
-  return out.str();
-}
+using safe_text::number;
 
 // `measured <= bound` (or >= when !at_most), with the sentence when it fails.
 template <typename T>
@@ -25,8 +21,8 @@ void check(std::vector<std::string>& failures, const char* name, const std::opti
   // NaN compares false both ways: it must fail, not pass.
   const bool ok = at_most ? (*measured <= *bound) : (*measured >= *bound);
   if (!ok)
-    failures.push_back(std::string(name) + ": " + text(*measured) + (at_most ? " > " : " < ") +
-                       text(*bound));
+    failures.push_back(std::string(name) + ": " + number(*measured) + (at_most ? " > " : " < ") +
+                       number(*bound));
 }
 
 }  // namespace
