@@ -85,6 +85,10 @@ TEST(WorldFile, BarnGridsPathIsRelativeToTheWorldFile) {
 
 TEST(WorldFile, ErrorsNameFileLineAndProblem) {
   expect_error("unknown_top", kRobot + "wals: []\n", 4, "unknown key 'wals'");
+  // A misspelt required key is named as such, not as the key it hides
+  // ("'circles[0]' is missing the field 'radius'" before).
+  expect_error("misspelt_required", kRobot + "circles:\n  - {centre: [1, 1], radus: 0.2}\n", 5,
+               "circles[0]: unknown key 'radus' (did you mean 'radius'?)");
   expect_error("unknown_nested", kRobot + "circles:\n  - {centre: [1, 1], radius: 0.2, colour: 3}\n", 5,
                "circles[0]: unknown key 'colour'");
   expect_error("wrong_type", kRobot + "circles:\n  - centre: [1, 1]\n    radius: big\n", 6,

@@ -61,6 +61,9 @@ const BrokenCase kCases[] = {
      "missing required key 'service'"},
     {"missing world", "world: empty-room\n", "", "name: unit", "missing required key 'world'"},
     {"key without a value", "world: empty-room", "world:", "world:", "has no value"},
+    // An optional key written empty was taken as absent: the seed silently
+    // fell back to the default.
+    {"optional key without a value", "seed: 7", "seed:", "seed:", "seed: has no value"},
     {"bad clock", "clock: wall", "clock: fast", "clock: fast", "expected sim (lockstep) or wall"},
     {"duplicate module", "  - name: servo\n    binary: hibre-servo",
      "  - name: base\n    binary: hibre-servo", "  - name: base\n    binary: hibre-servo",
