@@ -6,7 +6,6 @@
 #include <regex>
 #include <set>
 
-#include "mission/mission_error.hpp"
 #include "strict_yaml/node.hpp"
 
 namespace hibre::mission {
