@@ -58,6 +58,25 @@ PanCompensation compensate_pan(const InteractionMatrix& L, const RobotJacobian& 
   return out;
 }
 
+double pan_for_real_motion(const InteractionMatrix& L, const RobotJacobian& J, const Eigen::VectorXd& q,
+                           const Eigen::VectorXd& q_base_real) {
+  if (q.size() != J.cols()) {
+    std::ostringstream msg;
+    msg << "pancomp: joint command has size " << q.size() << ", expected " << J.cols() << " (the Jacobian's columns)";
+    throw std::invalid_argument(msg.str());
+  }
+  require_finite(q, "pancomp: joint command");
+  const Eigen::Index k = J.cols() - 1;
+  if (q_base_real.size() != k) {
+    std::ostringstream msg;
+    msg << "pancomp: the base's real joint speeds have size " << q_base_real.size() << ", expected " << k;
+    throw std::invalid_argument(msg.str());
+  }
+  const Eigen::VectorXd lag = q_base_real - q.head(k);
+  const PanCompensation c = compensate_pan(L, J, Eigen::VectorXd::Zero(L.rows()), lag);
+  return q(k) + c.q_pan;  // singular: c.q_pan = 0, q's pan unchanged
+}
+
 double pan_rate_cancelling_base_rotation(double q_ri, double q_le, double wheel_radius,
                                          double half_track) {
   if (!std::isfinite(q_ri) || !std::isfinite(q_le)) {

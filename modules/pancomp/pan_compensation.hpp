@@ -55,6 +55,19 @@ PanCompensation compensate_pan(const InteractionMatrix& L, const RobotJacobian& 
                                const Eigen::VectorXd& lambda_e, const Eigen::VectorXd& q_base,
                                double min_pan_effect = 1e-6);
 
+// The pan of a joint command q = (q_base, q_pan) for the base motion that
+// really happens. The base's limits make the wheels lag a command (its
+// acceleration limit ramps them) or fall short of it (the safety layer's
+// slowdown), while the pan follows its own command at once: a pan rate
+// chosen for the commanded wheels then turns the camera against a base
+// rotation that has not happened yet (nav-gap lost its target so: the pan at
+// 1.2 rad/s, the base still turning at 0.03 rad/s). This is q_pan plus eq. 10
+// with e = 0 on the difference between the base's real joint speeds and q's,
+// so the image moves as q meant it to; q_pan itself when they agree or the
+// pan does not move the features. Sizes and NaNs as compensate_pan.
+double pan_for_real_motion(const InteractionMatrix& L, const RobotJacobian& J, const Eigen::VectorXd& q,
+                           const Eigen::VectorXd& q_base_real);
+
 // Eq. 18: the pan rate that cancels the base's rotation, for wheel speeds
 // q_ri, q_le (rad/s), wheel radius r (m) and DY (m), half the distance between
 // the wheels (eq. 13). Throws std::invalid_argument on NaN or r, DY <= 0.

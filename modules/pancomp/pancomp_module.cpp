@@ -30,7 +30,7 @@ State& pancomp(rt::Context& ctx) { return ctx.state<State>(); }
 
 struct Ports {
   rt::Param<std::string> robot, pan_law;
-  rt::Param<double> depth, max_features_age_s;
+  rt::Param<double> depth, max_features_age_s, pan_gain;
   rt::Poster<hibre::qrep_t> qrep;
   rt::Poster<hibre::nav_goal_t> goal;
   rt::Input<hibre::avoid_state_t> avoid;
@@ -66,9 +66,14 @@ bool usable_features(const Ports& io, int64_t now, RepulsiveInput& in) {
   const hibre::servo_state_t* sv = io.servo.latest();
   if (sv != nullptr && sv->state == "servoing" && sv->n_points == n) {
     for (int i = 0; i < n; ++i) in.depth(i) = sv->depth_used[static_cast<size_t>(i)];
+    // The servo's gain schedules are small at a large error (eq. 5), which is
+    // when the avoidance has pushed the target off centre: `pan_gain` > 0
+    // gives the pan a Lambda of its own, so that it brings the target back
+    // while the base goes round an obstacle.
+    const double k = io.pan_gain.get();
     in.lambda_e.resize(2 * n);
     for (int i = 0; i < 2 * n; ++i)
-      in.lambda_e(i) = sv->lambdas[static_cast<size_t>(i)] * sv->e[static_cast<size_t>(i)];
+      in.lambda_e(i) = (k > 0 ? k : sv->lambdas[static_cast<size_t>(i)]) * sv->e[static_cast<size_t>(i)];
   }
   return true;
 }
@@ -151,6 +156,9 @@ rt::ModuleSpec make_spec() {
                               v::one_of({"cancel", "decoupled", "rotation"})),
       spec.param<double>("depth", 1.0, "depth of the points in L when the servo gives none (m)", v::positive()),
       spec.param<double>("max_features_age_s", 0.5, "older features are not used (eq. 18 instead)", v::positive()),
+      spec.param<double>("pan_gain", 0.0,
+                         "decoupled: Lambda = pan_gain on every component of e (1/s); 0: the servo's Lambda",
+                         v::in_range(0, 100)),
       spec.poster<hibre::qrep_t>("qrep", "q^rep = (q_ri, q_le, q_pan) and how q_pan was obtained"),
       spec.poster<hibre::nav_goal_t>("goal", "where C should be for the servo's goal view (AVOID's goal mode)"),
       spec.input<hibre::avoid_state_t>("avoid", kDefaultAvoidChannel, "AVOID's poster (q_r^rep, active)"),

@@ -16,12 +16,14 @@
 #include <hibre/wheel_command_t.hpp>
 
 #include "pancomp/mu_blend.hpp"
+#include "pancomp/pan_compensation.hpp"
 #include "runtime/context.hpp"
 #include "robot/geometry_yaml.hpp"
 #include "robot/kinematics.hpp"
 #include "shared/robot_parameter.hpp"
 #include "servo/depth_estimate.hpp"
 #include "servo/goto_request.hpp"
+#include "servo/interaction.hpp"
 #include "servo/task_guard.hpp"
 
 namespace hibre::servo {
@@ -272,7 +274,13 @@ class GotoObject : public rt::Activity<hibre::goto_object_t, hibre::goto_result_
       }
       const pancomp::PanSource pan = io_->blend_pan.get() == "servo" ? pancomp::PanSource::servo
                                                                       : pancomp::PanSource::compensation;
-      const Eigen::VectorXd q = pancomp::blend(poster_.mu, q_vs, q_rep, pan);
+      Eigen::VectorXd q = pancomp::blend(poster_.mu, q_vs, q_rep, pan);
+      // The pan for the wheel speeds the base really makes (measured), not
+      // the blend's: its limits make the wheels lag or fall short of q while
+      // the pan follows at once (pancomp/pan_compensation.hpp).
+      if (const hibre::odometry_t* o = io_->odometry.latest(); o != nullptr && pan == pancomp::PanSource::compensation)
+        q(2) = pancomp::pan_for_real_motion(points_interaction(in.s, in.depth), in.jacobian, q,
+                                            Eigen::Vector2d(o->q_ri, o->q_le));
       poster_.blending = true;
       for (int j = 0; j < 3; ++j) poster_.q_rep[j] = q_rep(j);
       return q;

@@ -180,6 +180,41 @@ TEST(PanCompensation, WithAnErrorThePanServosAsTheServoLawWould) {
   }
 }
 
+TEST(PanCompensation, ThePanOfACommandFollowsTheBaseMotionThatReallyHappens) {
+  // The base makes wheels other than q's (lagging, or slowed by the safety
+  // layer); the corrected pan leaves the image motion closest to what q
+  // meant, exactly so where the difference is a rotation about the pan
+  // axis, and q's own pan when the base does what q says.
+  std::mt19937 rng(29);
+  std::uniform_real_distribution<double> u(-3, 3), scale(0, 1);
+  for (int k = 0; k < 100; ++k) {
+    Scene sc = random_scene(rng);
+    if (k % 2 == 0) sc.g.DX = 0;
+    const Eigen::Matrix<double, 6, 3> J = eq15_visp_axes(sc.g, sc.pan, true);
+    const Eigen::Vector3d q(u(rng), u(rng), u(rng));
+    const Eigen::VectorXd meant = sc.L * J * q;
+    EXPECT_NEAR(pan_for_real_motion(sc.L, J, q, q.head<2>()), q(2), 1e-12);
+    const double a = scale(rng);
+    const Eigen::Vector2d real = k % 4 < 2 ? Eigen::Vector2d(a * q.head<2>()) : Eigen::Vector2d(u(rng), u(rng));
+    const double p = pan_for_real_motion(sc.L, J, q, real);
+    const double left = (image_motion(sc, J, real, p) - meant).norm();
+    EXPECT_LE(left, (image_motion(sc, J, real, q(2)) - meant).norm() + 1e-12);
+    for (double d : {-1e-3, 1e-3}) EXPECT_LT(left, (image_motion(sc, J, real, p + d) - meant).norm());
+    if (sc.g.DX == 0) {  // a pure base rotation difference: cancelled exactly
+      const Eigen::Vector2d turn = q.head<2>() + Eigen::Vector2d(0.7, -0.7);
+      EXPECT_LT((image_motion(sc, J, turn, pan_for_real_motion(sc.L, J, q, turn)) - meant).norm(),
+                1e-12 * std::max(1.0, meant.norm()));
+    }
+  }
+  const Scene sc = random_scene(rng);
+  const Eigen::Matrix<double, 6, 3> J = eq15_visp_axes(sc.g, sc.pan, true);
+  EXPECT_THROW(pan_for_real_motion(sc.L, J, Eigen::Vector2d(0, 0), Eigen::Vector2d(0, 0)), std::invalid_argument);
+  EXPECT_THROW(pan_for_real_motion(sc.L, J, Eigen::Vector3d(0, 0, 0), Eigen::Vector3d(0, 0, 0)),
+               std::invalid_argument);
+  EXPECT_THROW(pan_for_real_motion(sc.L, J, Eigen::Vector3d(0, std::nan(""), 0), Eigen::Vector2d(0, 0)),
+               std::invalid_argument);
+}
+
 TEST(PanCompensation, APanThatMovesNothingIsSingular) {
   std::mt19937 rng(27);
   const Scene sc = random_scene(rng);

@@ -7,6 +7,7 @@
 
 #include <gtest/gtest.h>
 
+#include <hibre/odometry_t.hpp>
 #include <hibre/qrep_t.hpp>
 #include <hibre/servo_state_t.hpp>
 #include <hibre/wheel_command_t.hpp>
@@ -37,11 +38,25 @@ std::vector<Eigen::Vector2d> moved(double du, double dv, double k = 1.0) {
   return p;
 }
 
-const hibre::servo_state_t& step(Rig& rig, const std::vector<Eigen::Vector2d>& px) {
+// One period; the base's measured wheel speeds in the odometry are q_ri, q_le.
+const hibre::servo_state_t& step(Rig& rig, const std::vector<Eigen::Vector2d>& px, double q_ri = 0,
+                                 double q_le = 0) {
   rig.send_features(px);
-  rig.send_odometry(0.1);
+  hibre::odometry_t o{};
+  o.header.utime = rig.utime;
+  o.pan = 0.1;
+  o.q_ri = q_ri;
+  o.q_le = q_le;
+  rig.bus.publish(rig.channel_of("odometry"), o);
   rig.period();
   return rig.states.back();
+}
+
+// A period with the base's wheels where the previous period's command put
+// them (the base followed it): the pan needs no correction for a lag.
+const hibre::servo_state_t& steady(Rig& rig, const std::vector<Eigen::Vector2d>& px) {
+  const hibre::servo_state_t first = step(rig, px);
+  return step(rig, px, first.command[0], first.command[1]);
 }
 
 TEST(ServoBlend, PureServoWithoutQRepOrWhenAvoidIsInactive) {
@@ -63,7 +78,7 @@ TEST(ServoBlend, FarFromTheGoalsCentreOfGravityMuIsNearOne) {
   Rig rig;
   start(rig, diagonal_task());
   send_qrep(rig, 3, -3, 1, true, rig.utime);
-  const hibre::servo_state_t& s = step(rig, moved(200, 60, 0.5));  // centroid 0.35 off (normalized)
+  const hibre::servo_state_t& s = steady(rig, moved(200, 60, 0.5));  // centroid 0.35 off (normalized)
   ASSERT_TRUE(s.blending);
   EXPECT_DOUBLE_EQ(s.mu, 0.95) << "eq. 12 clamped at mu_max";
   const double want[3] = {3, -3, 1};
@@ -79,7 +94,7 @@ TEST(ServoBlend, AtTheGoalsCentreOfGravityAvoidanceDrives) {
   start(rig, diagonal_task());
   send_qrep(rig, 3, -3, 1, true, rig.utime);
   // Same centre of gravity as s*, the target farther (smaller): e != 0, yet mu = mu_min.
-  const hibre::servo_state_t& s = step(rig, moved(0, 0, 0.7));
+  const hibre::servo_state_t& s = steady(rig, moved(0, 0, 0.7));
   ASSERT_TRUE(s.blending);
   EXPECT_GT(s.error_max_px, 10);
   EXPECT_DOUBLE_EQ(s.mu, 0.05);
@@ -88,6 +103,28 @@ TEST(ServoBlend, AtTheGoalsCentreOfGravityAvoidanceDrives) {
   send_qrep(rig, 3, -3, 1, true, rig.utime);
   const hibre::servo_state_t& m = step(rig, moved(30, 0, 0.7));
   EXPECT_NEAR(m.mu, 1 - std::exp(-(30.0 / 600) / 0.1), 1e-12);
+}
+
+TEST(ServoBlend, ThePanFollowsTheWheelsTheBaseReallyMakes) {
+  // The base lags the command (at rest while the blend asks for a turn): the
+  // pan does not turn for the base rotation that has not happened. The wheels
+  // are eq. 11's whatever the base does; the pan is eq. 11's once the base
+  // follows (above), and differs from it, toward turning less, while at rest.
+  Rig rig;
+  start(rig, diagonal_task());
+  send_qrep(rig, 3, -3, 1, true, rig.utime);
+  const hibre::servo_state_t followed = steady(rig, moved(0, 0, 0.7));
+  const double eq11 = 0.05 * followed.q_vs[2] + 0.95 * followed.q_rep[2];
+  EXPECT_NEAR(followed.command[2], eq11, 1e-12);
+  const hibre::servo_state_t& rest = step(rig, moved(0, 0, 0.7));
+  for (int j = 0; j < 2; ++j) EXPECT_NEAR(rest.command[j], followed.command[j], 1e-12);
+  // The base's rotation that did not happen (eq. 13, hibre2bis: r = 0.1 m,
+  // DY = 0.25 m) is what the pan no longer cancels: the correction is that
+  // rotation, give or take what the pan axis' lever arm (DX) adds.
+  const double missing = 0.1 * (followed.command[0] - followed.command[1]) / (2 * 0.25);
+  ASSERT_GT(std::abs(missing), 0.5);
+  EXPECT_NEAR(rest.command[2] - eq11, missing, 0.2 * std::abs(missing))
+      << "eq. 11's pan " << eq11 << ", at rest " << rest.command[2];
 }
 
 TEST(ServoBlend, NearAnObstacleMuIsBoundedByTheClearance) {
