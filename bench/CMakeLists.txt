@@ -59,6 +59,9 @@ target_compile_definitions(hibre-bench-barn-core PRIVATE
   HIBRE_BARN_DATA_DIR="${PROJECT_SOURCE_DIR}/sim/worlds/barn")
 hibre_warnings(hibre-bench-barn-core)
 
+# `./hibre bench avoid` (bench/avoid): needs bench/barn's hibre_barn_bench.
+add_subdirectory(avoid)
+
 # BARN on the whole stack (`./hibre bench barn`): every trial a real `hibre
 # run`, judged from its log's ground truth (bench/barn/campaign.hpp).
 add_library(hibre_barn_campaign STATIC barn/campaign.cpp barn/truth_log.cpp)
