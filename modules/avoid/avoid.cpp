@@ -34,6 +34,11 @@ Avoid::Avoid(const Config& config, const Robot& robot)
     : config_(config), robot_(robot), outline_(robot.geometry.footprint) {
   validate(config_);
   validate(robot_);
+  // A heading is open when the body passes, whatever robot the default
+  // pass_radius was chosen for (a Jackal's half width plus a margin): a wider
+  // robot (hibre2bis, 0.6 m) otherwise takes a 0.5 m gap between posts for a
+  // way and wedges itself in it.
+  pass_radius_ = std::max(config_.pass_radius, outline_.half_width() + config_.margin);
 }
 
 void Avoid::reset() {
@@ -136,15 +141,21 @@ void Avoid::goal_mode(const Input& in, const std::vector<Vec2>& pts, const Repul
     s.best_time = in.time;
     s.monitoring = true;
   }
-  open_distances(pts, c.pass_radius, c.directions, c.lookahead, open_, &bearings_);
+  open_distances(pts, pass_radius_, c.directions, c.lookahead, open_, &bearings_);
   // Where the laser does not see the whole swept disc, only the short memory
   // speaks: no farther than it. Near the edge of a 180-degree view the disc's
   // flank is unseen, and a heading there looks open until the robot turns to
   // it, sees it is not, and turns back: the flip-flop this cap prevents.
-  const double blind = std::max(0.0, c.memory_radius - c.pass_radius);
+  const double blind = std::max(0.0, c.memory_radius - pass_radius_);
   for (int k = 0; k < c.directions; ++k) {
     if (std::abs(wrap(direction_angle(k, c.directions) - robot_.laser.yaw)) > c.seen_half_angle)
       open_[static_cast<size_t>(k)] = std::min(open_[static_cast<size_t>(k)], blind);
+  }
+  // Headings that would take the goal out of the pan's reach are shut.
+  if (c.goal_heading_limit < M_PI) {
+    for (int k = 0; k < c.directions; ++k)
+      if (std::abs(wrap(direction_angle(k, c.directions) - gamma)) > c.goal_heading_limit)
+        open_[static_cast<size_t>(k)] = 0;
   }
   const double need = std::min(c.lookahead, dist);
   const bool goal_open =
@@ -239,6 +250,7 @@ void Avoid::goal_mode(const Input& in, const std::vector<Vec2>& pts, const Repul
   s.back_up_since = in.time;
   s.back_up_nearest = rep.seen ? rep.nearest : 0;
   if (back_up(pts, rep, c.margin, in.odom, out)) return;
+  if (creep(pts, c.margin, out)) return;
   if (drive_toward(phi, pts, rep, c.tight_margin, in.odom, out)) return;
   if (back_up(pts, rep, c.tight_margin, in.odom, out)) return;
   out.v = out.omega = 0;
@@ -281,6 +293,21 @@ bool Avoid::drive_toward(double phi, const std::vector<Vec2>& pts, const Repulsi
     }
   }
   return false;
+}
+
+bool Avoid::creep(const std::vector<Vec2>& pts, double margin, Output& out) {
+  // Straight ahead, slowly, where no turn and no back-up is safe: beside a
+  // post that every turn would sweep into (a rectangle's corners reach
+  // farther than its flank), moving along it is what frees the turn; without
+  // it the robot stands there for good (nav-field, fig13).
+  const Config& c = config_;
+  const double ahead = open_[static_cast<size_t>(direction_index(0, c.directions))];
+  const double v = std::min(0.25 * c.v_max, std::sqrt(2 * c.accel * std::max(0.0, ahead - margin)));
+  if (v < 0.01 || time_to_contact(pts, outline_, v, 0, margin, c.horizon) <= c.horizon) return false;
+  out.v = v;
+  out.omega = 0;
+  state_.spin_sign = 0;
+  return true;
 }
 
 bool Avoid::on_trail(const robot::BasePose& odom, double v, double omega, double t) const {

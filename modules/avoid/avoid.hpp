@@ -101,6 +101,8 @@ class Avoid {
                     const robot::BasePose& odom, Output& out);
   bool back_up(const std::vector<Vec2>& pts, const Repulsion& rep, double margin, const robot::BasePose& odom,
                Output& out);
+  // Straight ahead, slowly, when nothing else is safe; false if that is not safe either.
+  bool creep(const std::vector<Vec2>& pts, double margin, Output& out);
   // Whether reversing at (v, omega) for t keeps the footprint's rear corners on the trail.
   bool on_trail(const robot::BasePose& odom, double v, double omega, double t) const;
   double follow_heading(int side, const Repulsion& rep) const;
@@ -108,6 +110,7 @@ class Avoid {
   Config config_;
   Robot robot_;
   Outline outline_;
+  double pass_radius_ = 0;  // config's pass_radius, at least the body's half width plus margin
   AvoidState state_;
   double last_time_ = 0;
   bool started_ = false;

@@ -62,6 +62,8 @@ const Tunable kTunables[] = {
     {"lookahead", &Config::lookahead, "goal mode: a heading is open if a disc passes this far (m)"},
     {"progress_window", &Config::progress_window, "goal mode: no progress for this long starts a wall-follow (s)"},
     {"follow_max", &Config::follow_max, "a wall-follow swaps sides after this (s)"},
+    {"goal_heading_limit", &Config::goal_heading_limit,
+     "goal mode: no heading farther off the goal's bearing is open (rad; pi: none)"},
 };
 constexpr size_t kNTunables = sizeof(kTunables) / sizeof(kTunables[0]);
 

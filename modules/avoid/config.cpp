@@ -46,6 +46,7 @@ void validate(const Config& c) {
   non_negative(c.cost_heading, "cost_heading");
   non_negative(c.cost_previous, "cost_previous");
   non_negative(c.repulsion_weight, "repulsion_weight");
+  positive(c.goal_heading_limit, "goal_heading_limit");
   non_negative(c.cost_open, "cost_open");
   positive(c.min_open, "min_open");
   positive(c.seen_half_angle, "seen_half_angle");

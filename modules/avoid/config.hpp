@@ -54,6 +54,11 @@ struct Config {
   double min_open = 0.5;         // m: when no heading is open to the lookahead, the
                                  // cheapest open this far (the cost above has hysteresis)
   double repulsion_weight = 0.5; // how much the repulsive force bends the chosen heading
+  double goal_heading_limit = M_PI;  // rad: no heading farther than this off the goal's bearing
+                                 // counts as open. A robot that servoes on a target with a pan
+                                 // camera must keep the target within the pan's reach while it
+                                 // goes round an obstacle (pan_max less some of the field of
+                                 // view); pi: no limit (BARN's escapes need every heading)
 
   // Escapes.
   double progress_distance = 0.3;  // m: the goal must get this much closer ...

@@ -116,6 +116,68 @@ TEST(Avoid, TwoPostsTooCloseForTheRobotItGoesAround) {
   EXPECT_NE(o.omega, 0);
 }
 
+// hibre2bis' footprint: 0.8 m x 0.6 m, wider than the default pass_radius assumes.
+Robot wide() {
+  Robot r = jackal_like();
+  r.geometry.half_axle = 0.25;
+  r.geometry.footprint.polygon = {{-0.45, -0.3}, {0.35, -0.3}, {0.35, 0.3}, {-0.45, 0.3}};
+  return r;
+}
+
+TEST(Avoid, AGapTooNarrowForAWideRobotIsNotOpen) {
+  // 0.56 m between two posts: a disc of the default pass_radius (0.25 m)
+  // passes, a 0.6 m wide body does not.
+  Avoid a(Config{}, wide());
+  test::ScanBuilder s;
+  s.point(1.2, 0.28).point(1.2, -0.28);
+  Input in = at(0, s);
+  in.goal = Vec2(5, 0);
+  const Output o = a.step(in);
+  EXPECT_GT(std::abs(o.heading), 0.2);  // past the posts, not between them
+}
+
+TEST(Avoid, BesidePostsThatEveryTurnHitsItCreepsAhead) {
+  // Posts 6 cm off both flanks, near the front corners: any turn on the spot
+  // sweeps a corner into one, the goal is behind (no straight drive toward
+  // it), and the robot was set down here (no trail to back up on). Moving
+  // straight ahead along the posts is safe and is what frees the turn.
+  Avoid a(Config{}, wide());
+  test::ScanBuilder s;
+  s.point(0.2, 0.36).point(0.2, -0.36);
+  Input in = at(0, s);
+  in.goal = Vec2(-4, 0.5);
+  const Output o = a.step(in);
+  EXPECT_GT(o.v, 0);
+  EXPECT_EQ(o.omega, 0);
+}
+
+TEST(Avoid, AHeadingLimitKeepsTheGoalWithinReach) {
+  // A wall across, the goal behind it: the open headings run along the wall,
+  // 1 rad off the goal's bearing. With goal_heading_limit = 0.8 none of them
+  // is taken (a pan camera keeps the target in view); without, one is.
+  for (const double limit : {M_PI, 0.8}) {
+    Config c;
+    c.goal_heading_limit = limit;
+    Avoid a(c, jackal_like());
+    test::ScanBuilder s;
+    s.wall_across(0.8);
+    double worst = 0;
+    for (double t = 0; t < 3; t += 0.1) {
+      Input in = at(t, s);
+      in.goal = Vec2(3, 0.3);
+      worst = std::max(worst, std::abs(std::remainder(a.step(in).heading - std::atan2(0.3, 3.0), 2 * M_PI)));
+    }
+    if (limit < M_PI) {
+      EXPECT_LE(worst, limit + 1e-9);
+    } else {
+      EXPECT_GT(worst, 0.95);
+    }
+  }
+  Config bad;
+  bad.goal_heading_limit = 0;
+  EXPECT_THROW(Avoid(bad, jackal_like()), std::invalid_argument);
+}
+
 TEST(Avoid, WallAheadWithoutProgressStartsFollowingIt) {
   Config c;
   Avoid a(c, jackal_like());
