@@ -46,14 +46,11 @@ hibre_process_test(process.replay.drive_square replay/test_replay_drive_square.p
 hibre_process_test(process.replay.video replay/test_video.py)
 hibre_process_test(process.replay.verify_core replay/test_verify_core.py)
 hibre_process_test(process.replay.verify_loop replay/test_verify_loop.py)
-# Not passing yet (the target is lost while the loop goes around these
-# obstacles: modules/servo/README.md, "Where the blend stands"): disabled, so
-# that ctest lists them as not run instead of hiding them. nav.gap reaches
-# with the base's safety layer off and loses the target with it on: the
-# layer's slowdown changes the base motion that pancomp compensates from the
-# commanded q^rep (modules/base/README.md).
-set_tests_properties(process.nav.fig13 process.nav.utrap process.nav.field process.nav.gap
-                     PROPERTIES DISABLED TRUE)
+# Not passing yet: fig13 and nav-field time out wedged against the U's mouth
+# and between posts (AVOID finds no safe command and the servo's share of the
+# blend cannot free it; modules/servo/README.md, "Where the blend stands").
+# Disabled, so that ctest lists them as not run instead of hiding them.
+set_tests_properties(process.nav.fig13 process.nav.field PROPERTIES DISABLED TRUE)
 # Issue 10: the base's safety layer (a user's full-speed command at a wall).
 hibre_process_test(process.nav_barn.safety_wall nav_barn/test_safety_wall.py)
 # Issue 10: `hibre bench barn` on a small grid file, shards and merge.

@@ -68,7 +68,11 @@ Output Avoid::step(const Input& in) {
   auto& trail = state_.trail;
   if (trail.empty() || (here - trail.back()).norm() >= 0.05) {
     trail.push_back(here);
-    if (static_cast<int>(trail.size()) > 60) trail.erase(trail.begin());
+    state_.trail_theta.push_back(in.odom.theta);
+    if (static_cast<int>(trail.size()) > 60) {
+      trail.erase(trail.begin());
+      state_.trail_theta.erase(state_.trail_theta.begin());
+    }
   }
   all_pts_ = scan_pts_;
   state_.memory.recalled(in.odom, all_pts_);
@@ -120,7 +124,7 @@ double Avoid::follow_heading(int side, const Repulsion& rep) const {
   const int start = direction_index(wall, k_n);
   for (int i = 0; i < k_n; ++i) {
     const int k = (((start - side * i) % k_n) + k_n) % k_n;
-    if (open_[static_cast<size_t>(k)] >= config_.follow_distance) return direction_angle(k, k_n);
+    if (choice_open(k) >= config_.follow_distance) return direction_angle(k, k_n);
   }
   return 0;
 }
@@ -151,11 +155,13 @@ void Avoid::goal_mode(const Input& in, const std::vector<Vec2>& pts, const Repul
     if (std::abs(wrap(direction_angle(k, c.directions) - robot_.laser.yaw)) > c.seen_half_angle)
       open_[static_cast<size_t>(k)] = std::min(open_[static_cast<size_t>(k)], blind);
   }
-  // Headings that would take the goal out of the pan's reach are shut.
+  // Headings that would take the goal out of the pan's reach are not
+  // chosen; they keep their free distance for the speed (the way ahead may
+  // be one of them while the robot turns back toward the goal).
+  shut_.assign(static_cast<size_t>(c.directions), 0);
   if (c.goal_heading_limit < M_PI) {
     for (int k = 0; k < c.directions; ++k)
-      if (std::abs(wrap(direction_angle(k, c.directions) - gamma)) > c.goal_heading_limit)
-        open_[static_cast<size_t>(k)] = 0;
+      shut_[static_cast<size_t>(k)] = std::abs(wrap(direction_angle(k, c.directions) - gamma)) > c.goal_heading_limit;
   }
   const double need = std::min(c.lookahead, dist);
   const bool goal_open =
@@ -215,7 +221,7 @@ void Avoid::goal_mode(const Input& in, const std::vector<Vec2>& pts, const Repul
     double best = 1e18, fallback = 1e18, fallback_phi = 0, most_open = -1, most_open_phi = 0;
     bool found = false, found_fallback = false;
     for (int k = 0; k < c.directions; ++k) {
-      const double a = direction_angle(k, c.directions), o = open_[static_cast<size_t>(k)];
+      const double a = direction_angle(k, c.directions), o = choice_open(k);
       const double cost = c.cost_goal * std::abs(wrap(a - gamma)) + c.cost_heading * std::abs(a) +
                           c.cost_previous * std::abs(wrap(a - prev));
       if (o >= need && cost < best) best = cost, phi = a, found = true;
@@ -330,7 +336,16 @@ bool Avoid::on_trail(const robot::BasePose& odom, double v, double omega, double
       const double u = std::clamp((corner - a).dot(ab) / std::max(ab.squaredNorm(), 1e-12), 0.0, 1.0);
       best = std::min(best, (a + u * ab - corner).norm());
     }
-    if (best > w + config_.margin) return false;
+    if (best <= w + config_.margin) continue;
+    // Or inside the footprint at a pose it has been at (where it turned on
+    // the spot, the corridor along C's path is narrower than what it swept).
+    bool covered = false;
+    for (size_t i = 0; i < trail.size() && !covered; ++i) {
+      const Vec2 d = corner - trail[i];
+      const double c = std::cos(state_.trail_theta[i]), s = std::sin(state_.trail_theta[i]);
+      covered = outline_.contains(Vec2(c * d.x() + s * d.y(), -s * d.x() + c * d.y()));
+    }
+    if (!covered) return false;
   }
   return true;
 }

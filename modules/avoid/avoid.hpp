@@ -77,6 +77,7 @@ struct AvoidState {
   // back-up stays inside it instead of reversing into what the 180-degree
   // laser has never seen.
   std::vector<Vec2> trail;
+  std::vector<double> trail_theta;  // the heading at each trail point: the footprint it covered
 };
 
 class Avoid {
@@ -118,6 +119,8 @@ class Avoid {
   std::vector<double> bearings_;  // atan2 of all_pts_, shared by the field and the histogram
   BeamTable beams_;
   std::vector<double> open_;
+  std::vector<uint8_t> shut_;  // headings goal_heading_limit excludes from the choice
+  double choice_open(int k) const { return shut_[static_cast<size_t>(k)] ? 0.0 : open_[static_cast<size_t>(k)]; }
 };
 
 }  // namespace hibre::avoid

@@ -24,7 +24,8 @@ struct Config {
   double turn_gain = 2.0;           // omega per unit of lateral force or heading error (1/s)
 
   // Speeds of the commands AVOID makes (the base limits them again).
-  double v_max = 1.0;      // m/s
+  double v_max = 1.3;      // m/s (BARN's 250 tuning worlds: 1.0 left the wall-follower too slow to
+                           // find the way out of the start room in 100 s; 1.5 and 2.0 collide)
   double omega_max = 2.0;  // rad/s
   double v_back = 0.25;    // backing-up speed (m/s)
   double accel = 1.5;      // m/s^2: speed allowed by the free distance, v = sqrt(2 a d)
@@ -62,7 +63,7 @@ struct Config {
 
   // Escapes.
   double progress_distance = 0.3;  // m: the goal must get this much closer ...
-  double progress_window = 6.0;    // s: ... within this time, or the robot follows a wall
+  double progress_window = 4.0;    // s: ... within this time, or the robot follows a wall
   double follow_distance = 0.5;    // m: open distance the wall-follower keeps ahead
   double follow_max = 30.0;        // s: then it swaps sides
   double leave_margin = 0.3;       // m: leaves the wall this much closer than it met it ...

@@ -21,9 +21,12 @@ modules:
     binary: hibre-tracker
   - name: avoid             # AVOID's repulsive field (repulse mode: no goal): q_r^rep
     binary: hibre-avoid
-    parameters: {v_max: 0.4, omega_max: 0.8, influence_distance: 0.6}
-  - name: pancomp           # q^rep = (q_r^rep, the pan of eq. 10 with e = 0)
+    # goal_heading_limit: the pan (pan_max 2.6 rad) keeps the target in reach while going round
+    parameters: {v_max: 0.4, omega_max: 0.8, influence_distance: 0.6, goal_heading_limit: 2.3}
+  - name: pancomp           # q^rep = (q_r^rep, the pan of eq. 10 with Lambda e)
     binary: hibre-pancomp
+    # decoupled, the pan's own Lambda: the pan brings the target back while the base avoids
+    parameters: {pan_law: decoupled, pan_gain: 1.0}
   - name: servo             # eq. 4-7 and the blend (eq. 11-12), commands on HIBRE/servo/command
     binary: hibre-servo
     parameters: {mu_scale: 0.3}
