@@ -53,5 +53,7 @@ hibre_process_test(process.replay.verify_loop replay/test_verify_loop.py)
 set_tests_properties(process.nav.fig13 process.nav.field PROPERTIES DISABLED TRUE)
 # Issue 10: the base's safety layer (a user's full-speed command at a wall).
 hibre_process_test(process.nav_barn.safety_wall nav_barn/test_safety_wall.py)
+# Issue 10: `hibre bench avoid` runs and writes its figures (nothing timed).
+hibre_process_test(process.nav_barn.bench_avoid nav_barn/test_bench_avoid.py)
 # Issue 10: `hibre bench barn` on a small grid file, shards and merge.
 hibre_process_test(process.nav_barn.bench_barn nav_barn/test_bench_barn.py)
