@@ -131,6 +131,34 @@ TEST(PancompModule, DecoupledTakesLambdaEFromTheServo) {
   EXPECT_NEAR(rig.out->back().q_rep[2], want.q_pan, 1e-12);
 }
 
+TEST(PancompModule, PanGainGivesThePanALambdaOfItsOwn) {
+  // The servo's Lambda is small at a large error (eq. 5); pan_gain replaces
+  // it on every component: Lambda e = pan_gain e.
+  PancompRig rig;
+  ASSERT_EQ(rig.set("pan_law", "\"decoupled\"").status, S::Done);
+  ASSERT_EQ(rig.set("pan_gain", "2.0").status, S::Done);
+  rig.pan(0);
+  rig.features();
+  hibre::servo_state_t sv{};
+  sv.state = "servoing";
+  sv.n_points = 4;
+  sv.n_features = 8;
+  sv.s_px.assign(4, std::vector<double>(2, 0.0));
+  sv.s_star_px.assign(4, std::vector<double>(2, 0.0));
+  sv.depth_used.assign(4, 2.0);
+  sv.e.assign(8, 0.05);
+  sv.lambdas.assign(8, 0.5);
+  rig.feed("servo", sv);
+  rig.avoid(0.5, 0.5);
+  ASSERT_EQ(rig.out->size(), 1u);
+  const robot::Geometry g = robot::load_robot("hibre2bis");
+  const InteractionMatrix L = servo::points_interaction(s_vector(), Eigen::VectorXd::Constant(4, 2.0));
+  const PanCompensation want = compensate_pan(L, robot::camera_jacobian(g, 0), Eigen::VectorXd::Constant(8, 0.1),
+                                              Eigen::Vector2d(0.5, 0.5));
+  EXPECT_NEAR(rig.out->back().q_rep[2], want.q_pan, 1e-12);
+  EXPECT_EQ(rig.set("pan_gain", "-1").status, S::Error);
+}
+
 TEST(PancompModule, ABadPanLawIsRefusedAndANaNIsReportedNotCrashed) {
   PancompRig rig;
   EXPECT_EQ(rig.set("pan_law", "\"eq17\"").status, S::Error);
