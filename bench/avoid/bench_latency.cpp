@@ -7,6 +7,7 @@
 #include <cstdlib>
 #include <cstring>
 #include <deque>
+#include <filesystem>
 #include <map>
 #include <mutex>
 #include <stdexcept>
@@ -179,7 +180,8 @@ void bench_scan_to_motor(Report& report, const LatencyOptions& o) {
   while (true) {
     const auto now = Clock::now();
     if (us_between(start, now) > 60e6)
-      throw std::runtime_error("bench avoid: no command chain within 60 s (odometry: " +
+      throw std::runtime_error("bench avoid: no command chain within 60 s (modules' logs in " + std::string(dir) +
+                               "; odometry: " +
                                std::string(c.odometry ? "yes" : "none") + ", GotoGoal " +
                                (accepted ? "accepted" : "not accepted") + ", " + std::to_string(c.scan_at.size()) +
                                " scans, " + std::to_string(c.commands) + " commands, " +
@@ -214,7 +216,9 @@ void bench_scan_to_motor(Report& report, const LatencyOptions& o) {
   const auto end = Clock::now() + std::chrono::milliseconds(100);  // the last motors
   while (Clock::now() < end) client.spin(1);
   raw = hop.take();
-  if (c.to_motor.empty()) throw std::runtime_error("bench avoid: no motor command used a measured sweep");
+  if (c.to_motor.empty())
+    throw std::runtime_error("bench avoid: no motor command used a measured sweep (modules' logs in " +
+                             std::string(dir) + ")");
 
   const std::string anchor = "raw LCM one hop";
   report.add({"sweep to motor command, p50", median(c.to_motor), "us", median(raw), anchor,
@@ -227,6 +231,7 @@ void bench_scan_to_motor(Report& report, const LatencyOptions& o) {
   report.add({"sweeps measured (chained to a motor command)", static_cast<double>(c.to_motor.size()), "sweeps",
               {}, "", ""});
   procs.stop_all();
+  std::filesystem::remove_all(dir);  // the modules' logs; kept when the chain failed (the errors above)
 }
 
 }  // namespace hibre::bench
