@@ -34,6 +34,11 @@ Avoid::Avoid(const Config& config, const Robot& robot)
     : config_(config), robot_(robot), outline_(robot.geometry.footprint) {
   validate(config_);
   validate(robot_);
+  // A heading is open when the body passes, whatever robot the default
+  // pass_radius was chosen for (a Jackal's half width plus a margin): a wider
+  // robot (hibre2bis, 0.6 m) otherwise takes a 0.5 m gap between posts for a
+  // way and wedges itself in it.
+  pass_radius_ = std::max(config_.pass_radius, outline_.half_width() + config_.margin);
 }
 
 void Avoid::reset() {
@@ -63,7 +68,11 @@ Output Avoid::step(const Input& in) {
   auto& trail = state_.trail;
   if (trail.empty() || (here - trail.back()).norm() >= 0.05) {
     trail.push_back(here);
-    if (static_cast<int>(trail.size()) > 60) trail.erase(trail.begin());
+    state_.trail_theta.push_back(in.odom.theta);
+    if (static_cast<int>(trail.size()) > 60) {
+      trail.erase(trail.begin());
+      state_.trail_theta.erase(state_.trail_theta.begin());
+    }
   }
   all_pts_ = scan_pts_;
   state_.memory.recalled(in.odom, all_pts_);
@@ -115,7 +124,7 @@ double Avoid::follow_heading(int side, const Repulsion& rep) const {
   const int start = direction_index(wall, k_n);
   for (int i = 0; i < k_n; ++i) {
     const int k = (((start - side * i) % k_n) + k_n) % k_n;
-    if (open_[static_cast<size_t>(k)] >= config_.follow_distance) return direction_angle(k, k_n);
+    if (choice_open(k) >= config_.follow_distance) return direction_angle(k, k_n);
   }
   return 0;
 }
@@ -136,15 +145,23 @@ void Avoid::goal_mode(const Input& in, const std::vector<Vec2>& pts, const Repul
     s.best_time = in.time;
     s.monitoring = true;
   }
-  open_distances(pts, c.pass_radius, c.directions, c.lookahead, open_, &bearings_);
+  open_distances(pts, pass_radius_, c.directions, c.lookahead, open_, &bearings_);
   // Where the laser does not see the whole swept disc, only the short memory
   // speaks: no farther than it. Near the edge of a 180-degree view the disc's
   // flank is unseen, and a heading there looks open until the robot turns to
   // it, sees it is not, and turns back: the flip-flop this cap prevents.
-  const double blind = std::max(0.0, c.memory_radius - c.pass_radius);
+  const double blind = std::max(0.0, c.memory_radius - pass_radius_);
   for (int k = 0; k < c.directions; ++k) {
     if (std::abs(wrap(direction_angle(k, c.directions) - robot_.laser.yaw)) > c.seen_half_angle)
       open_[static_cast<size_t>(k)] = std::min(open_[static_cast<size_t>(k)], blind);
+  }
+  // Headings that would take the goal out of the pan's reach are not
+  // chosen; they keep their free distance for the speed (the way ahead may
+  // be one of them while the robot turns back toward the goal).
+  shut_.assign(static_cast<size_t>(c.directions), 0);
+  if (c.goal_heading_limit < M_PI) {
+    for (int k = 0; k < c.directions; ++k)
+      shut_[static_cast<size_t>(k)] = std::abs(wrap(direction_angle(k, c.directions) - gamma)) > c.goal_heading_limit;
   }
   const double need = std::min(c.lookahead, dist);
   const bool goal_open =
@@ -204,7 +221,7 @@ void Avoid::goal_mode(const Input& in, const std::vector<Vec2>& pts, const Repul
     double best = 1e18, fallback = 1e18, fallback_phi = 0, most_open = -1, most_open_phi = 0;
     bool found = false, found_fallback = false;
     for (int k = 0; k < c.directions; ++k) {
-      const double a = direction_angle(k, c.directions), o = open_[static_cast<size_t>(k)];
+      const double a = direction_angle(k, c.directions), o = choice_open(k);
       const double cost = c.cost_goal * std::abs(wrap(a - gamma)) + c.cost_heading * std::abs(a) +
                           c.cost_previous * std::abs(wrap(a - prev));
       if (o >= need && cost < best) best = cost, phi = a, found = true;
@@ -239,6 +256,7 @@ void Avoid::goal_mode(const Input& in, const std::vector<Vec2>& pts, const Repul
   s.back_up_since = in.time;
   s.back_up_nearest = rep.seen ? rep.nearest : 0;
   if (back_up(pts, rep, c.margin, in.odom, out)) return;
+  if (creep(pts, c.margin, out)) return;
   if (drive_toward(phi, pts, rep, c.tight_margin, in.odom, out)) return;
   if (back_up(pts, rep, c.tight_margin, in.odom, out)) return;
   out.v = out.omega = 0;
@@ -283,6 +301,21 @@ bool Avoid::drive_toward(double phi, const std::vector<Vec2>& pts, const Repulsi
   return false;
 }
 
+bool Avoid::creep(const std::vector<Vec2>& pts, double margin, Output& out) {
+  // Straight ahead, slowly, where no turn and no back-up is safe: beside a
+  // post that every turn would sweep into (a rectangle's corners reach
+  // farther than its flank), moving along it is what frees the turn; without
+  // it the robot stands there for good (nav-field, fig13).
+  const Config& c = config_;
+  const double ahead = open_[static_cast<size_t>(direction_index(0, c.directions))];
+  const double v = std::min(0.25 * c.v_max, std::sqrt(2 * c.accel * std::max(0.0, ahead - margin)));
+  if (v < 0.01 || time_to_contact(pts, outline_, v, 0, margin, c.horizon) <= c.horizon) return false;
+  out.v = v;
+  out.omega = 0;
+  state_.spin_sign = 0;
+  return true;
+}
+
 bool Avoid::on_trail(const robot::BasePose& odom, double v, double omega, double t) const {
   const auto& trail = state_.trail;
   if (trail.size() < 2) return false;
@@ -303,7 +336,16 @@ bool Avoid::on_trail(const robot::BasePose& odom, double v, double omega, double
       const double u = std::clamp((corner - a).dot(ab) / std::max(ab.squaredNorm(), 1e-12), 0.0, 1.0);
       best = std::min(best, (a + u * ab - corner).norm());
     }
-    if (best > w + config_.margin) return false;
+    if (best <= w + config_.margin) continue;
+    // Or inside the footprint at a pose it has been at (where it turned on
+    // the spot, the corridor along C's path is narrower than what it swept).
+    bool covered = false;
+    for (size_t i = 0; i < trail.size() && !covered; ++i) {
+      const Vec2 d = corner - trail[i];
+      const double c = std::cos(state_.trail_theta[i]), s = std::sin(state_.trail_theta[i]);
+      covered = outline_.contains(Vec2(c * d.x() + s * d.y(), -s * d.x() + c * d.y()));
+    }
+    if (!covered) return false;
   }
   return true;
 }

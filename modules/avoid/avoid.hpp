@@ -77,6 +77,7 @@ struct AvoidState {
   // back-up stays inside it instead of reversing into what the 180-degree
   // laser has never seen.
   std::vector<Vec2> trail;
+  std::vector<double> trail_theta;  // the heading at each trail point: the footprint it covered
 };
 
 class Avoid {
@@ -101,6 +102,8 @@ class Avoid {
                     const robot::BasePose& odom, Output& out);
   bool back_up(const std::vector<Vec2>& pts, const Repulsion& rep, double margin, const robot::BasePose& odom,
                Output& out);
+  // Straight ahead, slowly, when nothing else is safe; false if that is not safe either.
+  bool creep(const std::vector<Vec2>& pts, double margin, Output& out);
   // Whether reversing at (v, omega) for t keeps the footprint's rear corners on the trail.
   bool on_trail(const robot::BasePose& odom, double v, double omega, double t) const;
   double follow_heading(int side, const Repulsion& rep) const;
@@ -108,6 +111,7 @@ class Avoid {
   Config config_;
   Robot robot_;
   Outline outline_;
+  double pass_radius_ = 0;  // config's pass_radius, at least the body's half width plus margin
   AvoidState state_;
   double last_time_ = 0;
   bool started_ = false;
@@ -115,6 +119,8 @@ class Avoid {
   std::vector<double> bearings_;  // atan2 of all_pts_, shared by the field and the histogram
   BeamTable beams_;
   std::vector<double> open_;
+  std::vector<uint8_t> shut_;  // headings goal_heading_limit excludes from the choice
+  double choice_open(int k) const { return shut_[static_cast<size_t>(k)] ? 0.0 : open_[static_cast<size_t>(k)]; }
 };
 
 }  // namespace hibre::avoid
