@@ -4,11 +4,12 @@ add_library(hibre_servo_core STATIC
   depth_estimate.cpp
   gain_schedule.cpp
   interaction.cpp
+  line_interaction.cpp
   servo_law.cpp
   task_guard.cpp)
 # Headers are included as "servo/<name>.hpp".
 target_include_directories(hibre_servo_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/..)
-target_link_libraries(hibre_servo_core PUBLIC Eigen3::Eigen hibre_checks)
+target_link_libraries(hibre_servo_core PUBLIC Eigen3::Eigen hibre_checks hibre_robot)
 hibre_warnings(hibre_servo_core)
 
 # The module process: the core behind the component runtime (servo_module.hpp).
@@ -33,6 +34,7 @@ function(hibre_servo_visp_targets)
     test/test_depth_estimate.cpp
     test/test_gain_schedule.cpp
     test/test_interaction.cpp
+    test/test_line_interaction.cpp
     test/test_servo_law.cpp
     test/test_closed_loop.cpp
     test/test_task_guard.cpp)
