@@ -6,7 +6,8 @@ add_library(hibre_servo_core STATIC
   interaction.cpp
   line_interaction.cpp
   servo_law.cpp
-  task_guard.cpp)
+  task_guard.cpp
+  wall_law.cpp)
 # Headers are included as "servo/<name>.hpp".
 target_include_directories(hibre_servo_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/..)
 target_link_libraries(hibre_servo_core PUBLIC Eigen3::Eigen hibre_checks hibre_robot)
@@ -37,7 +38,8 @@ function(hibre_servo_visp_targets)
     test/test_line_interaction.cpp
     test/test_servo_law.cpp
     test/test_closed_loop.cpp
-    test/test_task_guard.cpp)
+    test/test_task_guard.cpp
+    test/test_wall_law.cpp)
   target_link_libraries(hibre_servo_test PRIVATE hibre_servo_core ${VISP_LIBRARIES})
   target_include_directories(hibre_servo_test SYSTEM PRIVATE ${VISP_INCLUDE_DIRS})
 endfunction()
