@@ -7,6 +7,7 @@ add_library(hibre_servo_core STATIC
   line_interaction.cpp
   servo_law.cpp
   task_guard.cpp
+  turn_corner.cpp
   wall_law.cpp)
 # Headers are included as "servo/<name>.hpp".
 target_include_directories(hibre_servo_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/..)
@@ -39,6 +40,7 @@ function(hibre_servo_visp_targets)
     test/test_servo_law.cpp
     test/test_closed_loop.cpp
     test/test_task_guard.cpp
+    test/test_turn_corner.cpp
     test/test_wall_law.cpp)
   target_link_libraries(hibre_servo_test PRIVATE hibre_servo_core ${VISP_LIBRARIES})
   target_include_directories(hibre_servo_test SYSTEM PRIVATE ${VISP_INCLUDE_DIRS})
