@@ -5,17 +5,25 @@ add_library(hibre_servo_core STATIC
   gain_schedule.cpp
   interaction.cpp
   line_interaction.cpp
+  qrep_blend.cpp
   servo_law.cpp
   task_guard.cpp
   turn_corner.cpp
   wall_law.cpp)
 # Headers are included as "servo/<name>.hpp".
 target_include_directories(hibre_servo_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/..)
-target_link_libraries(hibre_servo_core PUBLIC Eigen3::Eigen hibre_checks hibre_robot)
+target_link_libraries(hibre_servo_core PUBLIC Eigen3::Eigen hibre_checks hibre_robot hibre_pancomp_core)
 hibre_warnings(hibre_servo_core)
 
 # The module process: the core behind the component runtime (servo_module.hpp).
-add_library(hibre_servo_module STATIC goto_request.cpp servo_module.cpp)
+add_library(hibre_servo_module STATIC
+  follow_wall_task.cpp
+  goto_request.cpp
+  servo_module.cpp
+  turn_corner_task.cpp
+  wall_request.cpp
+  wall_task_base.cpp
+  wall_tasks.cpp)
 target_link_libraries(hibre_servo_module PUBLIC hibre_servo_core hibre_pancomp_core hibre_robot_parameter hibre_runtime)
 hibre_warnings(hibre_servo_module)
 

@@ -22,7 +22,9 @@
 #include "shared/robot_parameter.hpp"
 #include "servo/depth_estimate.hpp"
 #include "servo/goto_request.hpp"
+#include "servo/qrep_blend.hpp"
 #include "servo/task_guard.hpp"
+#include "servo/wall_tasks.hpp"
 
 namespace hibre::servo {
 
@@ -248,38 +250,23 @@ class GotoObject : public rt::Activity<hibre::goto_object_t, hibre::goto_result_
   // AVOID active, mu from the centroid's error (eq. 12); else the pure servo.
   Eigen::Vector3d blended(rt::Context& ctx, const ServoInput& in, const Eigen::Vector3d& q_vs) {
     for (int j = 0; j < 3; ++j) poster_.q_vs[j] = q_vs(j);
-    poster_.blending = false;
-    poster_.mu = 1;
-    poster_.q_rep[0] = poster_.q_rep[1] = poster_.q_rep[2] = 0;
     const hibre::qrep_t* r = io_->qrep.latest();
-    if (r == nullptr || !r->active ||
-        static_cast<double>(ctx.now_utime() - r->header.utime) * 1e-6 > io_->max_qrep_age_s.get())
-      return q_vs;
-    const Eigen::Vector3d q_rep(r->q_rep[0], r->q_rep[1], r->q_rep[2]);
-    if (!q_rep.allFinite()) return q_vs;
-    const pancomp::MuParameters mp{io_->mu_scale.get(), io_->mu_min.get(), io_->mu_max.get()};
-    try {
-      poster_.mu = pancomp::blend_weight(in.s, in.s_star, mp);
-      // Eq. 12 lets the servo take over when the target drifts, which it does
-      // most while the avoidance works hardest: near an obstacle, mu is also
-      // bounded by the clearance (mu_min at proximity_stop, no bound from
-      // proximity_free on), so that the servo cannot drive into what AVOID
-      // pushes away from.
-      const double d0 = io_->proximity_stop.get(), d1 = io_->proximity_free.get();
-      if (r->nearest_range > 0 && d1 > d0) {
-        const double k = std::clamp((r->nearest_range - d0) / (d1 - d0), 0.0, 1.0);
-        poster_.mu = std::min(poster_.mu, mp.mu_min + k * (mp.mu_max - mp.mu_min));
-      }
-      const pancomp::PanSource pan = io_->blend_pan.get() == "servo" ? pancomp::PanSource::servo
-                                                                      : pancomp::PanSource::compensation;
-      const Eigen::VectorXd q = pancomp::blend(poster_.mu, q_vs, q_rep, pan);
-      poster_.blending = true;
-      for (int j = 0; j < 3; ++j) poster_.q_rep[j] = q_rep(j);
-      return q;
-    } catch (const std::invalid_argument&) {
-      poster_.mu = 1;  // mu_min > mu_max set one at a time: the pure servo until they agree
-      return q_vs;
-    }
+    QrepSample sample;
+    if (r != nullptr)
+      sample = {r->header.utime, r->active != 0, Eigen::Vector3d(r->q_rep[0], r->q_rep[1], r->q_rep[2]),
+                r->nearest_range};
+    BlendSettings bs;
+    bs.max_age_s = io_->max_qrep_age_s.get();
+    bs.mu = {io_->mu_scale.get(), io_->mu_min.get(), io_->mu_max.get()};
+    bs.proximity_stop = io_->proximity_stop.get();
+    bs.proximity_free = io_->proximity_free.get();
+    bs.pan = io_->blend_pan.get() == "servo" ? pancomp::PanSource::servo : pancomp::PanSource::compensation;
+    const Blended b = blend_with_avoidance(r ? &sample : nullptr, ctx.now_utime(), q_vs,
+                                           [&] { return pancomp::blend_weight(in.s, in.s_star, bs.mu); }, bs);
+    poster_.blending = b.blending;
+    poster_.mu = b.mu;
+    for (int j = 0; j < 3; ++j) poster_.q_rep[j] = b.q_rep(j);
+    return b.q;
   }
 
   // Ends the task: a zero command, the final poster, and the module idle.
@@ -369,9 +356,13 @@ rt::ModuleSpec make_spec() {
   spec.activity<GotoObject>("GotoObject",
                             "bring the tracked points to s* (goto_object_t); DONE below tolerance_px",
                             [io] { return std::make_unique<GotoObject>(io); })
+      .interrupts(servo_tasks_but("GotoObject"))
       .raises({kFeaturesLost, kNoOdometry, kTimeout, kSingular});
-  spec.activity<Stop>("Stop", "a zero command; interrupts GotoObject", [io] { return std::make_unique<Stop>(io); })
-      .interrupts({"GotoObject"});
+  declare_wall_tasks(spec, {io->robot, io->max_odometry_age_s, io->acquire_s, io->mu_scale, io->mu_min, io->mu_max,
+                            io->max_qrep_age_s, io->proximity_stop, io->proximity_free, io->blend_pan, io->command,
+                            io->odometry, io->qrep});
+  spec.activity<Stop>("Stop", "a zero command; interrupts every task", [io] { return std::make_unique<Stop>(io); })
+      .interrupts(servo_tasks_but("Stop"));
   spec.every_period([io](rt::Context& ctx) {
     State& s = shared(ctx);
     if (s.owner == nullptr) io->servo.publish(s.poster);
