@@ -55,5 +55,6 @@ function(hibre_servo_visp_targets)
 endfunction()
 hibre_servo_visp_targets()
 
-hibre_gtest(hibre_servo_module_test test/test_servo_module.cpp test/test_servo_tasks.cpp test/test_servo_blend.cpp)
+hibre_gtest(hibre_servo_module_test test/test_servo_module.cpp test/test_servo_tasks.cpp test/test_servo_blend.cpp
+  test/test_wall_tasks.cpp)
 target_link_libraries(hibre_servo_module_test PRIVATE hibre_servo_module hibre_runtime_testing)

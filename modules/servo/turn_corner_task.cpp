@@ -21,6 +21,8 @@ constexpr double kCornerMemoryS = 5.0;
 // the arc have swept this share of the turn, before the task ends on it.
 constexpr double kLineAngleTolerance = 0.35;
 constexpr double kMinSweptShare = 0.5;
+// A new sighting of the corner further than this from the planned one is another end.
+constexpr double kCornerMoveMax = 0.5;
 
 class TurnCorner : public rt::Activity<hibre::turn_corner_t, hibre::wall_result_t> {
  public:
@@ -57,8 +59,14 @@ class TurnCorner : public rt::Activity<hibre::turn_corner_t, hibre::wall_result_
     }
     hibre::wall_state_t& p = core_.poster();
     // Nearer, the end is seen better: the latest sighting moves the corner.
+    // Only the same wall's end counts: a line along the followed wall, an end
+    // near the one planned (not the next face's far end, once it is tracked).
     if (line != nullptr && state_.phase == TurnPhase::approach) {
-      if (const auto c = core_.corner_of(*line)) plan_.corner = *c;
+      const auto f = core_.floor_line({line->rho, line->theta});
+      const auto c = core_.corner_of(*line);
+      if (f && c && std::abs(f->direction.dot(plan_.wall_dir)) > std::cos(kLineAngleTolerance) &&
+          (*c - plan_.corner).norm() < kCornerMoveMax)
+        plan_.corner = *c;
     }
     const TurnCommand c = turn_corner_step(plan_, task_.options, core_.geometry(), core_.pose().xyt,
                                            core_.pose().pan, state_);

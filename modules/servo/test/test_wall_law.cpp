@@ -96,7 +96,9 @@ TEST(WallLaw, ClosedLoopSettlesOnTheWall) {
   for (const LoopCase& c : {LoopCase{WallSide::left, 0.8, -0.3, 0.15, 0.7},
                             LoopCase{WallSide::left, 0.6, 0.25, -0.1, 0.8},
                             LoopCase{WallSide::right, -0.8, 0.3, -0.15, -0.6},
-                            LoopCase{WallSide::right, -1.0, -0.2, 0.1, -0.9}}) {
+                            LoopCase{WallSide::right, -1.0, -0.2, 0.1, -0.9},
+                            LoopCase{WallSide::left, 0.3, -0.3, 0.1, 0.2},
+                            LoopCase{WallSide::right, -0.3, 0.3, 0.1, -0.4}}) {
     const double wall_y = c.side == WallSide::left ? d_star : -d_star;
     Eigen::Vector3d pose(0, c.y0, c.heading0);
     double pan = c.pan0, worst_late = 0;
