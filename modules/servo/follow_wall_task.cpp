@@ -87,9 +87,14 @@ class FollowWall : public rt::Activity<hibre::follow_wall_t, hibre::wall_result_
       twist_ = out.twist;
       if (task_.until == WallUntil::corner) {
         const auto corner = core_.corner_of(*line);
-        // Only a corner ahead of the base counts (an end behind is the start of the wall).
-        if (corner && (*corner - core_.pose().xyt.head<2>())
-                              .dot(Eigen::Vector2d(std::cos(core_.pose().xyt.z()), std::sin(core_.pose().xyt.z()))) > 0) {
+        // Only a corner ahead of the base counts (an end behind is the start
+        // of the wall), and only within corner_ahead_m: the tracker sees an
+        // end from far away, and the wall is followed best up to near it.
+        const double heading = core_.pose().xyt.z();
+        const double ahead = corner ? (*corner - core_.pose().xyt.head<2>())
+                                          .dot(Eigen::Vector2d(std::cos(heading), std::sin(heading)))
+                                    : -1;
+        if (corner && ahead > 0 && (task_.corner_ahead <= 0 || ahead <= task_.corner_ahead)) {
           WallMemory& m = *core_.io().memory;
           m.corner_seen = true;
           m.corner = *corner;

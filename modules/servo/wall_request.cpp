@@ -40,6 +40,7 @@ FollowWallTask make_follow_wall_task(const hibre::follow_wall_t& r) {
   if (r.until == "corner") {
     t.until = WallUntil::corner;
     t.distance = positive(s, r.distance_m, "distance_m", true);
+    t.corner_ahead = positive(s, r.corner_ahead_m, "corner_ahead_m", true);
   } else if (r.until == "distance") {
     t.until = WallUntil::distance;
     t.distance = positive(s, r.distance_m, "distance_m");

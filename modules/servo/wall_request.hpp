@@ -24,6 +24,7 @@ struct FollowWallTask {
   double speed = 0.2;
   WallUntil until = WallUntil::corner;
   double distance = 0;  // until distance: to cover; until corner: the most (0: none)
+  double corner_ahead = 0;  // until corner: how near the corner must be (0: any)
   Eigen::Vector2d lambda{0.5, 0.5};
   double ramp_s = 1.0;
   double timeout_s = 60;

@@ -97,16 +97,28 @@ TEST(WallTasks, FollowWallEndsAtTheCornerWithItsPlace) {
   WallRig w;
   const rt::Reply r = w.run(w.rig.send("FollowWall", follow("corner", 0)), 1000);
   const auto out = w.rig.output<hibre::wall_result_t>(r);
-  EXPECT_EQ(out.reason, "corner");
+  EXPECT_EQ(out.reason, "corner");  // as soon as seen
   ASSERT_TRUE(out.corner_seen);
   EXPECT_NEAR(out.corner_x, 8, 0.02);  // odometry = world here
   EXPECT_NEAR(out.corner_y, 1, 0.02);
-  EXPECT_LT(w.world.pose.x, 7.5);  // seen ahead, before reaching it
+  EXPECT_LT(w.world.pose.x, 1.0);  // seen from the start, 8 m ahead
+  // With corner_ahead_m, the wall is followed up to 3.5 m before the corner
+  // (nearer, the floor at its end is below the image: 2.6 m from the camera).
+  WallRig near;
+  hibre::follow_wall_t t = follow("corner", 0);
+  t.corner_ahead_m = 3.5;
+  const auto r2 = near.rig.output<hibre::wall_result_t>(near.run(near.rig.send("FollowWall", t), 1000, 400));
+  EXPECT_EQ(r2.reason, "corner");
+  EXPECT_NEAR(near.world.pose.x, 4.5, 0.1);
+  EXPECT_NEAR(r2.corner_x, 8, 0.02);
+  EXPECT_LT(near.worst_late, 0.03);
 }
 
 TEST(WallTasks, TurnCornerGoesRoundOntoTheNextFace) {
   WallRig w;
-  ASSERT_EQ(w.run(w.rig.send("FollowWall", follow("corner", 0)), 1000).status, Status::Done);
+  hibre::follow_wall_t first = follow("corner", 0);
+  first.corner_ahead_m = 3.5;
+  ASSERT_EQ(w.run(w.rig.send("FollowWall", first), 1000).status, Status::Done);
   double closest = 1e9;
   const int64_t id = w.rig.send("TurnCorner", turn());
   ASSERT_EQ(w.rig.wait(id, false).status, Status::Accepted);
