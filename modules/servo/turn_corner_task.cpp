@@ -23,6 +23,8 @@ constexpr double kLineAngleTolerance = 0.35;
 constexpr double kMinSweptShare = 0.5;
 // A new sighting of the corner further than this from the planned one is another end.
 constexpr double kCornerMoveMax = 0.5;
+// The next line is at least this share of the radius away, on the turn's side.
+constexpr double kMinLineDistanceShare = 0.5;
 
 class TurnCorner : public rt::Activity<hibre::turn_corner_t, hibre::wall_result_t> {
  public:
@@ -83,7 +85,12 @@ class TurnCorner : public rt::Activity<hibre::turn_corner_t, hibre::wall_result_
       p.rho = s.rho;
       p.theta = s.theta;
       const auto f = core_.floor_line(s);
-      if (f && std::abs(f->direction.dot(next_wall_direction(plan_))) > std::cos(kLineAngleTolerance)) {
+      // Along the next face, on the turn's side and not under the robot (the
+      // followed face's line, still tracked, passes near the base at the
+      // turn's half-way point of a U turn).
+      const double sigma = task_.side == WallSide::left ? 1 : -1;
+      if (f && std::abs(f->direction.dot(next_wall_direction(plan_))) > std::cos(kLineAngleTolerance) &&
+          sigma * f->point.y() > kMinLineDistanceShare * task_.radius) {
         output.reason = "acquired";
         output.corner_seen = true;
         output.corner_x = plan_.corner.x();

@@ -66,7 +66,8 @@ class WallTaskCore {
   static Eigen::Vector2d normalized(const hibre::line_t& l, double u, double v);
   // The floor point behind the line's end pixel, odometry frame.
   std::optional<Eigen::Vector2d> corner_of(const hibre::line_t& l) const;
-  // A floor line seen now, odometry frame: its direction, and the distance from C.
+  // A floor line seen now: its nearest point to C in the base frame, its
+  // direction (of travel, x > 0 in the base frame) in the odometry frame.
   std::optional<FloorLine> floor_line(const ImageLine& s);  // also fills the poster's estimate
   Eigen::Vector2d to_odometry(const Eigen::Vector2d& base_point) const;
   // Twist -> wheels, the blend with AVOID (task_mu: the task's weight), the

@@ -1,11 +1,11 @@
-# demo: what `./hibre demo` runs: the most complete mission so far, the same as
-# fig12.yaml (a test checks that they stay equal): every module of the loop its
-# own process, visual servoing with obstacle avoidance and the mu-blend. It
-# becomes the paper's Fig. 14 mission (follow-wall, turn-corner, go-to-object) later.
-description: "Fig. 12: fig05's task through several obstacles, the target in view in every frame."
-world: nav_fig12
+# demo: what `./hibre demo` runs: the paper's Fig. 14, the same mission as
+# fig14.yaml (a test checks that they stay equal): follow a wall, turn a
+# corner, follow a wall, go to the target, with obstacles on the way; every
+# module of the loop its own process.
+description: "Fig. 14: follow-wall, turn-corner, follow-wall, go-to-object, obstacles on the way."
+world: nav_fig14
 clock: sim
-timeout_s: 180
+timeout_s: 240
 seed: 1
 
 modules:
@@ -15,18 +15,62 @@ modules:
     binary: hibre-base
   - name: sick              # the laser driver: validated scans
     binary: hibre-sick
+  - name: lines             # the wall/floor boundary as a line (rho, theta), the wall's end
+    binary: hibre-lines
   - name: tracker           # the 4-dot target in the camera frames
     binary: hibre-tracker
-  - name: avoid             # AVOID's repulsive field (repulse mode: no goal): q_r^rep
+  - name: avoid             # AVOID's repulsive field: q_r^rep
     binary: hibre-avoid
     parameters: {v_max: 0.4, omega_max: 0.8, influence_distance: 0.6}
-  - name: pancomp           # q^rep = (q_r^rep, the pan of eq. 10 with e = 0)
+  - name: pancomp           # q^rep = (q_r^rep, the pan's compensation)
     binary: hibre-pancomp
-  - name: servo             # eq. 4-7 and the blend (eq. 11-12), commands on HIBRE/servo/command
+  - name: servo             # FollowWall, TurnCorner, GotoObject and the blend (eq. 11), on HIBRE/servo/command
     binary: hibre-servo
     parameters: {mu_scale: 0.3}
 
 tasks:
+  - name: track-wall
+    module: lines
+    service: TrackLine      # DONE at the first detection; tracking (and re-detection) goes on
+    args: {side: left, timeout_s: 3.0, min_contrast: 0}
+    timeout_s: 4
+  - name: follow-wall
+    module: servo
+    service: FollowWall
+    args:
+      side: left
+      wall_distance_m: 1.0  # d*, from the base's centre to the wall's face
+      pan: 0.35             # the camera looks along the wall, 20 degrees toward it
+      speed: 0.3
+      until: corner
+      corner_ahead_m: 3.5   # nearer, the wall's end leaves the image (the floor shows from 2.6 m on)
+      distance_m: 40        # no corner in 40 m: no_corner
+      lambda_rho: 0.5
+      lambda_theta: 0.5
+      ramp_s: 1.0
+      timeout_s: 150
+    timeout_s: 155
+  - name: turn-corner
+    module: servo
+    service: TurnCorner
+    args: {side: left, radius_m: 1.0, angle: 1.5707963267948966, speed: 0.25, look_ahead_m: 3.0, exit_m: 2.0, timeout_s: 60}
+    timeout_s: 65
+  - name: follow-wall-2
+    module: servo
+    service: FollowWall
+    args:
+      side: left
+      wall_distance_m: 1.0
+      pan: 0.35
+      speed: 0.3
+      until: distance
+      distance_m: 3.5
+      corner_ahead_m: 0
+      lambda_rho: 0.5
+      lambda_theta: 0.5
+      ramp_s: 0.5
+      timeout_s: 60
+    timeout_s: 65
   - name: track-target
     module: tracker
     service: Track          # DONE at the first detection; tracking goes on
@@ -36,9 +80,7 @@ tasks:
     module: servo
     service: GotoObject
     args:
-      # The goal view: the 0.2 m square of dots 1 m ahead, centred
-      # (hibre-sim's intrinsics: f = 600 px, centre (320, 240)); points
-      # top-left, top-right, bottom-right, bottom-left, as the tracker orders them.
+      # fig05's goal view: the 0.2 m square of dots 1 m ahead, centred.
       s_star_px: [[260, 180], [380, 180], [380, 300], [260, 300]]
       z_star: 1.0
       depth: desired
@@ -47,8 +89,8 @@ tasks:
       gain_u: {kind: exponential, beta: 2.0, gamma: 10.0, delta: 0.05}
       gain_v: {kind: exponential, beta: 0.5, gamma: 10.0, delta: 0.1}
       tolerance_px: 2.0
-      timeout_s: 170
-    timeout_s: 175
+      timeout_s: 100
+    timeout_s: 105
 
 on_exception:
   default: abort
@@ -56,9 +98,5 @@ on_exception:
 success:
   outcome: reached
   max_collisions: 0
-  max_features_out_of_view_frames: 0
-  # The true dots (simulator) against s* at the end: within the tolerance (2 px
-  # per component, so up to 2.8 px per point) and the tracker's error.
-  max_final_feature_error_px: 3.0
-  # Never near touching (the true footprint's clearance, from the simulator).
   min_clearance_m: 0.05
+  max_final_feature_error_px: 3.0

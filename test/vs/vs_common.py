@@ -43,13 +43,13 @@ def read_log(path, channels):
                 f.seek(dlen, 1)
 
 
-def run_mission(name, out_dir, timeout=280):
-    """Runs `hibre-supervisor run NAME --out OUT_DIR`; returns (exit code,
-    summary dict, the supervisor's output)."""
+def run_mission(name, out_dir, timeout=280, extra=()):
+    """Runs `hibre-supervisor run NAME --out OUT_DIR [EXTRA...]`; returns (exit
+    code, summary dict, the supervisor's output)."""
     # --dead-after: the machine these tests run on may be busy; a module that
     # publishes no status for 0.5 s of wall time is not dead here.
     proc = subprocess.run([os.path.join(BIN, "hibre-supervisor"), "run", name, "--out", out_dir,
-                           "--no-progress", "--dead-after", "5"], capture_output=True, text=True,
+                           "--no-progress", "--dead-after", "5", *extra], capture_output=True, text=True,
                           timeout=timeout)
     summary_file = os.path.join(out_dir, "summary.json")
     summary = None

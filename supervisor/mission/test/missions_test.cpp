@@ -94,11 +94,11 @@ nlohmann::json essence(const Mission& m) {
   return j;
 }
 
-TEST(Missions, DemoIsFig12ForNow) {
+TEST(Missions, DemoIsFig14) {
   const Mission demo = parse_mission_file(find_mission("demo", kMissions));
-  const Mission fig12 = parse_mission_file(find_mission("fig12", kMissions));
+  const Mission fig14 = parse_mission_file(find_mission("fig14", kMissions));
   EXPECT_EQ(demo.name, "demo");
-  EXPECT_EQ(essence(demo), essence(fig12));
+  EXPECT_EQ(essence(demo), essence(fig14));
 }
 
 class TempDir {

@@ -1,0 +1,111 @@
+"""Shared by the line-task mission tests (fig14, the other layouts, each task
+on its own): run a mission of the whole loop (every module its own process)
+and check it from summary.json and, independently, from run.lcmlog: the
+simulator's ground truth (collisions, clearance, the base's distance to the
+walls of the world file) and the servo's `wall` poster (which task ran when,
+who drove)."""
+import math
+import os
+import sys
+
+import yaml
+
+sys.path.insert(0, os.path.join(os.path.dirname(__file__), "..", "vs"))
+from vs_common import read_log, report, run_mission  # noqa: E402
+from vs_common import hibre  # noqa: E402,F401
+from hibre import ground_truth_t, wall_state_t  # noqa: E402
+
+SOURCE = os.environ.get("HIBRE_SOURCE_DIR", os.path.join(os.path.dirname(__file__), "..", ".."))
+# FollowWall's distance counts once settled: this long after the task's first poster.
+SETTLE_S = 8.0
+
+
+def world_walls(world):
+    """The wall faces' segments ((x0, y0), (x1, y1), half thickness) of a world name or path."""
+    path = world if world.endswith(".yaml") else os.path.join(SOURCE, "sim", "worlds", world + ".yaml")
+    with open(path) as f:
+        w = yaml.safe_load(f)
+    return [(tuple(x["from"]), tuple(x["to"]), x.get("thickness", 0.1) / 2) for x in w["walls"]]
+
+
+def distance_to_wall(x, y, walls):
+    """From (x, y) to the nearest wall's face (the segment less half its thickness)."""
+    best = math.inf
+    for (x0, y0), (x1, y1), half in walls:
+        dx, dy = x1 - x0, y1 - y0
+        t = max(0.0, min(1.0, ((x - x0) * dx + (y - y0) * dy) / (dx * dx + dy * dy)))
+        best = min(best, math.hypot(x - x0 - t * dx, y - y0 - t * dy) - half)
+    return best
+
+
+class WallRun:
+    """The truth and the wall poster of a run."""
+
+    def __init__(self, out_dir):
+        self.truth, self.wall = [], []
+        for channel, _t, data in read_log(os.path.join(out_dir, "run.lcmlog"),
+                                          {"HIBRE_SIM/truth", "HIBRE/servo/wall"}):
+            if channel == "HIBRE_SIM/truth":
+                self.truth.append(ground_truth_t.decode(data))
+            else:
+                self.wall.append(wall_state_t.decode(data))
+
+    def spans(self, task):
+        """(start, end) sim utime of each run of `task` (FollowWall, TurnCorner) in the wall poster."""
+        out, start, last = [], None, None
+        for s in self.wall:
+            if s.task == task and s.state not in ("done", "failed", "stopped"):
+                if start is None:
+                    start = s.header.utime
+                last = s.header.utime
+            elif start is not None:
+                out.append((start, s.header.utime))
+                start = None
+        if start is not None:
+            out.append((start, last))
+        return out
+
+
+def run_walls(test, name, out, d_stars=(1.0, 1.0), tolerance=0.10, world=None, sequence=None, extra=()):
+    """Runs mission `name` (on `world` when given) into `out`; asserts success,
+    no collision, a clearance of 0.05 m at least, the task sequence, and the
+    base within `tolerance` of its d* (d_stars: one per follow-wall, in order)
+    from the nearest wall in every follow-wall once settled, from the summary
+    and from the log; returns the figures."""
+    args = ["--world", world] if world else []
+    rc, summary, log = run_mission(name, out, timeout=290, extra=list(args) + list(extra))
+    test.assertIsNotNone(summary, log)
+    test.assertEqual(summary["outcome"], "reached", log[-3000:])
+    test.assertTrue(summary["success"], summary.get("failed_criteria"))
+    test.assertEqual(rc, 0, log[-3000:])
+    test.assertEqual(summary["collisions"], 0)
+    test.assertGreaterEqual(summary["min_clearance_m"], 0.05)
+    if sequence:
+        test.assertEqual([(t["name"], t["outcome"]) for t in summary["tasks"]],
+                         [(n, "done") for n in sequence])
+
+    run = WallRun(out)
+    test.assertTrue(run.truth, "no ground truth in the log")
+    test.assertFalse(any(t.collision for t in run.truth), "a collision in the ground truth")
+    clearance = min(t.min_clearance for t in run.truth)
+    test.assertGreaterEqual(clearance, 0.05)
+    walls = world_walls(world or summary["world"])
+    follows = run.spans("FollowWall")
+    test.assertEqual(len(follows), len(d_stars), "FollowWall tasks in the wall poster")
+    worst, samples = 0.0, 0
+    for (start, end), d_star in zip(follows, d_stars):
+        for t in run.truth:
+            if start + SETTLE_S * 1e6 <= t.utime <= end:
+                worst = max(worst, abs(distance_to_wall(t.x, t.y, walls) - d_star))
+                samples += 1
+    if follows:
+        test.assertGreater(samples, 100, "too little settled wall following to judge")
+    test.assertLessEqual(worst, tolerance)
+    figures = {"outcome": summary["outcome"], "sim_time_s": summary["sim_time_s"],
+               "wall_time_s": summary["wall_time_s"], "real_time_factor": summary.get("real_time_factor"),
+               "min_clearance_m": round(clearance, 3), "path_length_m": summary["path_length_m"],
+               "follow_walls": len(follows), "turns": len(run.spans("TurnCorner")),
+               "wall_distance_worst_error_m": round(worst, 3), "settled_samples": samples,
+               "blended_periods": sum(1 for s in run.wall if s.blending)}
+    report(name + (" --world " + world if world else ""), figures)
+    return figures
