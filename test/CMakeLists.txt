@@ -39,6 +39,7 @@ hibre_process_test(process.nav.gap nav/test_nav_gap.py)
 hibre_process_test(process.nav.utrap nav/test_nav_utrap.py)
 hibre_process_test(process.nav.field nav/test_nav_field.py)
 # Issue 11: follow-wall, turn-corner and Fig. 14 (test/wall/).
+hibre_process_test(process.wall.tasks wall/test_wall_tasks.py)
 hibre_process_test(process.wall.fig14 wall/test_fig14.py)
 hibre_process_test(process.wall.fig14_worlds wall/test_fig14_worlds.py)
 hibre_process_test(process.wall.layouts wall/test_wall_layouts.py)

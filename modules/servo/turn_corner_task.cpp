@@ -20,7 +20,7 @@ constexpr double kCornerMemoryS = 5.0;
 // The next line must run along the next face within this angle (rad), and
 // the arc have swept this share of the turn, before the task ends on it.
 constexpr double kLineAngleTolerance = 0.35;
-constexpr double kMinSweptShare = 0.5;
+constexpr double kMinSweptShare = 0.8;
 // A new sighting of the corner further than this from the planned one is another end.
 constexpr double kCornerMoveMax = 0.5;
 // The next line is at least this share of the radius away, on the turn's side.
@@ -56,7 +56,12 @@ class TurnCorner : public rt::Activity<hibre::turn_corner_t, hibre::wall_result_
     }
     const hibre::line_t* line = core_.usable_line(ctx);
     if (!planned_) {
+      // The tracker may show the end only in its next frames: wait for it up to acquire_s.
       const std::string why = plan(ctx, line);
+      if (!why.empty() && elapsed < core_.io().s.acquire_s.get()) {
+        core_.drive(ctx, Eigen::Vector3d::Zero(), 1, 0);
+        return rt::Step::Continue();
+      }
       if (!why.empty()) return finish(ctx, "failed", rt::Step::Fail(kNoCorner, why));
     }
     hibre::wall_state_t& p = core_.poster();

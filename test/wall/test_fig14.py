@@ -17,7 +17,7 @@ SEQUENCE = ["track-wall", "follow-wall", "turn-corner", "follow-wall-2", "track-
 class Fig14(unittest.TestCase):
     def test_follow_turn_follow_then_the_target(self):
         with tempfile.TemporaryDirectory() as out:
-            f = run_walls(self, "fig14", out, sequence=SEQUENCE)
+            f, _ = run_walls(self, "fig14", out, sequence=SEQUENCE)
             self.assertEqual(f["turns"], 1)
             self.assertGreater(f["blended_periods"], 0, "AVOID never active: the posts do not test the blend")
 

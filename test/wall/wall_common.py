@@ -71,7 +71,7 @@ def run_walls(test, name, out, d_stars=(1.0, 1.0), tolerance=0.10, world=None, s
     no collision, a clearance of 0.05 m at least, the task sequence, and the
     base within `tolerance` of its d* (d_stars: one per follow-wall, in order)
     from the nearest wall in every follow-wall once settled, from the summary
-    and from the log; returns the figures."""
+    and from the log; returns (figures, the run's WallRun)."""
     args = ["--world", world] if world else []
     rc, summary, log = run_mission(name, out, timeout=290, extra=list(args) + list(extra))
     test.assertIsNotNone(summary, log)
@@ -108,4 +108,4 @@ def run_walls(test, name, out, d_stars=(1.0, 1.0), tolerance=0.10, world=None, s
                "wall_distance_worst_error_m": round(worst, 3), "settled_samples": samples,
                "blended_periods": sum(1 for s in run.wall if s.blending)}
     report(name + (" --world " + world if world else ""), figures)
-    return figures
+    return figures, run
