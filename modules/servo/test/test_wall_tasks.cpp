@@ -208,7 +208,7 @@ TEST(WallTasks, ExceptionsAndBadRequests) {
     t.timeout_s = 2;
     EXPECT_EQ(w.run(w.rig.send("FollowWall", t), 400).exception, kTimeout);
     // TurnCorner with no corner seen nor remembered.
-    EXPECT_EQ(w.run(w.rig.send("TurnCorner", turn()), 10).exception, kNoCorner);
+    EXPECT_EQ(w.run(w.rig.send("TurnCorner", turn()), 30).exception, kNoCorner);  // after acquire_s
   }
   WallRig w;
   auto refused = [&](const auto& req, const char* service, const std::string& field) {
