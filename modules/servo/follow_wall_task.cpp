@@ -2,6 +2,8 @@
 // tracker's poster, every period, until the corner or the distance.
 #include <cmath>
 #include <memory>
+#include <stdexcept>
+#include <string>
 
 #include <hibre/follow_wall_t.hpp>
 
@@ -26,7 +28,11 @@ class FollowWall : public rt::Activity<hibre::follow_wall_t, hibre::wall_result_
     }
     const std::string problem = core_.start(ctx);
     if (!problem.empty()) return rt::Outcome::Error(rt::exc::kInvalidArgument, problem);
-    s_star_ = wall_line_goal(core_.geometry(), task_.side, task_.wall_distance, task_.pan);
+    try {
+      s_star_ = wall_line_goal(core_.geometry(), task_.side, task_.wall_distance, task_.pan);
+    } catch (const std::invalid_argument& e) {
+      return rt::Outcome::Error(rt::exc::kInvalidArgument, std::string("FollowWall: no goal line: ") + e.what());
+    }
     hibre::wall_state_t& p = core_.poster();
     p.side = to_string(task_.side);
     p.rho_star = s_star_.rho;
@@ -34,7 +40,18 @@ class FollowWall : public rt::Activity<hibre::follow_wall_t, hibre::wall_result_
     return rt::Outcome::Ok();
   }
 
+  // A core's std::invalid_argument (an input no check foresaw) ends the
+  // task with an exception, never the module.
   rt::Step step(rt::Context& ctx) override {
+    try {
+      return period(ctx);
+    } catch (const std::invalid_argument& e) {
+      return finish(ctx, "failed", rt::Step::Fail(kLineLost, std::string("unusable input: ") + e.what()));
+    }
+  }
+
+ private:
+  rt::Step period(rt::Context& ctx) {
     const double elapsed = core_.elapsed(ctx);
     if (elapsed >= task_.timeout_s)
       return finish(ctx, "failed", rt::Step::Fail(kTimeout, "still following after " + format(task_.timeout_s) +
@@ -127,6 +144,8 @@ class FollowWall : public rt::Activity<hibre::follow_wall_t, hibre::wall_result_
     return rt::Step::Continue();
   }
 
+
+ public:
   void stop(rt::Context& ctx) override { core_.stop(ctx); }
   std::string state() const override { return following_ ? "following" : "acquiring"; }
 

@@ -3,6 +3,8 @@
 // holds a line along that face.
 #include <cmath>
 #include <memory>
+#include <stdexcept>
+#include <string>
 
 #include <hibre/turn_corner_t.hpp>
 
@@ -42,7 +44,18 @@ class TurnCorner : public rt::Activity<hibre::turn_corner_t, hibre::wall_result_
     return rt::Outcome::Ok();
   }
 
+  // A core's std::invalid_argument (an input no check foresaw) ends the
+  // task with an exception, never the module.
   rt::Step step(rt::Context& ctx) override {
+    try {
+      return period(ctx);
+    } catch (const std::invalid_argument& e) {
+      return finish(ctx, "failed", rt::Step::Fail(kLineLost, std::string("unusable input: ") + e.what()));
+    }
+  }
+
+ private:
+  rt::Step period(rt::Context& ctx) {
     const double elapsed = core_.elapsed(ctx);
     if (elapsed >= task_.timeout_s)
       return finish(ctx, "failed", rt::Step::Fail(kTimeout, "still turning after " + format(task_.timeout_s) + " s"));
@@ -112,6 +125,8 @@ class TurnCorner : public rt::Activity<hibre::turn_corner_t, hibre::wall_result_
     return rt::Step::Continue();
   }
 
+
+ public:
   void stop(rt::Context& ctx) override { core_.stop(ctx); }
   std::string state() const override { return planned_ ? to_string(state_.phase) : "acquiring"; }
 
@@ -157,7 +172,7 @@ void declare_turn_corner(rt::ModuleSpec& spec, const WallIOPtr& io) {
                             "DONE when the line along it is held",
                             [io] { return std::make_unique<TurnCorner>(io); })
       .interrupts(servo_tasks_but("TurnCorner"))
-      .raises({kNoCorner, kLineNotFound, kNoOdometry, kTimeout});
+      .raises({kNoCorner, kLineNotFound, kLineLost, kNoOdometry, kTimeout});
 }
 
 }  // namespace hibre::servo

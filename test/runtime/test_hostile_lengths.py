@@ -186,7 +186,7 @@ class NoPacketStallsAModule(unittest.TestCase):
         self.assertEqual(inputs["base"], ["command", "encoders", "goal_command", "scan"])
         self.assertEqual(inputs["sick"], ["laser"])
         self.assertEqual(inputs["tracker"], ["image"])
-        self.assertEqual(inputs["servo"], ["features", "odometry", "qrep"])
+        self.assertEqual(inputs["servo"], ["features", "line", "odometry", "qrep"])
         self.assertEqual(inputs["avoid"], ["goal", "odometry", "scan"])
         self.assertEqual(inputs["pancomp"], ["avoid", "features", "odometry", "servo"])
         self.assertEqual(inputs["example"], ["upstream"])
