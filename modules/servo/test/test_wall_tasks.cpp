@@ -183,6 +183,29 @@ TEST(WallTasks, LineLostAfterTheGap) {
   EXPECT_EQ(w.rig.commands.back().q_le, 0);
 }
 
+// Line posters that claim validity with unusable numbers are no line: after
+// the gap, line_lost naming why; the module goes on serving.
+TEST(WallTasks, UnusableLinePostersAreNoLine) {
+  WallRig w;
+  w.world.faces = {{{-6, 1}, {60, 1}}};
+  const int64_t id = w.rig.send("FollowWall", follow("distance", 50.0));
+  w.run(id, 20);
+  for (int k = 0; k < 30 && !w.rig.client.latest(id)->final(); ++k) {
+    hibre::line_t l = w.world.line(w.rig.utime);
+    if (k % 2) l.rho = std::nan(""); else l.px = 0;
+    w.rig.bus.publish(w.rig.channel_of("line"), l);
+    w.rig.bus.publish(w.rig.channel_of("odometry"), w.world.odometry(w.rig.utime));
+    w.rig.period();
+  }
+  const rt::Reply r = *w.rig.client.latest(id);
+  EXPECT_EQ(r.exception, kLineLost);
+  EXPECT_NE(r.message.find("unusable"), std::string::npos) << r.message;
+  EXPECT_EQ(w.rig.commands.back().q_ri, 0);
+  // Still serving: a new FollowWall on good lines runs.
+  const rt::Reply again = w.run(w.rig.send("FollowWall", follow("distance", 1.0)), 200);
+  EXPECT_EQ(w.rig.output<hibre::wall_result_t>(again).reason, "distance");
+}
+
 TEST(WallTasks, ExceptionsAndBadRequests) {
   {
     WallRig w;  // nothing comes: no line within acquire_s
