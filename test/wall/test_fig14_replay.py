@@ -1,0 +1,45 @@
+"""replay --verify on a fresh fig14 run: the servo (FollowWall, TurnCorner,
+GotoObject and the blend), avoid and pancomp rerun identically on what the
+log says they received, so a fig14 run is a regression test of each; and
+`./hibre plot` draws its figures."""
+import os
+import shutil
+import sys
+import tempfile
+import unittest
+
+sys.path.insert(0, os.path.join(os.path.dirname(__file__), "..", "replay"))
+import replay_common as rc  # noqa: E402
+
+rc.in_venv()
+
+OUT = tempfile.mkdtemp(prefix="hibre-replay-fig14-")
+LOG = os.path.join(OUT, "run.lcmlog")
+
+
+def setUpModule():
+    r = rc.hibre("run", "fig14", "--out", OUT, "--no-plot", "--no-progress", "--dead-after", "5")
+    assert r.returncode == 0, r.stdout + r.stderr
+
+
+def tearDownModule():
+    shutil.rmtree(OUT, ignore_errors=True)
+
+
+class Fig14Replay(unittest.TestCase):
+    def test_the_loop_reruns_identically(self):
+        for module in ("servo", "pancomp", "avoid"):
+            r = rc.hibre("replay", LOG, "--verify", module, "-q")
+            self.assertEqual(r.returncode, 0, f"{module}: {r.stdout}{r.stderr}")
+            self.assertIn(f"identical: {module} over", r.stdout)
+            self.assertIn("HIBRE/servo/wall" if module == "servo" else f"HIBRE/{module}/", r.stdout)
+
+    def test_plots(self):
+        with tempfile.TemporaryDirectory() as plots:
+            r = rc.hibre("plot", LOG, "--out", plots)
+            self.assertEqual(r.returncode, 0, r.stdout + r.stderr)
+            self.assertTrue(os.path.exists(os.path.join(plots, "figures.json")))
+
+
+if __name__ == "__main__":
+    unittest.main(verbosity=2)
