@@ -79,7 +79,7 @@ class FollowWall : public rt::Activity<hibre::follow_wall_t, hibre::wall_result_
       const ImageLine s = same_line_nearest({line->rho, line->theta}, s_star_);
       p.rho = s.rho;
       p.theta = s.theta;
-      const auto floor = core_.floor_line(s);
+      const auto floor = core_.floor_line(s, line->frame_utime);
       if (floor) {
         core_.io().memory->direction_known = true;
         core_.io().memory->wall_direction = floor->direction;

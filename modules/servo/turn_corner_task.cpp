@@ -82,7 +82,7 @@ class TurnCorner : public rt::Activity<hibre::turn_corner_t, hibre::wall_result_
     // Only the same wall's end counts: a line along the followed wall, an end
     // near the one planned (not the next face's far end, once it is tracked).
     if (line != nullptr && state_.phase == TurnPhase::approach) {
-      const auto f = core_.floor_line({line->rho, line->theta});
+      const auto f = core_.floor_line({line->rho, line->theta}, line->frame_utime);
       const auto c = core_.corner_of(*line);
       if (f && c && std::abs(f->direction.dot(plan_.wall_dir)) > std::cos(kLineAngleTolerance) &&
           (*c - plan_.corner).norm() < kCornerMoveMax)
@@ -102,7 +102,7 @@ class TurnCorner : public rt::Activity<hibre::turn_corner_t, hibre::wall_result_
       const ImageLine s{line->rho, line->theta};
       p.rho = s.rho;
       p.theta = s.theta;
-      const auto f = core_.floor_line(s);
+      const auto f = core_.floor_line(s, line->frame_utime);
       // Along the next face, on the turn's side and not under the robot (the
       // followed face's line, still tracked, passes near the base at the
       // turn's half-way point of a U turn).

@@ -11,6 +11,12 @@
 
 namespace hibre::servo {
 
+namespace {
+// Odometry kept to find the pose of a frame: longer than a camera period
+// and the line poster's age limit.
+constexpr int64_t kHistoryUs = 1000000;
+}  // namespace
+
 std::string WallTaskCore::start(rt::Context& ctx) {
   try {
     geometry_ = robot::load_robot(io_->s.robot.get());
@@ -42,6 +48,8 @@ std::string WallTaskCore::read_odometry(const rt::Context& ctx) {
   }
   pose_ = {xyt, o->pan, o->header.utime};
   have_pose_ = true;
+  if (history_.empty() || history_.back().utime != pose_.utime) history_.push_back(pose_);
+  while (history_.size() > 1 && history_.front().utime < pose_.utime - kHistoryUs) history_.pop_front();
   poster_.pan = o->pan;
   poster_.covered_m = covered_;
   return "";
@@ -76,26 +84,31 @@ Eigen::Vector2d WallTaskCore::normalized(const hibre::line_t& l, double u, doubl
   return {(u - l.u0) / l.px, (v - l.v0) / l.py};
 }
 
-Eigen::Vector2d WallTaskCore::to_odometry(const Eigen::Vector2d& base_point) const {
-  return pose_.xyt.head<2>() + Eigen::Rotation2Dd(pose_.xyt.z()) * base_point;
+const Pose& WallTaskCore::pose_at(int64_t utime) const {
+  if (history_.empty()) return pose_;
+  for (auto it = history_.rbegin(); it != history_.rend(); ++it)
+    if (it->utime <= utime) return *it;
+  return history_.front();
 }
 
 std::optional<Eigen::Vector2d> WallTaskCore::corner_of(const hibre::line_t& l) const {
   if (!l.end_visible || !std::isfinite(l.end_u) || !std::isfinite(l.end_v)) return std::nullopt;
+  const Pose& at = pose_at(l.frame_utime);
   const Eigen::Vector2d xy = normalized(l, l.end_u, l.end_v);
-  const auto p = floor_point_of(geometry_, pose_.pan, xy.x(), xy.y());
+  const auto p = floor_point_of(geometry_, at.pan, xy.x(), xy.y());
   if (!p) return std::nullopt;
-  return to_odometry(*p);
+  return at.xyt.head<2>() + Eigen::Rotation2Dd(at.xyt.z()) * *p;
 }
 
-std::optional<FloorLine> WallTaskCore::floor_line(const ImageLine& s) {
-  auto f = floor_line_of(geometry_, pose_.pan, s);
+std::optional<FloorLine> WallTaskCore::floor_line(const ImageLine& s, int64_t frame_utime) {
+  const Pose& at = pose_at(frame_utime);
+  auto f = floor_line_of(geometry_, at.pan, s);
   if (!f) return std::nullopt;
   // The direction of travel along it, in the odometry frame.
   if (f->direction.x() < 0) f->direction = -f->direction;
   poster_.wall_angle = -std::atan2(f->direction.y(), f->direction.x());
   poster_.wall_distance_m = f->distance;
-  f->direction = Eigen::Rotation2Dd(pose_.xyt.z()) * f->direction;
+  f->direction = Eigen::Rotation2Dd(at.xyt.z()) * f->direction;
   return f;
 }
 

@@ -3,6 +3,7 @@
 // inputs as the cores see them, the pose and the path driven, the blend with
 // AVOID and the end of a task. Internal to the servo module.
 #include <cstdint>
+#include <deque>
 #include <memory>
 #include <optional>
 #include <string>
@@ -64,12 +65,16 @@ class WallTaskCore {
   const std::string& line_problem() const { return line_problem_; }
   // The line's normalized (rho, theta) are the poster's; a pixel with its intrinsics.
   static Eigen::Vector2d normalized(const hibre::line_t& l, double u, double v);
-  // The floor point behind the line's end pixel, odometry frame.
+  // The floor point behind the line's end pixel, odometry frame, from the
+  // pose and pan when the frame was taken (the pan may turn fast: a frame
+  // is up to a camera period old).
   std::optional<Eigen::Vector2d> corner_of(const hibre::line_t& l) const;
+  // The odometry sample at or just before utime (the oldest kept if none).
+  const Pose& pose_at(int64_t utime) const;
   // A floor line seen now: its nearest point to C in the base frame, its
   // direction (of travel, x > 0 in the base frame) in the odometry frame.
-  std::optional<FloorLine> floor_line(const ImageLine& s);  // also fills the poster's estimate
-  Eigen::Vector2d to_odometry(const Eigen::Vector2d& base_point) const;
+  // Seen in the frame of frame_utime; also fills the poster's estimate.
+  std::optional<FloorLine> floor_line(const ImageLine& s, int64_t frame_utime);
   // Twist -> wheels, the blend with AVOID (task_mu: the task's weight), the
   // soft start, the command and the poster.
   void drive(rt::Context& ctx, const Eigen::Vector3d& twist, double task_mu, double ramp);
@@ -90,6 +95,7 @@ class WallTaskCore {
   hibre::wall_state_t poster_{};
   int64_t start_utime_ = 0;
   Pose pose_;
+  std::deque<Pose> history_;  // the last kHistoryS of odometry samples
   bool have_pose_ = false;
   double covered_ = 0, turned_ = 0;
   std::string line_problem_;

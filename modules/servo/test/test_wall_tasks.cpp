@@ -142,6 +142,30 @@ TEST(WallTasks, TurnCornerGoesRoundOntoTheNextFace) {
   EXPECT_NEAR(w.world.pose.theta, M_PI / 2, 0.05);
 }
 
+// The line tracker's frames are a period old when the servo reads them,
+// and TurnCorner swings the pan toward the next face: the corner must come
+// from the pose and pan of the frame, not the latest ones.
+TEST(WallTasks, TurnCornerLocatesTheCornerWithTheFramesPose) {
+  WallRig w;
+  w.world.pose = {4.0, 0, 0};  // 4 m before the end, which is in view
+  w.world.pan = 0.35;
+  const int64_t id = w.rig.send("TurnCorner", turn());
+  ASSERT_EQ(w.rig.wait(id, false).status, Status::Accepted);
+  double worst = 0;
+  hibre::line_t frame = w.world.line(w.rig.utime);  // taken now, read next period
+  for (int k = 0; k < 40 && !w.rig.client.latest(id)->final(); ++k) {
+    w.rig.bus.publish(w.rig.channel_of("line"), frame);
+    frame = w.world.line(w.rig.utime);
+    w.rig.bus.publish(w.rig.channel_of("odometry"), w.world.odometry(w.rig.utime));
+    w.rig.period();
+    w.world.move(w.rig.commands.back());
+    const hibre::wall_state_t& s = w.wall_record->back();
+    if (s.corner_seen) worst = std::max(worst, std::hypot(s.corner_x - 8, s.corner_y - 1));
+  }
+  EXPECT_GT(std::abs(w.world.pan - 0.35), 0.2);  // the pan did swing
+  EXPECT_LT(worst, 0.02);
+}
+
 TEST(WallTasks, BlendsWithAvoidanceBoundedByTheClearance) {
   WallRig w;
   w.world.faces = {{{-6, 1}, {60, 1}}};
