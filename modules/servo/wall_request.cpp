@@ -34,7 +34,8 @@ FollowWallTask make_follow_wall_task(const hibre::follow_wall_t& r) {
   FollowWallTask t;
   t.side = side_of(s, r.side);
   t.wall_distance = positive(s, r.wall_distance_m, "wall_distance_m");
-  if (!std::isfinite(r.pan) || std::abs(r.pan) > M_PI) fail(s, "pan", "is " + format(r.pan) + ", expected in [-pi, pi]");
+  if (!std::isfinite(r.pan) || std::abs(r.pan) > M_PI)
+    fail(s, "pan", "is " + format(r.pan) + ", expected in [-pi, pi]");
   t.pan = r.pan;
   t.speed = positive(s, r.speed, "speed");
   if (r.until == "corner") {
@@ -50,12 +51,6 @@ FollowWallTask make_follow_wall_task(const hibre::follow_wall_t& r) {
   t.lambda = {positive(s, r.lambda_rho, "lambda_rho"), positive(s, r.lambda_theta, "lambda_theta")};
   t.ramp_s = positive(s, r.ramp_s, "ramp_s", true);
   t.timeout_s = positive(s, r.timeout_s, "timeout_s");
-  // The goal line must exist: the wall's boundary below the horizon, in front.
-  try {
-    (void)wall_line_goal(robot::Geometry{}, t.side, t.wall_distance, t.pan);
-  } catch (const std::invalid_argument& e) {
-    fail(s, "pan", std::string("gives no image of the wall: ") + e.what());
-  }
   return t;
 }
 

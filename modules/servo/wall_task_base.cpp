@@ -118,7 +118,8 @@ void WallTaskCore::drive(rt::Context& ctx, const Eigen::Vector3d& twist, double 
   const hibre::qrep_t* r = io_->s.qrep.latest();
   QrepSample sample;
   if (r != nullptr)
-    sample = {r->header.utime, r->active != 0, Eigen::Vector3d(r->q_rep[0], r->q_rep[1], r->q_rep[2]), r->nearest_range};
+    sample = {r->header.utime, r->active != 0, Eigen::Vector3d(r->q_rep[0], r->q_rep[1], r->q_rep[2]),
+              r->nearest_range};
   BlendSettings bs;
   bs.max_age_s = io_->s.max_qrep_age_s.get();
   bs.mu = {io_->s.mu_scale.get(), io_->s.mu_min.get(), io_->s.mu_max.get()};

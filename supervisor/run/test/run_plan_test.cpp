@@ -217,9 +217,9 @@ tasks:
 }
 
 TEST_F(RunPlanTest, TheShippedMissionsPlanWithTheirOwnWorlds) {
-  for (const char* b : {"bin/hibre-tracker", "bin/hibre-servo", "bin/hibre-avoid", "bin/hibre-pancomp"})
+  for (const char* b : {"bin/hibre-tracker", "bin/hibre-servo", "bin/hibre-avoid", "bin/hibre-pancomp", "bin/hibre-lines"})
     bin_.add(b);
-  for (const char* name : {"drive-square", "fig05", "fig12", "demo"}) {
+  for (const char* name : {"drive-square", "fig05", "fig12", "fig14", "demo"}) {
     const mission::Mission m =
         mission::parse_mission_file(std::string(HIBRE_MISSIONS_DIR) + "/" + name + ".yaml");
     RunSettings s = settings_;
