@@ -57,7 +57,7 @@ class FollowWall : public rt::Activity<hibre::follow_wall_t, hibre::wall_result_
       return finish(ctx, "failed", rt::Step::Fail(kTimeout, "still following after " + format(task_.timeout_s) +
                                                                 " s, " + format(core_.covered_m()) + " m covered"));
     const std::string odometry = core_.read_odometry(ctx);
-    const hibre::line_t* line = core_.usable_line(ctx);
+    const hibre::line_t* line = core_.usable_line(ctx, to_string(task_.side));
     if (!following_) {
       switch (acquire(line ? "" : core_.line_problem(), odometry, elapsed, core_.io().s.acquire_s.get())) {
         case Acquisition::Servo:

@@ -67,7 +67,7 @@ class TurnCorner : public rt::Activity<hibre::turn_corner_t, hibre::wall_result_
       }
       return finish(ctx, "failed", rt::Step::Fail(kNoOdometry, odometry));
     }
-    const hibre::line_t* line = core_.usable_line(ctx);
+    const hibre::line_t* line = core_.usable_line(ctx, to_string(task_.side));
     if (!planned_) {
       // The tracker may show the end only in its next frames: wait for it up to acquire_s.
       const std::string why = plan(ctx, line);

@@ -55,7 +55,7 @@ std::string WallTaskCore::read_odometry(const rt::Context& ctx) {
   return "";
 }
 
-const hibre::line_t* WallTaskCore::usable_line(const rt::Context& ctx) {
+const hibre::line_t* WallTaskCore::usable_line(const rt::Context& ctx, const std::string& side) {
   const hibre::line_t* l = io_->line.latest();
   if (l == nullptr) {
     line_problem_ = "no line poster came";
@@ -70,6 +70,10 @@ const hibre::line_t* WallTaskCore::usable_line(const rt::Context& ctx) {
   }
   if (!l->valid) {
     line_problem_ = "the line tracker is " + l->state + (l->reason.empty() ? "" : ": " + l->reason);
+    return nullptr;
+  }
+  if (l->side != side) {
+    line_problem_ = "the line tracker follows a wall on the " + l->side + ", the task's is on the " + side;
     return nullptr;
   }
   if (!std::isfinite(l->rho) || !std::isfinite(l->theta) || !(l->px > 0) || !(l->py > 0)) {

@@ -60,8 +60,10 @@ class WallTaskCore {
   double elapsed(const rt::Context& ctx) const;
   // The odometry's problem ("" when usable); updates pose() and covered_m().
   std::string read_odometry(const rt::Context& ctx);
-  // The line poster if it is valid and recent, else null; line_problem() says why.
-  const hibre::line_t* usable_line(const rt::Context& ctx);
+  // The line poster if it is valid, recent and of the task's side (the
+  // tracker's TrackLine may have been asked another), else null;
+  // line_problem() says why.
+  const hibre::line_t* usable_line(const rt::Context& ctx, const std::string& side);
   const std::string& line_problem() const { return line_problem_; }
   // The line's normalized (rho, theta) are the poster's; a pixel with its intrinsics.
   static Eigen::Vector2d normalized(const hibre::line_t& l, double u, double v);

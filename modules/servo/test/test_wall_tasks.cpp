@@ -207,6 +207,16 @@ TEST(WallTasks, LineLostAfterTheGap) {
   EXPECT_EQ(w.rig.commands.back().q_le, 0);
 }
 
+// A line of the other side (TrackLine asked for the right wall) is no line.
+TEST(WallTasks, ALineOfTheOtherSideIsNoLine) {
+  WallRig w;
+  w.world.faces = {{{-6, 1}, {60, 1}}};
+  w.world.side = "right";
+  const rt::Reply r = w.run(w.rig.send("FollowWall", follow("distance", 50.0)), 100);
+  EXPECT_EQ(r.exception, kLineLost);
+  EXPECT_NE(r.message.find("on the right, the task's is on the left"), std::string::npos) << r.message;
+}
+
 // Line posters that claim validity with unusable numbers are no line: after
 // the gap, line_lost naming why; the module goes on serving.
 TEST(WallTasks, UnusableLinePostersAreNoLine) {

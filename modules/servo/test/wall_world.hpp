@@ -6,6 +6,7 @@
 #pragma once
 #include <cmath>
 #include <optional>
+#include <string>
 #include <vector>
 
 #include <Eigen/Core>
@@ -30,6 +31,7 @@ struct WallWorld {
   std::vector<Face> faces;
   int current = -1;  // the face tracked
   int64_t detections = 0;
+  std::string side = "left";  // as TrackLine was asked
 
   // The face's points ahead of the camera inside the image; the projection of its end if that is in it.
   bool in_view(const Face& f, std::optional<Eigen::Vector2d>* end_px) const {
@@ -53,6 +55,7 @@ struct WallWorld {
     hibre::line_t l{};
     l.header.utime = utime;
     l.frame_utime = utime;
+    l.side = side;
     l.px = l.py = 600;
     l.u0 = 320;
     l.v0 = 240;
