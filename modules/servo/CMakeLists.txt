@@ -12,7 +12,7 @@ add_library(hibre_servo_core STATIC
   wall_law.cpp)
 # Headers are included as "servo/<name>.hpp".
 target_include_directories(hibre_servo_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/..)
-target_link_libraries(hibre_servo_core PUBLIC Eigen3::Eigen hibre_checks hibre_robot hibre_pancomp_core)
+target_link_libraries(hibre_servo_core PUBLIC Eigen3::Eigen hibre_checks hibre_safe_text hibre_robot hibre_pancomp_core)
 hibre_warnings(hibre_servo_core)
 
 # The module process: the core behind the component runtime (servo_module.hpp).
