@@ -4,15 +4,26 @@ add_library(hibre_servo_core STATIC
   depth_estimate.cpp
   gain_schedule.cpp
   interaction.cpp
+  line_interaction.cpp
+  qrep_blend.cpp
   servo_law.cpp
-  task_guard.cpp)
+  task_guard.cpp
+  turn_corner.cpp
+  wall_law.cpp)
 # Headers are included as "servo/<name>.hpp".
 target_include_directories(hibre_servo_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/..)
-target_link_libraries(hibre_servo_core PUBLIC Eigen3::Eigen hibre_checks hibre_safe_text)
+target_link_libraries(hibre_servo_core PUBLIC Eigen3::Eigen hibre_checks hibre_safe_text hibre_robot hibre_pancomp_core)
 hibre_warnings(hibre_servo_core)
 
 # The module process: the core behind the component runtime (servo_module.hpp).
-add_library(hibre_servo_module STATIC goto_request.cpp servo_module.cpp)
+add_library(hibre_servo_module STATIC
+  follow_wall_task.cpp
+  goto_request.cpp
+  servo_module.cpp
+  turn_corner_task.cpp
+  wall_request.cpp
+  wall_task_base.cpp
+  wall_tasks.cpp)
 target_link_libraries(hibre_servo_module PUBLIC hibre_servo_core hibre_pancomp_core hibre_robot_parameter hibre_runtime)
 hibre_warnings(hibre_servo_module)
 
@@ -33,13 +44,17 @@ function(hibre_servo_visp_targets)
     test/test_depth_estimate.cpp
     test/test_gain_schedule.cpp
     test/test_interaction.cpp
+    test/test_line_interaction.cpp
     test/test_servo_law.cpp
     test/test_closed_loop.cpp
-    test/test_task_guard.cpp)
+    test/test_task_guard.cpp
+    test/test_turn_corner.cpp
+    test/test_wall_law.cpp)
   target_link_libraries(hibre_servo_test PRIVATE hibre_servo_core ${VISP_LIBRARIES})
   target_include_directories(hibre_servo_test SYSTEM PRIVATE ${VISP_INCLUDE_DIRS})
 endfunction()
 hibre_servo_visp_targets()
 
-hibre_gtest(hibre_servo_module_test test/test_servo_module.cpp test/test_servo_tasks.cpp test/test_servo_blend.cpp)
+hibre_gtest(hibre_servo_module_test test/test_servo_module.cpp test/test_servo_tasks.cpp test/test_servo_blend.cpp
+  test/test_wall_tasks.cpp)
 target_link_libraries(hibre_servo_module_test PRIVATE hibre_servo_module hibre_runtime_testing)
