@@ -30,6 +30,8 @@ function(hibre_bench_visp_parts)
                    LINKS hibre_tracker_core hibre_render ${VISP_LIBRARIES})
   target_include_directories(hibre_bench_tracker SYSTEM PRIVATE ${VISP_INCLUDE_DIRS})
   hibre_bench_part(render SOURCES render/bench_render.cpp LINKS hibre_render hibre_render_visp)
+  hibre_bench_part(lines SOURCES lines/bench_lines.cpp LINKS hibre_lines_core hibre_render ${VISP_LIBRARIES})
+  target_include_directories(hibre_bench_lines SYSTEM PRIVATE ${VISP_INCLUDE_DIRS})
 endfunction()
 hibre_bench_visp_parts()
 hibre_bench_part(sim SOURCES sim/bench_laser.cpp sim/bench_sim.cpp
@@ -47,6 +49,10 @@ hibre_warnings(hibre-bench-sim)
 add_executable(hibre-bench-servo bench_servo_main.cpp)
 target_link_libraries(hibre-bench-servo PRIVATE hibre_bench_servo hibre_bench_tracker CLI11::CLI11)
 hibre_warnings(hibre-bench-servo)
+
+add_executable(hibre-bench-lines bench_lines_main.cpp)
+target_link_libraries(hibre-bench-lines PRIVATE hibre_bench_lines CLI11::CLI11)
+hibre_warnings(hibre-bench-lines)
 
 add_subdirectory(lcmschema)
 
