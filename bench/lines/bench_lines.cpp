@@ -1,6 +1,6 @@
 #include "lines/bench_lines.hpp"
 
-#include <chrono>
+#include <ctime>
 #include <cmath>
 #include <vector>
 
@@ -18,8 +18,17 @@ namespace hibre::lines {
 
 namespace {
 
-using Clock = std::chrono::steady_clock;
-double seconds_since(Clock::time_point t0) { return std::chrono::duration<double>(Clock::now() - t0).count(); }
+// The thread's CPU time, not the wall clock: on a shared machine (2 cores,
+// builds running) preemption would otherwise dominate the upper quantiles.
+struct Clock {
+  using time_point = double;
+  static double now() {
+    timespec t{};
+    clock_gettime(CLOCK_THREAD_CPUTIME_ID, &t);
+    return static_cast<double>(t.tv_sec) + 1e-9 * static_cast<double>(t.tv_nsec);
+  }
+};
+double seconds_since(double t0) { return Clock::now() - t0; }
 
 // 200 frames at 25 Hz: the camera drives 4 m along a left wall 1 m away,
 // panned left by 0.35-0.45 rad, with light sensor noise.
@@ -104,13 +113,13 @@ void bench_lines(hibre::bench::Report& report) {
   }
 
   const bool anchor = !visp_s.empty();
-  report.add({"lines: tracking, median per 640x480 frame", 1e3 * bench::median(track_s), "ms",
+  report.add({"lines: tracking, median CPU time per 640x480 frame", 1e3 * bench::median(track_s), "ms",
               anchor ? std::optional<double>(1e3 * bench::median(visp_s)) : std::nullopt, "vpMeLine::track alone",
               "< 2"});
   report.add({"lines: tracking, p90 per frame", 1e3 * bench::quantile(track_s, 0.9), "ms",
               anchor ? std::optional<double>(1e3 * bench::quantile(visp_s, 0.9)) : std::nullopt,
               "vpMeLine::track alone", "< 2"});
-  report.add({"lines: tracking, p99 per frame (the machine's noise shows here)", 1e3 * bench::quantile(track_s, 0.99), "ms",
+  report.add({"lines: tracking, p99 per frame", 1e3 * bench::quantile(track_s, 0.99), "ms",
               anchor ? std::optional<double>(1e3 * bench::quantile(visp_s, 0.99)) : std::nullopt,
               "vpMeLine::track alone", "< 2"});
   report.add({"lines: detection (Canny + HoughLinesP + checks), median", 1e3 * bench::median(detect_s), "ms",
