@@ -36,7 +36,7 @@ std::vector<render::Image8> make_frames(int n) {
   render::Scene scene;
   scene.floor_gray = 50;
   scene.background_gray = 150;
-  scene.walls.push_back({{-5, 1}, {60, 1}, 2.5, 200});
+  scene.walls.push_back({{-5, 1}, {1000, 1}, 2.5, 200});
   render::Renderer renderer;
   render::RenderOptions o;
   o.noise_sigma = 2;

@@ -12,7 +12,8 @@ target_link_libraries(hibre_lines_core PUBLIC Eigen3::Eigen opencv_core opencv_i
 hibre_warnings(hibre_lines_core)
 
 hibre_gtest(hibre_lines_test
-  test/test_floor_line.cpp test/test_detector.cpp test/test_line_tracker.cpp test/frames.cpp)
+  test/test_floor_line.cpp test/test_detector.cpp test/test_line_tracker.cpp test/test_robustness.cpp
+  test/frames.cpp)
 target_include_directories(hibre_lines_test PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/test)
 target_link_libraries(hibre_lines_test PRIVATE hibre_lines_core hibre_render)
 

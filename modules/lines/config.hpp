@@ -44,7 +44,7 @@ struct TrackConfig {
   double min_length_px = 30;      // a shorter boundary: lost
   double reinit_ratio = 0.8;      // re-seed the moving edges when they cover less of the boundary
   double end_margin_px = 8;       // end_visible: the far end this far inside the image...
-  double end_horizon_margin_px = 6;  // ...and below the horizon row
+  double end_horizon_margin_px = 20;  // ...and below the horizon row (f h / 20 px: 31 m ahead for hibre2bis)
 };
 
 struct LineConfig {

@@ -41,7 +41,8 @@ std::optional<Detection> detect_boundary(const GrayView& img, const LineConfig& 
   std::optional<Detection> best;
   for (const cv::Vec4i& sg : segments) {
     const Eigen::Vector2d a(sg[0], sg[1]), b(sg[2], sg[3]);
-    if (std::min(a.y(), b.y()) <= c.camera.v0) continue;  // a floor line lies below the horizon
+    // A floor line lies below the horizon (it may run up to it, far away).
+    if ((a.y() + b.y()) / 2 <= c.camera.v0 + c.probe.horizon_margin_px + c.probe.offset_max) continue;
     const Eigen::Vector2d dir = (b - a).normalized();
     // The pixel line through the segment, then canonical (normal up).
     const std::optional<ImageLine> nl = normalized_line(-dir.y(), dir.x(), dir.y() * a.x() - dir.x() * a.y(), c.camera);

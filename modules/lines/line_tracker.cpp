@@ -110,12 +110,16 @@ std::string LineTracker::measure(const tracker::GrayView& frame, const PixelLine
                     inside(e.far, frame.width, frame.height, tc.end_margin_px) &&
                     e.far.y() > config_.camera.v0 + tc.end_horizon_margin_px;
   // Keep the moving edges on the whole boundary: re-seed them when they
-  // cover less of it than reinit_ratio (they grow by a few sites a frame).
+  // cover less of it than reinit_ratio (they grow by a few sites a frame),
+  // or when fewer than half the sites they would have there are left (ViSP
+  // drops a site that failed once, e.g. behind an obstacle, for good).
   if (me_line_) {
     vpImagePoint i1, i2;
     me_line_->getExtremities(i1, i2);
     const double covered = std::hypot(i1.get_u() - i2.get_u(), i1.get_v() - i2.get_v());
-    if (covered < tc.reinit_ratio * e.length) start_moving_edges(frame, e.far, e.near);
+    const double expected_sites = e.length / tc.me_sample_step;
+    if (covered < tc.reinit_ratio * e.length || me_line_->numberOfSignal() < 0.5 * expected_sites)
+      start_moving_edges(frame, e.far, e.near);
   }
   return "";
 }

@@ -13,8 +13,8 @@ namespace {
 
 // A left wall 1 m away along +x, the camera at the origin panned left by 20
 // degrees (the floor shows from about 2.6 m ahead only).
-const render::Scene kLeftWall = wall_scene({-5, 1}, {60, 1});
-const render::Scene kRightWall = wall_scene({-5, -1}, {60, -1});
+const render::Scene kLeftWall = wall_scene({-5, 1}, {1000, 1});
+const render::Scene kRightWall = wall_scene({-5, -1}, {1000, -1});
 
 double angle_diff(double a, double b) { return std::abs(std::remainder(a - b, 2 * M_PI)); }
 
@@ -49,7 +49,7 @@ TEST(Detector, TheOtherSideIsNotTaken) {
 }
 
 TEST(Detector, AWallDarkerThanTheFloor) {
-  const WallFrame f = render_wall(wall_scene({-5, 1}, {60, 1}, 40, 170), camera_at(0, 0, 0.35));
+  const WallFrame f = render_wall(wall_scene({-5, 1}, {1000, 1}, 40, 170), camera_at(0, 0, 0.35));
   const auto det = detect_boundary(view(f.image), config(Side::left));
   ASSERT_TRUE(det.has_value());
   EXPECT_EQ(det->sign, -1);
@@ -59,7 +59,7 @@ TEST(Detector, NothingInAnEmptyFloorOrALowContrastWall) {
   render::Scene empty;
   WallFrame f = render_wall(wall_scene({-5, 30}, {60, 30}), camera_at(0, 0, 0));
   EXPECT_FALSE(detect_boundary(view(f.image), config(Side::left)));
-  f = render_wall(wall_scene({-5, 1}, {60, 1}, 75, 60), camera_at(0, 0, 0.35));  // 15 gray levels
+  f = render_wall(wall_scene({-5, 1}, {1000, 1}, 75, 60), camera_at(0, 0, 0.35));  // 15 gray levels
   EXPECT_FALSE(detect_boundary(view(f.image), config(Side::left)));
 }
 

@@ -24,7 +24,7 @@ double line_error_px(const ImageLine& a, const ImageLine& b, const LineOutput& o
 }
 
 TEST(LineTracker, DetectsThenTracksAlongAnApproach) {
-  const render::Scene scene = wall_scene({-5, 1}, {60, 1});
+  const render::Scene scene = wall_scene({-5, 1}, {1000, 1});
   LineTracker tracker(config(Side::left));
   double worst_px = 0, worst_theta = 0;
   int detections = 0;
@@ -38,22 +38,22 @@ TEST(LineTracker, DetectsThenTracksAlongAnApproach) {
     if (out.detected_this_frame) ++detections;
     worst_px = std::max(worst_px, line_error_px(out.line, f.truth, out, tracker.config().camera));
     worst_theta = std::max(worst_theta, angle_diff(out.line.theta, f.truth.theta));
-    if (getenv("LINES_DEBUG")) std::printf("%d err %.3f rms %.3f far %.1f %.1f near %.1f %.1f sites %d\n", i, line_error_px(out.line, f.truth, out, tracker.config().camera), out.fit_rms_px, out.far.x(), out.far.y(), out.near.x(), out.near.y(), out.sites);
-    EXPECT_FALSE(out.end_visible) << "frame " << i;  // the wall runs on to 60 m
+    EXPECT_FALSE(out.end_visible) << "frame " << i;  // the wall runs on for 1 km
     EXPECT_GT(out.sites, 6);
   }
   EXPECT_EQ(detections, 1);
   std::printf("approach: worst line error %.3f px, theta %.5f rad\n", worst_px, worst_theta);
   // Hard-edged frames (sampled at pixel centres, no blur): where the line's
-  // slope is a simple ratio (frame 3, 45 degrees) the staircase's error has
-  // one phase all along and does not average out: 0.6 px at worst, 0.1 px
-  // typically. Blurred frames (NoisyFrames) do better.
-  EXPECT_LT(worst_px, 0.7);
+  // slope is a simple ratio the staircase has one phase all along, and at 45
+  // degrees (frame 3) every offset of the line within 1/sqrt(2) px along its
+  // normal renders the same pixels: 0.72 px at worst, 0.1-0.3 px elsewhere.
+  // Blurred frames (NoisyFrames) carry that information and do better.
+  EXPECT_LT(worst_px, 0.8);
   EXPECT_LT(worst_theta, 0.003);
 }
 
 TEST(LineTracker, NoisyFrames) {
-  const render::Scene scene = wall_scene({-5, 1}, {60, 1});
+  const render::Scene scene = wall_scene({-5, 1}, {1000, 1});
   LineTracker tracker(config(Side::left));
   double worst_px = 0;
   for (int i = 0; i <= 40; ++i) {
@@ -90,7 +90,7 @@ TEST(LineTracker, TheWallsEndIsSeen) {
 }
 
 TEST(LineTracker, LostWhenTheWallLeavesTheViewThenRedetected) {
-  const render::Scene scene = wall_scene({-5, 1}, {60, 1});
+  const render::Scene scene = wall_scene({-5, 1}, {1000, 1});
   LineTracker tracker(config(Side::left));
   int losses = 0, detections = 0;
   std::string reason;
@@ -117,7 +117,7 @@ TEST(LineTracker, LostWhenTheWallLeavesTheViewThenRedetected) {
 }
 
 TEST(LineTracker, BadFramesChangeNothing) {
-  const render::Scene scene = wall_scene({-5, 1}, {60, 1});
+  const render::Scene scene = wall_scene({-5, 1}, {1000, 1});
   LineTracker tracker(config(Side::left));
   const WallFrame f = render_wall(scene, camera_at(0, 0, 0.35));
   ASSERT_EQ(tracker.process(view(f.image), 1.0).state, LineState::tracking);

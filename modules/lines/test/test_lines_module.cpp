@@ -120,7 +120,7 @@ TEST(LinesModule, TypedExceptions) {
 
 TEST(LinesModule, LossAndRedetection) {
   Rig rig;
-  rig.scene = test::wall_scene({-5, 1}, {60, 1});
+  rig.scene = test::wall_scene({-5, 1}, {1000, 1});
   rig.track("left");
   int64_t t = 0;
   for (double yaw = 0.35; yaw > -0.6; yaw -= 0.03) rig.send_frame(0, yaw, t += 40000);
