@@ -4,11 +4,17 @@
 find_package(OpenCV REQUIRED COMPONENTS core imgproc)
 find_package(VISP REQUIRED COMPONENTS visp_core visp_me)
 
-add_library(hibre_lines_core STATIC floor_line.cpp config.cpp boundary.cpp detector.cpp line_tracker.cpp)
+# The floor geometry alone (no OpenCV, no ViSP): what the servo needs for s*
+# and its checks ("lines/floor_line.hpp").
+add_library(hibre_lines_floor STATIC floor_line.cpp)
+target_include_directories(hibre_lines_floor PUBLIC ${PROJECT_SOURCE_DIR}/modules)
+hibre_warnings(hibre_lines_floor)
+
+add_library(hibre_lines_core STATIC config.cpp boundary.cpp detector.cpp line_tracker.cpp)
 # Included as "lines/<name>.hpp"; the frame view is the tracker's (tracker/gray_view.hpp).
 target_include_directories(hibre_lines_core PUBLIC ${PROJECT_SOURCE_DIR}/modules)
 target_include_directories(hibre_lines_core SYSTEM PUBLIC ${OpenCV_INCLUDE_DIRS} ${VISP_INCLUDE_DIRS})
-target_link_libraries(hibre_lines_core PUBLIC Eigen3::Eigen opencv_core opencv_imgproc ${VISP_LIBRARIES})
+target_link_libraries(hibre_lines_core PUBLIC hibre_lines_floor Eigen3::Eigen opencv_core opencv_imgproc ${VISP_LIBRARIES})
 hibre_warnings(hibre_lines_core)
 
 hibre_gtest(hibre_lines_test

@@ -148,3 +148,40 @@ TEST(Robustness, FramesWithoutAWall) {
 
 }  // namespace
 }  // namespace hibre::lines::test
+
+namespace hibre::lines::test {
+namespace {
+
+// sim/worlds/corridor.yaml's walls (faces of its 0.1 m thick walls): the
+// left wall, the right wall, the far wall and the corner's inner wall are
+// all in view; TrackLine's side picks the wall along the robot.
+TEST(Robustness, TheCorridorsWallsEachOnItsSide) {
+  render::Scene scene = wall_scene({-1, 1.15}, {9.6, 1.15}, 190, 50);  // left
+  scene.walls.push_back({{-1, -1.15}, {12, -1.15}, 2.5, 210});          // right
+  scene.walls.push_back({{11.95, -1.2}, {11.95, 8}, 2.5, 210});         // far
+  scene.walls.push_back({{9.55, 1.2}, {9.55, 8}, 2.5, 190});            // the corner's
+  for (double x : {0.0, 2.0, 4.0, 6.0}) {
+    for (double pan : {0.3, 0.5}) {
+      {
+        const WallFrame f = render_wall(scene, camera_at(x, 0, pan));  // truth: walls[0], the left one
+        LineTracker tracker(config(Side::left));
+        const LineOutput out = tracker.process(view(f.image), 1.0);
+        ASSERT_TRUE(out.valid) << "x " << x << " pan " << pan;
+        EXPECT_LT(angle_diff(out.line.theta, f.truth.theta), 0.003) << "x " << x << " pan " << pan;
+        EXPECT_LT(pixel_distance_at_row(out.line, f.truth, out.near.y(), Intrinsics{}), 0.7) << "x " << x;
+      }
+      {
+        render::Scene right = scene;
+        std::swap(right.walls[0], right.walls[1]);  // truth: the right wall
+        const WallFrame f = render_wall(right, camera_at(x, 0, -pan));
+        LineTracker tracker(config(Side::right));
+        const LineOutput out = tracker.process(view(f.image), 1.0);
+        ASSERT_TRUE(out.valid) << "x " << x << " pan " << -pan;
+        EXPECT_LT(angle_diff(out.line.theta, f.truth.theta), 0.003) << "x " << x << " pan " << -pan;
+      }
+    }
+  }
+}
+
+}  // namespace
+}  // namespace hibre::lines::test
