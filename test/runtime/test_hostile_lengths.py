@@ -25,7 +25,7 @@ from lcm_raw import RawPublisher
 SOURCE = os.environ.get("HIBRE_SOURCE_DIR", os.path.join(os.path.dirname(__file__), "..", ".."))
 WORLD = os.path.join(SOURCE, "sim", "worlds", "empty_room.yaml")
 HOSTILE = os.environ.get("HIBRE_LCM_HOSTILE", os.path.join(BIN, "hibre-lcm-hostile"))
-MODULES = ["sim", "base", "sick", "tracker", "servo", "avoid", "pancomp", "example"]
+MODULES = ["sim", "base", "sick", "tracker", "servo", "avoid", "pancomp", "lines", "example"]
 BATCH = 10                # LCM queues 30 messages per subscription between two handle()s
 MAX_GROWTH_KB = 32 * 1024  # "flat": far below one hostile allocation (2 GB)
 
@@ -181,6 +181,9 @@ class NoPacketStallsAModule(unittest.TestCase):
     def test_example(self):
         self.attack("example")
 
+    def test_lines(self):
+        self.attack("lines")
+
     def test_every_module_has_its_inputs_attacked(self):
         inputs = {m: sorted(i["name"] for i in self.interfaces[m]["inputs"]) for m in MODULES}
         self.assertEqual(inputs["base"], ["command", "encoders", "goal_command", "scan"])
@@ -189,6 +192,7 @@ class NoPacketStallsAModule(unittest.TestCase):
         self.assertEqual(inputs["servo"], ["features", "odometry", "qrep"])
         self.assertEqual(inputs["avoid"], ["goal", "odometry", "scan"])
         self.assertEqual(inputs["pancomp"], ["avoid", "features", "odometry", "servo"])
+        self.assertEqual(inputs["lines"], ["image"])
         self.assertEqual(inputs["example"], ["upstream"])
 
 
