@@ -24,8 +24,9 @@ namespace {
 double sample(const GrayView& img, double u, double v) {
   u = std::clamp(u, 0.0, img.width - 1.0);
   v = std::clamp(v, 0.0, img.height - 1.0);
-  const int u0 = std::min(static_cast<int>(u), img.width - 2 < 0 ? 0 : img.width - 2);
-  const int v0 = std::min(static_cast<int>(v), img.height - 2 < 0 ? 0 : img.height - 2);
+  // The top-left of the 2x2 neighbourhood (a 1-pixel-wide frame has none).
+  const int u0 = std::max(0, std::min(static_cast<int>(u), img.width - 2));
+  const int v0 = std::max(0, std::min(static_cast<int>(v), img.height - 2));
   const int u1 = std::min(u0 + 1, img.width - 1), v1 = std::min(v0 + 1, img.height - 1);
   const double fu = u - u0, fv = v - v0;
   const double top = img.at(u0, v0) * (1 - fu) + img.at(u1, v0) * fu;

@@ -32,7 +32,6 @@ bool inside(const Eigen::Vector2d& p, int w, int h, double m) {
 
 LineTracker::LineTracker(const LineConfig& config) : config_(config), me_(std::make_unique<vpMe>()) {
   if (const std::string e = validate(config); !e.empty()) throw std::invalid_argument("LineTracker: " + e);
-  if (config.track.me_sample_step * 1.0 < 1) throw std::invalid_argument("LineTracker: me_sample_step < 1");
   me_->setRange(static_cast<unsigned int>(config.track.me_range));
   me_->setThreshold(config.track.me_threshold);
   me_->setSampleStep(config.track.me_sample_step);

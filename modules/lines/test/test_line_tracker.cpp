@@ -140,3 +140,25 @@ TEST(LineTracker, BadConfigThrows) {
 
 }  // namespace
 }  // namespace hibre::lines::test
+
+namespace hibre::lines::test {
+namespace {
+
+// A wall barely brighter than the floor (40 gray levels, min_contrast 30):
+// detected and tracked all the same.
+TEST(LineTracker, LowContrastWall) {
+  const render::Scene scene = wall_scene({-5, 1}, {1000, 1}, 95, 55);
+  LineTracker tracker(config(Side::left));
+  for (int i = 0; i <= 20; ++i) {
+    render::RenderOptions o;
+    o.noise_sigma = 3;
+    o.noise_seed = static_cast<uint64_t>(i);
+    const WallFrame f = render_wall(scene, camera_at(0.05 * i, 0, 0.35), o);
+    const LineOutput out = tracker.process(view(f.image), 0.04 * i);
+    ASSERT_EQ(out.state, LineState::tracking) << "frame " << i << " reason " << out.reason;
+    EXPECT_LT(std::abs(std::remainder(out.line.theta - f.truth.theta, 2 * M_PI)), 0.003);
+  }
+}
+
+}  // namespace
+}  // namespace hibre::lines::test
