@@ -123,53 +123,35 @@ std::string LineTracker::measure(const tracker::GrayView& frame, const PixelLine
   return "";
 }
 
-LineOutput LineTracker::process(const tracker::GrayView& frame, double stamp_s) {
-  frame.validate("LineTracker::process");
-  if (!std::isfinite(stamp_s) || (have_stamp_ && stamp_s <= last_stamp_))
-    throw std::invalid_argument("LineTracker::process: stamp " + std::to_string(stamp_s) +
-                                " does not increase (last " + std::to_string(last_stamp_) + ")");
-  last_stamp_ = stamp_s;
-  have_stamp_ = true;
-  LineOutput out;
-  if (state_ == LineState::tracking) {
-    std::string why;
-    PixelLine line;
-    Eigen::Vector2d seed;
-    double range = 0;
-    try {
-      vpImage<unsigned char> I = as_vpimage(frame);
-      me_line_->track(I);
-      if (me_line_->numberOfSignal() < static_cast<unsigned int>(config_.track.min_sites)) why = "too_few_edges";
-      // ViSP's line: a i + b j + c = 0 with (i, j) = (v, u).
-      const double A = me_line_->getB(), B = me_line_->getA(), C = me_line_->getC();
-      const double n = std::hypot(A, B);
-      if (why.empty() && !(n > 0)) why = "not_found";
-      if (why.empty()) {
-        line = {A / n, B / n, C / n};
-        if (line.B > 0) line = {-line.A, -line.B, -line.C};  // normal up, as the probes expect
-        vpImagePoint i1, i2;
-        me_line_->getExtremities(i1, i2);
-        seed = Eigen::Vector2d((i1.get_u() + i2.get_u()) / 2, (i1.get_v() + i2.get_v()) / 2);
-        range = std::hypot(i1.get_u() - i2.get_u(), i1.get_v() - i2.get_v()) / 2 + 1;
-      }
-    } catch (const vpException&) {
-      why = "not_found";  // the moving edges found too few points
-    }
-    if (why.empty()) why = measure(frame, line, seed, range, out);
-    if (why.empty()) {
-      out.state = state_;
-      out.sites = static_cast<int>(me_line_->numberOfSignal());
-      return out;
-    }
-    state_ = LineState::lost;
-    me_line_.reset();
-    out = LineOutput{};
-    out.state = state_;
-    out.lost_this_frame = true;
-    out.reason = why;
-    return out;  // re-detection starts with the next frame
+std::string LineTracker::track(const tracker::GrayView& frame, LineOutput& out) {
+  PixelLine line;
+  Eigen::Vector2d seed;
+  double range = 0;
+  try {
+    vpImage<unsigned char> I = as_vpimage(frame);
+    me_line_->track(I);
+    if (me_line_->numberOfSignal() < static_cast<unsigned int>(config_.track.min_sites)) return "too_few_edges";
+    // ViSP's line: a i + b j + c = 0 with (i, j) = (v, u).
+    const double A = me_line_->getB(), B = me_line_->getA(), C = me_line_->getC();
+    const double n = std::hypot(A, B);
+    if (!(n > 0)) return "not_found";
+    line = {A / n, B / n, C / n};
+    if (line.B > 0) line = {-line.A, -line.B, -line.C};  // normal up, as the probes expect
+    vpImagePoint i1, i2;
+    me_line_->getExtremities(i1, i2);
+    seed = Eigen::Vector2d((i1.get_u() + i2.get_u()) / 2, (i1.get_v() + i2.get_v()) / 2);
+    range = std::hypot(i1.get_u() - i2.get_u(), i1.get_v() - i2.get_v()) / 2 + 1;
+  } catch (const vpException&) {
+    return "not_found";  // the moving edges found too few points
   }
-  // detecting or lost: search the whole frame.
+  if (std::string why = measure(frame, line, seed, range, out); !why.empty()) return why;
+  out.state = state_;
+  out.sites = static_cast<int>(me_line_->numberOfSignal());
+  return "";
+}
+
+LineOutput LineTracker::detect(const tracker::GrayView& frame) {
+  LineOutput out;
   out.state = state_;
   const std::optional<Detection> det = detect_boundary(frame, config_);
   if (!det) return out;
@@ -188,6 +170,27 @@ LineOutput LineTracker::process(const tracker::GrayView& frame, double stamp_s) 
   m.detected_this_frame = true;
   m.sites = static_cast<int>(me_line_->numberOfSignal());
   return m;
+}
+
+LineOutput LineTracker::process(const tracker::GrayView& frame, double stamp_s) {
+  frame.validate("LineTracker::process");
+  if (!std::isfinite(stamp_s) || (have_stamp_ && stamp_s <= last_stamp_))
+    throw std::invalid_argument("LineTracker::process: stamp " + std::to_string(stamp_s) +
+                                " does not increase (last " + std::to_string(last_stamp_) + ")");
+  last_stamp_ = stamp_s;
+  have_stamp_ = true;
+  if (state_ != LineState::tracking) return detect(frame);
+  LineOutput out;
+  const std::string why = track(frame, out);
+  if (why.empty()) return out;
+  // Lost: the whole frame is searched at once, so that a pan faster than the
+  // moving edges' range costs no frame (the loss is reported all the same).
+  state_ = LineState::lost;
+  me_line_.reset();
+  out = detect(frame);
+  out.lost_this_frame = true;
+  out.reason = why;
+  return out;
 }
 
 }  // namespace hibre::lines

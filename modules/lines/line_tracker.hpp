@@ -4,7 +4,8 @@
 // (vpMe, vpMeLine), measuring each frame's line by a sub-pixel fit to the
 // edge along the moving edges' line and its extent by probes along it
 // (boundary.hpp). A frame where it cannot be measured is a loss (with its
-// reason); then every frame is searched again, as the dot tracker does.
+// reason); then the whole frame is searched, that same frame first (a fast
+// pan may outrun the moving edges), then every frame until it is found.
 #include <memory>
 
 #include "lines/config.hpp"
@@ -34,6 +35,10 @@ class LineTracker {
   const LineConfig& config() const { return config_; }
 
  private:
+  // A tracking frame: "" with `out` filled, or why the line is lost.
+  std::string track(const tracker::GrayView& frame, LineOutput& out);
+  // A search of the whole frame (detecting or lost); tracking when found.
+  LineOutput detect(const tracker::GrayView& frame);
   bool start_moving_edges(const tracker::GrayView& frame, const Eigen::Vector2d& far, const Eigen::Vector2d& near);
   // Measures the boundary near `line` (from the detector or the moving
   // edges); "" on success, else why not.

@@ -116,6 +116,29 @@ TEST(LineTracker, LostWhenTheWallLeavesTheViewThenRedetected) {
   std::printf("loss reason: %s\n", reason.c_str());
 }
 
+// The pan swings by 0.1 rad a frame (1 rad/s at 10 frames/s: the line jumps
+// 60 px, beyond the moving edges' range): a frame where they lose it is
+// searched again at once, so the line is measured in every frame.
+TEST(LineTracker, AFastPanCostsNoFrame) {
+  const render::Scene scene = wall_scene({-5, 1}, {1000, 1});
+  LineTracker tracker(config(Side::left));
+  int losses = 0;
+  for (int i = 0; i < 30; ++i) {
+    const double swing[4] = {0, 0.1, 0, -0.1};
+    const double yaw = 0.4 + swing[i % 4];
+    const WallFrame f = render_wall(scene, camera_at(0.02 * i, 0, yaw));
+    const LineOutput out = tracker.process(view(f.image), 0.1 * i);
+    if (out.lost_this_frame) ++losses;
+    ASSERT_TRUE(out.valid) << "frame " << i << " reason " << out.reason;
+    EXPECT_EQ(out.state, LineState::tracking);
+    if (out.lost_this_frame) {
+      EXPECT_TRUE(out.detected_this_frame);  // the loss is reported all the same
+    }
+    EXPECT_LT(std::abs(std::remainder(out.line.theta - f.truth.theta, 2 * M_PI)), 0.003) << "frame " << i;
+  }
+  std::printf("fast pan: %d losses in 30 frames, every frame measured\n", losses);
+}
+
 TEST(LineTracker, BadFramesChangeNothing) {
   const render::Scene scene = wall_scene({-5, 1}, {1000, 1});
   LineTracker tracker(config(Side::left));
