@@ -1,6 +1,7 @@
 #pragma once
 // Test frames of walls from the renderer (libs/render) with their truth: the
 // projected wall/floor boundary and the wall's end.
+#include <cmath>
 #include <optional>
 
 #include <Eigen/Geometry>
@@ -41,8 +42,10 @@ inline tracker::GrayView view(const render::Image8& img) {
 // The tracker's config for render::Intrinsics{}.
 LineConfig config(Side side);
 
-// Angle between two lines' normals and the distance between the lines where
-// they cross the image's row v (pixels).
+// |a - b| for angles (rad), in [0, pi].
+inline double angle_diff(double a, double b) { return std::abs(std::remainder(a - b, 2 * M_PI)); }
+
+// The distance between two lines where they cross the image's row v (pixels).
 double pixel_distance_at_row(const ImageLine& a, const ImageLine& b, double v, const Intrinsics& k);
 
 }  // namespace hibre::lines::test

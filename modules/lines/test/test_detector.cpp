@@ -16,8 +16,6 @@ namespace {
 const render::Scene kLeftWall = wall_scene({-5, 1}, {1000, 1});
 const render::Scene kRightWall = wall_scene({-5, -1}, {1000, -1});
 
-double angle_diff(double a, double b) { return std::abs(std::remainder(a - b, 2 * M_PI)); }
-
 TEST(Detector, FindsTheLeftWallsBoundary) {
   const WallFrame f = render_wall(kLeftWall, camera_at(0, 0, 0.35));
   const LineConfig c = config(Side::left);

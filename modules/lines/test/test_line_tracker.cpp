@@ -14,8 +14,6 @@
 namespace hibre::lines::test {
 namespace {
 
-double angle_diff(double a, double b) { return std::abs(std::remainder(a - b, 2 * M_PI)); }
-
 // The worst distance (px) between two lines over the rows where the boundary shows.
 double line_error_px(const ImageLine& a, const ImageLine& b, const LineOutput& out, const Intrinsics& k) {
   double worst = 0;
@@ -134,7 +132,7 @@ TEST(LineTracker, AFastPanCostsNoFrame) {
     if (out.lost_this_frame) {
       EXPECT_TRUE(out.detected_this_frame);  // the loss is reported all the same
     }
-    EXPECT_LT(std::abs(std::remainder(out.line.theta - f.truth.theta, 2 * M_PI)), 0.003) << "frame " << i;
+    EXPECT_LT(angle_diff(out.line.theta, f.truth.theta), 0.003) << "frame " << i;
   }
   std::printf("fast pan: %d losses in 30 frames, every frame measured\n", losses);
 }
@@ -179,7 +177,7 @@ TEST(LineTracker, LowContrastWall) {
     const WallFrame f = render_wall(scene, camera_at(0.05 * i, 0, 0.35), o);
     const LineOutput out = tracker.process(view(f.image), 0.04 * i);
     ASSERT_EQ(out.state, LineState::tracking) << "frame " << i << " reason " << out.reason;
-    EXPECT_LT(std::abs(std::remainder(out.line.theta - f.truth.theta, 2 * M_PI)), 0.003);
+    EXPECT_LT(angle_diff(out.line.theta, f.truth.theta), 0.003);
   }
 }
 

@@ -14,8 +14,6 @@
 namespace hibre::lines::test {
 namespace {
 
-double angle_diff(double a, double b) { return std::abs(std::remainder(a - b, 2 * M_PI)); }
-
 // Length (px) of the line's part in the frame below row v0 + 10, where the
 // floor shows.
 double visible_length(const ImageLine& l, const Intrinsics& k) {
