@@ -1,10 +1,11 @@
-"""hibre-sim and hibre-lines as processes in lockstep, on a world with one
+"""hibre-sim and hibre-lines as processes in lockstep. On a world with one
 wall on the robot's left that ends 7 m ahead: TrackLine (sent with the CLI)
 is DONE with the wall/floor boundary, whose (rho, theta) and end match the
 projection of the wall computed here from the simulator's ground truth and
 hibre2bis's camera; the line poster goes on tracking while the robot drives
 along the wall; a bad side is bad_request, the other side not_detected, Stop
-makes it idle."""
+makes it idle. In sim/worlds/corridor.yaml (four walls in view): the left
+wall's line, then, the pan turned to the right, the right wall's."""
 import json
 import math
 import os
@@ -39,15 +40,15 @@ def camera(truth):
     return x, y, yaw
 
 
-def expected_line(truth):
-    """(rho, theta) of the wall's face y = WALL_FACE_Y on the floor, in the
-    lines module's convention (modules/lines/README.md): the floor line is
-    X cos a - Z sin a = d in the camera's horizontal frame, with a the angle
-    from the optical axis (the wall runs along +x: a = yaw) and d = -distance
-    for a wall on the left; its image is x h cos a - y d = h sin a, with the
-    normal turned up (theta in (-pi, 0])."""
+def expected_line(truth, face_y=WALL_FACE_Y):
+    """(rho, theta) of a wall's face y = face_y (running along +x) on the
+    floor, in the lines module's convention (modules/lines/README.md): the
+    floor line is X cos a - Z sin a = d in the camera's horizontal frame, with
+    a the angle from the optical axis (a = yaw) and d the signed distance,
+    positive on the right (d = cy - face_y); its image is
+    x h cos a - y d = h sin a, with the normal turned up (theta in (-pi, 0])."""
     cx, cy, yaw = camera(truth)
-    d, a = -(WALL_FACE_Y - cy), yaw
+    d, a = cy - face_y, yaw
     A, B, R = H * math.cos(a), -d, H * math.sin(a)
     k = math.hypot(A, B)
     theta, rho = math.atan2(B / k, A / k), R / k
@@ -75,13 +76,20 @@ def watch(channel, n=1):
     return [json.loads(line)["value"] for line in r.stdout.splitlines()]
 
 
-class LinesInTheSimulator(unittest.TestCase):
+class SimAndLines(unittest.TestCase):
+    """hibre-sim (lockstep, light image noise, the motors stop 2 s after a
+    command) and hibre-lines on the class's world."""
+    world_text = None
+    world_path = None
+
     @classmethod
     def setUpClass(cls):
         cls.dir = tempfile.TemporaryDirectory()
-        world = os.path.join(cls.dir.name, "lines_wall.yaml")
-        with open(world, "w") as f:
-            f.write(WORLD)
+        world = cls.world_path
+        if cls.world_text:
+            world = os.path.join(cls.dir.name, "world.yaml")
+            with open(world, "w") as f:
+                f.write(cls.world_text)
         cls.lines = ModuleProcess("hibre-lines", "--clock", "sim")
         cls.sim = ModuleProcess("hibre-sim", "--world", world, "--clock", "sim", "--modules", "lines",
                                 "--param", "image_noise=4", "--param", "motor_timeout_s=2", name="sim")
@@ -96,16 +104,20 @@ class LinesInTheSimulator(unittest.TestCase):
         cls.dir.cleanup()
         assert codes == [0, 0], codes
 
-    def check_line(self, line, truth, tolerance_px=1.0):
-        rho, theta = expected_line(truth)
+    def check_line(self, line, truth, face_y=WALL_FACE_Y, side="left", tolerance_px=1.0):
+        rho, theta = expected_line(truth, face_y)
         self.assertEqual(line["state"], "tracking", line)
         self.assertTrue(line["valid"])
-        self.assertEqual(line["side"], "left")
-        self.assertLess(math.cos(line["theta"]), 0)  # a left wall
+        self.assertEqual(line["side"], side)
+        self.assertEqual(math.cos(line["theta"]) < 0, side == "left")
         self.assertAlmostEqual(line["theta"], theta, delta=0.003)
         # rho in pixels of the normalized plane: tolerance_px / f.
         self.assertAlmostEqual(line["rho"], rho, delta=tolerance_px / PX + 0.003 * abs(rho))
         self.assertLess(line["v1"], line["v2"])  # 1 is the far end
+
+
+class LinesInTheSimulator(SimAndLines):
+    world_text = WORLD
 
     def test_1_track_line_then_drive_along_the_wall(self):
         code, reply, err = call("TrackLine", json.dumps({"side": "left", "timeout_s": 5}))
@@ -149,6 +161,35 @@ class LinesInTheSimulator(unittest.TestCase):
         code, reply, err = call("Stop")
         self.assertEqual(code, 0, err)
         self.assertEqual(watch("HIBRE/lines/line", 2)[-1]["state"], "idle")
+
+
+class LinesInTheCorridor(SimAndLines):
+    world_path = os.path.join(os.environ.get("HIBRE_SOURCE_DIR", ".."), "sim", "worlds", "corridor.yaml")
+
+    def test_left_then_right(self):
+        # corridor.yaml: the robot at the origin along +x, pan 0; its walls'
+        # faces at y = 1.15 (left) and y = -1.15 (right). Turn the pan left
+        # by 0.6 rad (0.3 rad/s for the motors' 2 s), then track the left wall.
+        turn = cli("publish", "HIBRE_HW/motors", "hw_motors_t", json.dumps({"q_ri": 0, "q_le": 0, "q_pan": 0.3}))
+        self.assertEqual(turn.returncode, 0, turn.stderr)
+        watch("HIBRE_HW/camera", 40)  # 4 s of simulated time: the pan has stopped
+        code, reply, err = call("TrackLine", json.dumps({"side": "left", "timeout_s": 5}))
+        self.assertEqual(code, 0, err)
+        truth = watch("HIBRE_SIM/truth")[0]
+        self.assertAlmostEqual(truth["pan"], 0.6, delta=0.05)
+        self.check_line(reply["output"], truth, face_y=1.15)
+        self.assertFalse(reply["output"]["end_visible"])  # the corner (9.6 m) is out of view at this pan
+        # The pan to the right (-0.6 rad), and the right wall.
+        turn = cli("publish", "HIBRE_HW/motors", "hw_motors_t", json.dumps({"q_ri": 0, "q_le": 0, "q_pan": -0.6}))
+        self.assertEqual(turn.returncode, 0, turn.stderr)
+        watch("HIBRE_HW/camera", 40)
+        code, reply, err = call("TrackLine", json.dumps({"side": "right", "timeout_s": 5}))
+        self.assertEqual(code, 0, err)
+        truth = watch("HIBRE_SIM/truth")[0]
+        self.assertAlmostEqual(truth["pan"], -0.6, delta=0.05)
+        self.check_line(reply["output"], truth, face_y=-1.15, side="right")
+        line = watch("HIBRE/lines/line")[0]
+        self.check_line(line, truth, face_y=-1.15, side="right")
 
 
 if __name__ == "__main__":
