@@ -79,6 +79,14 @@ std::optional<ImageLine> normalized_line(double A, double B, double C, const Int
   return canonical({-c / n, std::atan2(b / n, a / n)});
 }
 
+std::optional<FloorPoint> floor_point_of_pixel(double u, double v, const Intrinsics& k, double h) {
+  require_height(h, "floor_point_of_pixel");
+  require_finite({u, v}, "floor_point_of_pixel");
+  const double x = (u - k.u0) / k.px, y = (v - k.v0) / k.py;
+  if (!(y > 0)) return std::nullopt;
+  return FloorPoint{x * h / y, h / y};
+}
+
 PixelLine pixel_line(const ImageLine& line, const Intrinsics& k) {
   // cos(theta) (u - u0) / px + sin(theta) (v - v0) / py - rho = 0.
   const double a = std::cos(line.theta) / k.px, b = std::sin(line.theta) / k.py;

@@ -48,6 +48,14 @@ struct Intrinsics {
 // nothing when (A, B) = (0, 0).
 std::optional<ImageLine> normalized_line(double A, double B, double C, const Intrinsics& k);
 
+// The floor point seen at pixel (u, v), in the camera's horizontal frame (X
+// right, Z forward, metres): Z = h / y, X = x Z. Nothing at or above the
+// horizon (y <= 0). The servo reads the wall's end (end_u, end_v) with it.
+struct FloorPoint {
+  double X = 0, Z = 0;
+};
+std::optional<FloorPoint> floor_point_of_pixel(double u, double v, const Intrinsics& k, double camera_height);
+
 // A canonical normalized line as A u + B v + C = 0 in pixels, (A, B) unit.
 struct PixelLine {
   double A = 0, B = 0, C = 0;

@@ -106,6 +106,24 @@ TEST(FloorLine, PixelLinesMatchVisp) {
   }
 }
 
+TEST(FloorLine, FloorPointsOfPixels) {
+  const vpCameraParameters cam(600, 610, 320, 240);
+  const Intrinsics k{600, 610, 320, 240};
+  for (double X : {-2.0, -0.3, 0.0, 1.5}) {
+    for (double Z : {0.5, 2.6, 9.0}) {
+      double u = 0, v = 0;
+      vpMeterPixelConversion::convertPoint(cam, X / Z, 1.05 / Z, u, v);
+      const auto p = floor_point_of_pixel(u, v, k, 1.05);
+      ASSERT_TRUE(p.has_value());
+      EXPECT_NEAR(p->X, X, 1e-9);
+      EXPECT_NEAR(p->Z, Z, 1e-9);
+    }
+  }
+  EXPECT_FALSE(floor_point_of_pixel(100, 240, k, 1.05).has_value());  // the horizon
+  EXPECT_FALSE(floor_point_of_pixel(100, 100, k, 1.05).has_value());
+  EXPECT_THROW(floor_point_of_pixel(100, 300, k, 0), std::invalid_argument);
+}
+
 TEST(FloorLine, BadInputThrows) {
   EXPECT_THROW(image_of_floor_line({1, 0}, 0), std::invalid_argument);
   EXPECT_THROW(image_of_floor_line({1, 0}, -1), std::invalid_argument);

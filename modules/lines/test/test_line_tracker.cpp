@@ -73,7 +73,7 @@ TEST(LineTracker, TheWallsEndIsSeen) {
   // The wall ends 7 m ahead: its end shows inside the image.
   const render::Scene scene = wall_scene({-5, 1}, {7, 1});
   LineTracker tracker(config(Side::left));
-  double worst = 0;
+  double worst = 0, worst_m = 0;
   for (int i = 0; i <= 30; ++i) {
     const WallFrame f = render_wall(scene, camera_at(0.05 * i, 0, 0.35));
     const LineOutput out = tracker.process(view(f.image), 0.04 * i);
@@ -82,8 +82,16 @@ TEST(LineTracker, TheWallsEndIsSeen) {
     ASSERT_TRUE(out.end_visible) << "frame " << i << " far " << out.far.transpose() << " truth "
                                  << f.end_px->transpose();
     worst = std::max(worst, (out.far - *f.end_px).norm());
+    // On the floor: the end in the camera's horizontal frame, against the
+    // wall's end (7, 1) seen from the camera at (0.05 i, 0), yaw 0.35.
+    const auto p = floor_point_of_pixel(out.far.x(), out.far.y(), tracker.config().camera, kCameraHeight);
+    ASSERT_TRUE(p.has_value());
+    const double dx = 7 - 0.05 * i, dy = 1;
+    worst_m = std::max({worst_m, std::abs(p->Z - (dx * std::cos(0.35) + dy * std::sin(0.35))),
+                        std::abs(p->X - (dx * std::sin(0.35) - dy * std::cos(0.35)))});
   }
-  std::printf("wall end: worst distance to the true corner %.2f px\n", worst);
+  std::printf("wall end: worst distance to the true corner %.2f px, %.3f m on the floor\n", worst, worst_m);
+  EXPECT_LT(worst_m, 0.1);  // 7 m ahead, 1 px is 8 cm
   EXPECT_LT(worst, 3.0);
 }
 
