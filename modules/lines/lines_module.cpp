@@ -12,6 +12,7 @@
 #include "lines/line_tracker.hpp"
 #include "runtime/context.hpp"
 #include "runtime/logging.hpp"
+#include "runtime/one_step.hpp"
 #include "tracker/gray_view.hpp"
 #include "tracker/tracker_module.hpp"  // frame_problem: frames are read as the tracker reads them
 
@@ -165,16 +166,6 @@ class TrackLine : public rt::Activity<hibre::track_line_t, hibre::line_t> {
   double started_s_ = 0;
 };
 
-class Stop : public rt::Activity<hibre::empty_t, hibre::empty_t> {
- public:
-  rt::Outcome start(rt::Context& ctx) override {
-    shared(ctx).tracker.reset();
-    return rt::Outcome::Ok();
-  }
-  rt::Step step(rt::Context&) override { return rt::Step::Done(); }
-  std::string state() const override { return "stopping"; }
-};
-
 }  // namespace
 
 rt::ModuleSpec make_spec() {
@@ -204,7 +195,9 @@ rt::ModuleSpec make_spec() {
                            "the line of its first detection, tracking goes on until Stop or the next TrackLine",
                            [io] { return std::make_unique<TrackLine>(io); })
       .raises({kNotDetected, kBadRequest});
-  spec.activity<Stop>("Stop", "stop tracking (the line then says idle)").interrupts({"TrackLine"});
+  spec.activity<rt::OneStep>("Stop", "stop tracking (the line then says idle); interrupts TrackLine", [] {
+        return std::make_unique<rt::OneStep>("stopping", [](rt::Context& ctx) { shared(ctx).tracker.reset(); });
+      }).interrupts({"TrackLine"});
   spec.every_period([io](rt::Context& ctx) { on_period(ctx, *io); });
   return spec;
 }
