@@ -172,6 +172,23 @@ std::optional<EdgeFit> fit_edge(const GrayView& img, const LineFrame& f, const E
   return fit;
 }
 
+Eigen::Vector2d close_far_end(const GrayView& img, const LineFrame& f, const Extent& e, double sign,
+                              double threshold) {
+  if (!e.found) return e.far;
+  ProbeConfig near_line;
+  near_line.offset_min = 1;
+  near_line.offset_max = 2;
+  double last = e.s_far;
+  bool any = false;
+  for (double s = e.s_far - 4; s <= e.s_far + 1e-9; s += 0.25) {
+    if (sign * signed_contrast(img, f, s, near_line) >= threshold) {
+      last = s;
+      any = true;
+    }
+  }
+  return any ? f.at(last) : e.far;
+}
+
 std::optional<Eigen::Vector2d> refine_end(const GrayView& img, const LineFrame& f, const Extent& e, double sign,
                                           double mid_gray, double search_px) {
   if (!e.found || std::abs(f.t.x()) < 0.1) return std::nullopt;

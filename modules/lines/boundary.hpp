@@ -74,6 +74,14 @@ struct EdgeFit {
 std::optional<EdgeFit> fit_edge(const GrayView& img, const LineFrame& f, const Extent& e, double sign,
                                 int range, double step, int min_points);
 
+// The far end of a found extent, closer: the side samples of the probes
+// (offset_min..offset_max across the line) still see the boundary a little
+// past its end when what lies beyond meets the line at a slant; probes with
+// samples at 1-2 px, every 0.25 px from 4 px before the far end, stop nearer
+// to it. The probes' far end when none of them finds the boundary.
+Eigen::Vector2d close_far_end(const GrayView& img, const LineFrame& f, const Extent& e, double sign,
+                              double threshold);
+
 // The wall's end, refined: with a camera that has no roll or tilt (hibre's
 // pans only), the wall's end is a vertical edge in the image. In the rows 2
 // to 5 px above the far end, the wall's gray gives way to something else at

@@ -99,7 +99,8 @@ std::string LineTracker::measure(const tracker::GrayView& frame, const PixelLine
   out.valid = true;
   out.line = *nl;
   out.pixel = pixel_line(*nl, config_.camera);
-  out.far = refine_end(frame, f, e, sign_, floor_gray_ + sign_ * contrast_ / 2, 6.0).value_or(e.far);
+  out.far = refine_end(frame, f, e, sign_, floor_gray_ + sign_ * contrast_ / 2, 6.0)
+                .value_or(close_far_end(frame, f, e, sign_, threshold));
   out.near = e.near;
   out.fit_rms_px = fit->rms_px;
   out.contrast = contrast_;

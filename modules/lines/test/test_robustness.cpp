@@ -63,7 +63,7 @@ TEST(Robustness, DetectsAtManyDistancesAndPans) {
 }
 
 // An inner corner: the left wall meets a wall across the way 6 m ahead
-// (same gray: no vertical edge marks the corner, the probes' end stands).
+// (same gray: no vertical edge marks the corner; the close probes' end).
 TEST(Robustness, InnerCornerIsTheWallsEnd) {
   render::Scene scene = wall_scene({-5, 1}, {6, 1});
   scene.walls.push_back({{6, 1}, {6, -5}, 2.5, 200});
@@ -77,7 +77,7 @@ TEST(Robustness, InnerCornerIsTheWallsEnd) {
     worst = std::max(worst, (out.far - *f.end_px).norm());
   }
   std::printf("inner corner: worst distance to the true corner %.2f px\n", worst);
-  EXPECT_LT(worst, 4.0);
+  EXPECT_LT(worst, 3.0);
 }
 
 // An outer corner, as in sim/worlds/corridor.yaml: the wall turns left, away
