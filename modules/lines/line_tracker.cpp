@@ -32,7 +32,6 @@ bool inside(const Eigen::Vector2d& p, int w, int h, double m) {
 
 LineTracker::LineTracker(const LineConfig& config) : config_(config), me_(std::make_unique<vpMe>()) {
   if (const std::string e = validate(config); !e.empty()) throw std::invalid_argument("LineTracker: " + e);
-  if (config.track.me_sample_step * 1.0 < 1) throw std::invalid_argument("LineTracker: me_sample_step < 1");
   me_->setRange(static_cast<unsigned int>(config.track.me_range));
   me_->setThreshold(config.track.me_threshold);
   me_->setSampleStep(config.track.me_sample_step);
@@ -100,7 +99,8 @@ std::string LineTracker::measure(const tracker::GrayView& frame, const PixelLine
   out.valid = true;
   out.line = *nl;
   out.pixel = pixel_line(*nl, config_.camera);
-  out.far = refine_end(frame, f, e, sign_, floor_gray_ + sign_ * contrast_ / 2, 6.0).value_or(e.far);
+  out.far = refine_end(frame, f, e, sign_, floor_gray_ + sign_ * contrast_ / 2, 6.0)
+                .value_or(close_far_end(frame, f, e, sign_, threshold));
   out.near = e.near;
   out.fit_rms_px = fit->rms_px;
   out.contrast = contrast_;
@@ -110,63 +110,49 @@ std::string LineTracker::measure(const tracker::GrayView& frame, const PixelLine
                     inside(e.far, frame.width, frame.height, tc.end_margin_px) &&
                     e.far.y() > config_.camera.v0 + tc.end_horizon_margin_px;
   // Keep the moving edges on the whole boundary: re-seed them when they
-  // cover less of it than reinit_ratio (they grow by a few sites a frame).
+  // cover less of it than reinit_ratio (they grow by a few sites a frame),
+  // or when fewer than half the sites they would have there are left (ViSP
+  // drops a site that failed once, e.g. behind an obstacle, for good).
   if (me_line_) {
     vpImagePoint i1, i2;
     me_line_->getExtremities(i1, i2);
     const double covered = std::hypot(i1.get_u() - i2.get_u(), i1.get_v() - i2.get_v());
-    if (covered < tc.reinit_ratio * e.length) start_moving_edges(frame, e.far, e.near);
+    const double expected_sites = e.length / tc.me_sample_step;
+    if (covered < tc.reinit_ratio * e.length || me_line_->numberOfSignal() < 0.5 * expected_sites)
+      start_moving_edges(frame, e.far, e.near);
   }
   return "";
 }
 
-LineOutput LineTracker::process(const tracker::GrayView& frame, double stamp_s) {
-  frame.validate("LineTracker::process");
-  if (!std::isfinite(stamp_s) || (have_stamp_ && stamp_s <= last_stamp_))
-    throw std::invalid_argument("LineTracker::process: stamp " + std::to_string(stamp_s) +
-                                " does not increase (last " + std::to_string(last_stamp_) + ")");
-  last_stamp_ = stamp_s;
-  have_stamp_ = true;
-  LineOutput out;
-  if (state_ == LineState::tracking) {
-    std::string why;
-    PixelLine line;
-    Eigen::Vector2d seed;
-    double range = 0;
-    try {
-      vpImage<unsigned char> I = as_vpimage(frame);
-      me_line_->track(I);
-      if (me_line_->numberOfSignal() < static_cast<unsigned int>(config_.track.min_sites)) why = "too_few_edges";
-      // ViSP's line: a i + b j + c = 0 with (i, j) = (v, u).
-      const double A = me_line_->getB(), B = me_line_->getA(), C = me_line_->getC();
-      const double n = std::hypot(A, B);
-      if (why.empty() && !(n > 0)) why = "not_found";
-      if (why.empty()) {
-        line = {A / n, B / n, C / n};
-        if (line.B > 0) line = {-line.A, -line.B, -line.C};  // normal up, as the probes expect
-        vpImagePoint i1, i2;
-        me_line_->getExtremities(i1, i2);
-        seed = Eigen::Vector2d((i1.get_u() + i2.get_u()) / 2, (i1.get_v() + i2.get_v()) / 2);
-        range = std::hypot(i1.get_u() - i2.get_u(), i1.get_v() - i2.get_v()) / 2 + 1;
-      }
-    } catch (const vpException&) {
-      why = "not_found";  // the moving edges found too few points
-    }
-    if (why.empty()) why = measure(frame, line, seed, range, out);
-    if (why.empty()) {
-      out.state = state_;
-      out.sites = static_cast<int>(me_line_->numberOfSignal());
-      return out;
-    }
-    state_ = LineState::lost;
-    me_line_.reset();
-    out = LineOutput{};
-    out.state = state_;
-    out.lost_this_frame = true;
-    out.reason = why;
-    return out;  // re-detection starts with the next frame
+std::string LineTracker::track(const tracker::GrayView& frame, LineOutput& out) {
+  PixelLine line;
+  Eigen::Vector2d seed;
+  double range = 0;
+  try {
+    vpImage<unsigned char> I = as_vpimage(frame);
+    me_line_->track(I);
+    if (me_line_->numberOfSignal() < static_cast<unsigned int>(config_.track.min_sites)) return "too_few_edges";
+    // ViSP's line: a i + b j + c = 0 with (i, j) = (v, u).
+    const double A = me_line_->getB(), B = me_line_->getA(), C = me_line_->getC();
+    const double n = std::hypot(A, B);
+    if (!(n > 0)) return "not_found";
+    line = {A / n, B / n, C / n};
+    if (line.B > 0) line = {-line.A, -line.B, -line.C};  // normal up, as the probes expect
+    vpImagePoint i1, i2;
+    me_line_->getExtremities(i1, i2);
+    seed = Eigen::Vector2d((i1.get_u() + i2.get_u()) / 2, (i1.get_v() + i2.get_v()) / 2);
+    range = std::hypot(i1.get_u() - i2.get_u(), i1.get_v() - i2.get_v()) / 2 + 1;
+  } catch (const vpException&) {
+    return "not_found";  // the moving edges found too few points
   }
-  // detecting or lost: search the whole frame.
+  if (std::string why = measure(frame, line, seed, range, out); !why.empty()) return why;
+  out.state = state_;
+  out.sites = static_cast<int>(me_line_->numberOfSignal());
+  return "";
+}
+
+LineOutput LineTracker::detect(const tracker::GrayView& frame) {
+  LineOutput out;
   out.state = state_;
   const std::optional<Detection> det = detect_boundary(frame, config_);
   if (!det) return out;
@@ -185,6 +171,27 @@ LineOutput LineTracker::process(const tracker::GrayView& frame, double stamp_s) 
   m.detected_this_frame = true;
   m.sites = static_cast<int>(me_line_->numberOfSignal());
   return m;
+}
+
+LineOutput LineTracker::process(const tracker::GrayView& frame, double stamp_s) {
+  frame.validate("LineTracker::process");
+  if (!std::isfinite(stamp_s) || (have_stamp_ && stamp_s <= last_stamp_))
+    throw std::invalid_argument("LineTracker::process: stamp " + std::to_string(stamp_s) +
+                                " does not increase (last " + std::to_string(last_stamp_) + ")");
+  last_stamp_ = stamp_s;
+  have_stamp_ = true;
+  if (state_ != LineState::tracking) return detect(frame);
+  LineOutput out;
+  const std::string why = track(frame, out);
+  if (why.empty()) return out;
+  // Lost: the whole frame is searched at once, so that a pan faster than the
+  // moving edges' range costs no frame (the loss is reported all the same).
+  state_ = LineState::lost;
+  me_line_.reset();
+  out = detect(frame);
+  out.lost_this_frame = true;
+  out.reason = why;
+  return out;
 }
 
 }  // namespace hibre::lines

@@ -14,8 +14,6 @@
 namespace hibre::lines::test {
 namespace {
 
-double angle_diff(double a, double b) { return std::abs(std::remainder(a - b, 2 * M_PI)); }
-
 // The worst distance (px) between two lines over the rows where the boundary shows.
 double line_error_px(const ImageLine& a, const ImageLine& b, const LineOutput& out, const Intrinsics& k) {
   double worst = 0;
@@ -24,7 +22,7 @@ double line_error_px(const ImageLine& a, const ImageLine& b, const LineOutput& o
 }
 
 TEST(LineTracker, DetectsThenTracksAlongAnApproach) {
-  const render::Scene scene = wall_scene({-5, 1}, {60, 1});
+  const render::Scene scene = wall_scene({-5, 1}, {1000, 1});
   LineTracker tracker(config(Side::left));
   double worst_px = 0, worst_theta = 0;
   int detections = 0;
@@ -38,22 +36,22 @@ TEST(LineTracker, DetectsThenTracksAlongAnApproach) {
     if (out.detected_this_frame) ++detections;
     worst_px = std::max(worst_px, line_error_px(out.line, f.truth, out, tracker.config().camera));
     worst_theta = std::max(worst_theta, angle_diff(out.line.theta, f.truth.theta));
-    if (getenv("LINES_DEBUG")) std::printf("%d err %.3f rms %.3f far %.1f %.1f near %.1f %.1f sites %d\n", i, line_error_px(out.line, f.truth, out, tracker.config().camera), out.fit_rms_px, out.far.x(), out.far.y(), out.near.x(), out.near.y(), out.sites);
-    EXPECT_FALSE(out.end_visible) << "frame " << i;  // the wall runs on to 60 m
+    EXPECT_FALSE(out.end_visible) << "frame " << i;  // the wall runs on for 1 km
     EXPECT_GT(out.sites, 6);
   }
   EXPECT_EQ(detections, 1);
   std::printf("approach: worst line error %.3f px, theta %.5f rad\n", worst_px, worst_theta);
   // Hard-edged frames (sampled at pixel centres, no blur): where the line's
-  // slope is a simple ratio (frame 3, 45 degrees) the staircase's error has
-  // one phase all along and does not average out: 0.6 px at worst, 0.1 px
-  // typically. Blurred frames (NoisyFrames) do better.
-  EXPECT_LT(worst_px, 0.7);
+  // slope is a simple ratio the staircase has one phase all along, and at 45
+  // degrees (frame 3) every offset of the line within 1/sqrt(2) px along its
+  // normal renders the same pixels: 0.72 px at worst, 0.1-0.3 px elsewhere.
+  // Blurred frames (NoisyFrames) carry that information and do better.
+  EXPECT_LT(worst_px, 0.8);
   EXPECT_LT(worst_theta, 0.003);
 }
 
 TEST(LineTracker, NoisyFrames) {
-  const render::Scene scene = wall_scene({-5, 1}, {60, 1});
+  const render::Scene scene = wall_scene({-5, 1}, {1000, 1});
   LineTracker tracker(config(Side::left));
   double worst_px = 0;
   for (int i = 0; i <= 40; ++i) {
@@ -75,7 +73,7 @@ TEST(LineTracker, TheWallsEndIsSeen) {
   // The wall ends 7 m ahead: its end shows inside the image.
   const render::Scene scene = wall_scene({-5, 1}, {7, 1});
   LineTracker tracker(config(Side::left));
-  double worst = 0;
+  double worst = 0, worst_m = 0;
   for (int i = 0; i <= 30; ++i) {
     const WallFrame f = render_wall(scene, camera_at(0.05 * i, 0, 0.35));
     const LineOutput out = tracker.process(view(f.image), 0.04 * i);
@@ -84,13 +82,21 @@ TEST(LineTracker, TheWallsEndIsSeen) {
     ASSERT_TRUE(out.end_visible) << "frame " << i << " far " << out.far.transpose() << " truth "
                                  << f.end_px->transpose();
     worst = std::max(worst, (out.far - *f.end_px).norm());
+    // On the floor: the end in the camera's horizontal frame, against the
+    // wall's end (7, 1) seen from the camera at (0.05 i, 0), yaw 0.35.
+    const auto p = floor_point_of_pixel(out.far.x(), out.far.y(), tracker.config().camera, kCameraHeight);
+    ASSERT_TRUE(p.has_value());
+    const double dx = 7 - 0.05 * i, dy = 1;
+    worst_m = std::max({worst_m, std::abs(p->Z - (dx * std::cos(0.35) + dy * std::sin(0.35))),
+                        std::abs(p->X - (dx * std::sin(0.35) - dy * std::cos(0.35)))});
   }
-  std::printf("wall end: worst distance to the true corner %.2f px\n", worst);
+  std::printf("wall end: worst distance to the true corner %.2f px, %.3f m on the floor\n", worst, worst_m);
+  EXPECT_LT(worst_m, 0.1);  // 7 m ahead, 1 px is 8 cm
   EXPECT_LT(worst, 3.0);
 }
 
 TEST(LineTracker, LostWhenTheWallLeavesTheViewThenRedetected) {
-  const render::Scene scene = wall_scene({-5, 1}, {60, 1});
+  const render::Scene scene = wall_scene({-5, 1}, {1000, 1});
   LineTracker tracker(config(Side::left));
   int losses = 0, detections = 0;
   std::string reason;
@@ -116,8 +122,31 @@ TEST(LineTracker, LostWhenTheWallLeavesTheViewThenRedetected) {
   std::printf("loss reason: %s\n", reason.c_str());
 }
 
+// The pan swings by 0.1 rad a frame (1 rad/s at 10 frames/s: the line jumps
+// 60 px, beyond the moving edges' range): a frame where they lose it is
+// searched again at once, so the line is measured in every frame.
+TEST(LineTracker, AFastPanCostsNoFrame) {
+  const render::Scene scene = wall_scene({-5, 1}, {1000, 1});
+  LineTracker tracker(config(Side::left));
+  int losses = 0;
+  for (int i = 0; i < 30; ++i) {
+    const double swing[4] = {0, 0.1, 0, -0.1};
+    const double yaw = 0.4 + swing[i % 4];
+    const WallFrame f = render_wall(scene, camera_at(0.02 * i, 0, yaw));
+    const LineOutput out = tracker.process(view(f.image), 0.1 * i);
+    if (out.lost_this_frame) ++losses;
+    ASSERT_TRUE(out.valid) << "frame " << i << " reason " << out.reason;
+    EXPECT_EQ(out.state, LineState::tracking);
+    if (out.lost_this_frame) {
+      EXPECT_TRUE(out.detected_this_frame);  // the loss is reported all the same
+    }
+    EXPECT_LT(angle_diff(out.line.theta, f.truth.theta), 0.003) << "frame " << i;
+  }
+  std::printf("fast pan: %d losses in 30 frames, every frame measured\n", losses);
+}
+
 TEST(LineTracker, BadFramesChangeNothing) {
-  const render::Scene scene = wall_scene({-5, 1}, {60, 1});
+  const render::Scene scene = wall_scene({-5, 1}, {1000, 1});
   LineTracker tracker(config(Side::left));
   const WallFrame f = render_wall(scene, camera_at(0, 0, 0.35));
   ASSERT_EQ(tracker.process(view(f.image), 1.0).state, LineState::tracking);
@@ -136,6 +165,28 @@ TEST(LineTracker, BadConfigThrows) {
   c = config(Side::left);
   c.probe.min_contrast = 0;
   EXPECT_THROW(LineTracker{c}, std::invalid_argument);
+}
+
+}  // namespace
+}  // namespace hibre::lines::test
+
+namespace hibre::lines::test {
+namespace {
+
+// A wall barely brighter than the floor (40 gray levels, min_contrast 30):
+// detected and tracked all the same.
+TEST(LineTracker, LowContrastWall) {
+  const render::Scene scene = wall_scene({-5, 1}, {1000, 1}, 95, 55);
+  LineTracker tracker(config(Side::left));
+  for (int i = 0; i <= 20; ++i) {
+    render::RenderOptions o;
+    o.noise_sigma = 3;
+    o.noise_seed = static_cast<uint64_t>(i);
+    const WallFrame f = render_wall(scene, camera_at(0.05 * i, 0, 0.35), o);
+    const LineOutput out = tracker.process(view(f.image), 0.04 * i);
+    ASSERT_EQ(out.state, LineState::tracking) << "frame " << i << " reason " << out.reason;
+    EXPECT_LT(angle_diff(out.line.theta, f.truth.theta), 0.003);
+  }
 }
 
 }  // namespace
