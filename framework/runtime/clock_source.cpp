@@ -56,6 +56,8 @@ ClockSourceResult run_clock_source(ModuleSpec& spec, Bus& bus, const ModuleOptio
       }
       for (const auto& dead : clock->step_to(t))
         spdlog::warn("hibre-{}: module '{}' stopped acknowledging ticks: declared dead", module.name(), dead);
+      for (const auto& back : clock->take_readmitted())
+        spdlog::warn("hibre-{}: module '{}' acknowledges ticks again: waited for again", module.name(), back);
       continue;
     }
     // Real time: sleep until this step's time has come, serving requests.

@@ -8,10 +8,20 @@
 namespace hibre::rt {
 
 LockstepClock::LockstepClock(Bus& bus, std::vector<std::string> modules, LockstepOptions options)
-    : bus_(bus), options_(options), live_(modules.begin(), modules.end()) {
+    : bus_(bus), options_(options), members_(modules.begin(), modules.end()), live_(members_) {
   bus_.subscribe(kAckChannel, [this](const Message& m) {
     hibre::tick_ack_t ack{};
-    if (!decode(m.data, m.size, ack) || ack.tick != tick_) return;
+    if (!decode(m.data, m.size, ack)) return;
+    // A member declared dead that acknowledges again was only stalled (a
+    // loaded machine can deschedule a process for seconds): it is waited
+    // for again from the next tick on, so the run does not go on without
+    // it (free-running, flooding the log) while it is alive.
+    if (members_.count(ack.module) && !live_.count(ack.module)) {
+      live_.insert(ack.module);
+      next_utime_.erase(ack.module);
+      readmitted_.push_back(ack.module);
+    }
+    if (ack.tick != tick_) return;
     // An acknowledgement sent again for a resent tick may ask later (its
     // reply flag was spent on the first): the first of the tick holds.
     if (acked_.insert(ack.module).second) asked_[ack.module] = ack.next_utime;
@@ -42,6 +52,10 @@ std::vector<std::string> LockstepClock::step_to(int64_t utime) {
   const int64_t start = monotonic_utime();
   int64_t last_send = 0;
   std::vector<std::string> dead;
+  // Sent at once even when no member is live, so that a stalled one sees
+  // the clock again and can come back.
+  bus_.publish(kTickChannel, t);
+  last_send = start;
   for (;;) {
     bool all = true;
     for (const auto& m : live_)

@@ -9,6 +9,7 @@
 #include <map>
 #include <set>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "runtime/bus.hpp"
@@ -45,7 +46,11 @@ class LockstepClock {
   int64_t now_utime() const { return now_utime_; }
   int64_t tick() const { return tick_; }
   const std::set<std::string>& live() const { return live_; }
+  // Members that acknowledged again after being declared dead, since the
+  // last call (they are live again).
+  std::vector<std::string> take_readmitted() { return std::exchange(readmitted_, {}); }
   void add_module(const std::string& m) {
+    members_.insert(m);
     live_.insert(m);
     next_utime_.erase(m);  // (re)started: every tick until it acknowledges
   }
@@ -53,7 +58,9 @@ class LockstepClock {
  private:
   Bus& bus_;
   LockstepOptions options_;
+  std::set<std::string> members_;  // every module expected, dead or alive
   std::set<std::string> live_;
+  std::vector<std::string> readmitted_;
   std::set<std::string> acked_ever_;
   std::set<std::string> acked_;
   std::map<std::string, int64_t> next_utime_;  // asked by each member's last acknowledgement

@@ -4,6 +4,7 @@
 #include <hibre/empty_t.hpp>
 #include <hibre/example_move_t.hpp>
 #include <hibre/example_state_t.hpp>
+#include <hibre/tick_ack_t.hpp>
 
 #include "runtime/client.hpp"
 #include "example/example.hpp"
@@ -79,6 +80,43 @@ TEST(Lockstep, AModuleThatStopsAcknowledgingIsDeclaredDead) {
   EXPECT_EQ(dead[0], "ghost");
   EXPECT_TRUE(clock.step().empty());
   EXPECT_EQ(clock.live().size(), 1u);
+}
+
+TEST(Lockstep, AMemberDeclaredDeadThatAcknowledgesAgainIsWaitedForAgain) {
+  // A loaded machine can stall a process past the ack timeout; when it
+  // acknowledges again it must not be left out (the run would go on
+  // without it, free-running).
+  Bus bus("memq://");
+  auto spec = example::make_spec();
+  Module m(spec, bus, ModuleOptions{"alive", ClockMode::Sim, {}});
+  LockstepOptions lo;
+  lo.ack_timeout_s = 0.1;
+  lo.startup_timeout_s = 0.2;
+  LockstepClock clock(bus, {"alive", "stalled"}, lo);
+  bool awake = false;
+  clock.on_wait([&] {
+    if (!awake) return;
+    hibre::tick_ack_t ack{};
+    ack.tick = clock.tick();
+    ack.module = "stalled";
+    ack.next_utime = 0;
+    bus.publish(kAckChannel, ack);
+  });
+  ASSERT_EQ(clock.step(), std::vector<std::string>{"stalled"});
+  EXPECT_TRUE(clock.take_readmitted().empty());
+  // It wakes: first its answer to the tick it slept through, then it
+  // answers the ticks it is sent.
+  hibre::tick_ack_t late{};
+  late.tick = clock.tick();
+  late.module = "stalled";
+  bus.publish(kAckChannel, late);
+  awake = true;
+  EXPECT_TRUE(clock.step().empty());
+  EXPECT_EQ(clock.take_readmitted(), std::vector<std::string>{"stalled"});
+  EXPECT_EQ(clock.live().count("stalled"), 1u);
+  awake = false;
+  // Live again: the next tick waits for it (and, silent, it is dead again).
+  EXPECT_EQ(clock.step(), std::vector<std::string>{"stalled"});
 }
 
 TEST(Lockstep, AnActivityTakesTheSameSimulatedTimeWhateverTheWallClock) {
