@@ -3,6 +3,7 @@ GotoObject and the blend) reruns identically on what the log says it
 received, so a fig14 run is a regression test of it; and `./hibre plot`
 draws its figures. (avoid and pancomp verify identically too, by hand: each
 rerun takes as long as the run.)"""
+import json
 import os
 import shutil
 import sys
@@ -39,6 +40,13 @@ class Fig14Replay(unittest.TestCase):
             r = rc.hibre("plot", LOG, "--out", plots)
             self.assertEqual(r.returncode, 0, r.stdout + r.stderr)
             self.assertTrue(os.path.exists(os.path.join(plots, "figures.json")))
+            # The line tasks' figure: the wall's distance as the servo saw it.
+            self.assertTrue(os.path.exists(os.path.join(plots, "wall.png")))
+            with open(os.path.join(plots, "figures.json")) as f:
+                wall = json.load(f)["runs"][0]["wall"]
+            follow = [d for d, t in zip(wall["distance_m"], wall["task"]) if t == "FollowWall"]
+            self.assertGreater(len(follow), 100)
+            self.assertIn("TurnCorner", wall["task"])
 
 
 if __name__ == "__main__":

@@ -4,6 +4,9 @@ path     the robot's path with the obstacles, the target and the start (Figs. 2,
 image    the feature trajectories in the image plane, its border, the desired points (Figs. 1, 2, 4, 5 right)
 gains    each lambda_i, and mu once the servo blends, over time (Fig. 3 right)
 speeds   linear and angular speeds, and the wheel speeds against their limit (Fig. 15B)
+wall     the line tasks (follow-wall, turn-corner; Fig. 14): the wall's distance and the
+         base's angle to it as the servo sees them, the line's error, where AVOID blended in
+         (only for runs that have them)
 
 Marks show where features were lost (and where avoid was active). figures.json
 holds the plotted series. `--compare LOG LOG...` overlays several runs."""
@@ -14,7 +17,7 @@ import sys
 
 from . import draw, logio, rundata
 
-FIGURES = ("path", "image", "gains", "speeds")
+FIGURES = ("path", "image", "gains", "speeds", "wall")
 
 
 def _legend(ax):
@@ -101,6 +104,50 @@ def _speeds(axes, d, color, label, limit, several):
         ax_v.axvline(t, color="tab:red", lw=0.5, alpha=0.5)
 
 
+def _spans(ts, flags):
+    """(start, end) of each stretch where flags holds."""
+    spans, start = [], None
+    for t, f in zip(ts, flags):
+        if f and start is None:
+            start = t
+        elif not f and start is not None:
+            spans.append((start, t))
+            start = None
+    if start is not None:
+        spans.append((start, ts[-1]))
+    return spans
+
+
+def _wall(axes, d, color, label, several):
+    ax_d, ax_a, ax_e = axes
+    ts, rows = d.wall.t, d.wall.rows
+    # The wall's distance and angle are FollowWall's (TurnCorner steers on a
+    # path round the corner): gaps elsewhere.
+    nan = float("nan")
+    follow = [r["task"] == "FollowWall" and r["state"] == "following" for r in rows]
+    ax_d.plot(ts, [r["wall_distance_m"] if f else nan for r, f in zip(rows, follow)], color=color, lw=1,
+              label=label)
+    ax_a.plot(ts, [r["wall_angle"] if f else nan for r, f in zip(rows, follow)], color=color, lw=1, label=label)
+    ax_e.plot(ts, [r["e"][0] for r in rows], color=color if several else "C0", lw=1,
+              label=f"{label}: rho" if several else "e_rho")
+    ax_e.plot(ts, [r["e"][1] for r in rows], color=color if several else "C1", lw=1, ls="--",
+              label=f"{label}: theta" if several else "e_theta (rad)")
+    if several:
+        return
+    for k, (a, b) in enumerate(_spans(ts, [r["blending"] for r in rows])):
+        for ax in axes:
+            ax.axvspan(a, b, color="tab:orange", alpha=0.15, label="AVOID blended in" if k == 0 and ax is ax_d else None)
+    # Where each task (and TurnCorner's phase) begins.
+    last = None
+    for t, r in zip(ts, rows):
+        name = r["task"] if r["task"] != "TurnCorner" else f"TurnCorner: {r['state']}"
+        if name != last:
+            ax_d.axvline(t, color="0.5", lw=0.7, ls=":")
+            ax_d.annotate(name, (t, 1.0), xycoords=("data", "axes fraction"), fontsize=6, rotation=90,
+                          va="top", ha="right")
+            last = name
+
+
 def draw_all(runs, contexts, out):
     import matplotlib.pyplot as plt
     several = len(runs) > 1
@@ -145,6 +192,21 @@ def draw_all(runs, contexts, out):
     axes[0].set_title("speeds (limits dotted)")
     _save(fig, out, "speeds", written)
     plt.close(fig)
+
+    if any(d.wall.rows for d in runs):
+        fig, axes = plt.subplots(3, 1, figsize=(8, 8), sharex=True)
+        for d, c in zip(runs, colors):
+            if d.wall.rows:
+                _wall(axes, d, c, d.name, several)
+        axes[0].set_ylabel("wall distance (m)")
+        axes[1].set_ylabel("angle to the wall (rad)")
+        axes[2].set_ylabel("line error")
+        axes[2].set_xlabel("t (s)")
+        axes[0].set_title("the line tasks: the wall as the servo sees it")
+        _legend(axes[0])
+        _legend(axes[2])
+        _save(fig, out, "wall", written)
+        plt.close(fig)
     return written
 
 
@@ -154,7 +216,10 @@ def figures_json(runs, out):
                      "path": {"t": d.truth.t, "x": d.truth.column("x"), "y": d.truth.column("y")},
                      "feature_tracks": {str(i): pts for i, pts in rundata.feature_tracks(d).items()},
                      "features_lost_t": rundata.lost_times(d),
-                     "desired_px": rundata.desired_points(d)} for d in runs]}
+                     "desired_px": rundata.desired_points(d),
+                     "wall": {"t": d.wall.t, "distance_m": d.wall.column("wall_distance_m"),
+                              "task": d.wall.column("task"), "blending": d.wall.column("blending")}}
+                    for d in runs]}
     path = os.path.join(out, "figures.json")
     with open(path, "w") as f:
         json.dump(doc, f)
@@ -187,7 +252,7 @@ def main(argv=None):
         for i, d in enumerate(runs):
             d.name = f"{i + 1}: {d.name}"
     for log, d in zip(args.logs, runs):
-        if not (d.truth.rows or d.features.rows or d.servo.rows or d.motors.rows):
+        if not (d.truth.rows or d.features.rows or d.servo.rows or d.motors.rows or d.wall.rows):
             print(f"hibre plot: {log}: nothing to plot (no ground truth, features, servo state "
                   "or motor commands in it)", file=sys.stderr)
             return 1

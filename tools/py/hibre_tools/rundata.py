@@ -9,7 +9,8 @@ from . import logio
 
 TRUTH, ODOMETRY, MOTORS = "HIBRE_SIM/truth", "HIBRE/base/odometry", "HIBRE_HW/motors"
 FEATURES, SERVO, SCAN, CAMERA = "HIBRE/tracker/features", "HIBRE/servo/servo", "HIBRE/sick/scan", "HIBRE_HW/camera"
-WANTED = {TRUTH, ODOMETRY, MOTORS, FEATURES, SERVO}
+WALL = "HIBRE/servo/wall"
+WANTED = {TRUTH, ODOMETRY, MOTORS, FEATURES, SERVO, WALL}
 
 
 @dataclass
@@ -29,6 +30,7 @@ class RunData:
     motors: Series = field(default_factory=Series)     # q_ri, q_le, q_pan
     features: Series = field(default_factory=Series)   # points [(u, v, valid)], lost, state
     servo: Series = field(default_factory=Series)      # lambdas, mu, s_star_px, state
+    wall: Series = field(default_factory=Series)       # the line tasks: task, state, distance, e, blending
     image_size: tuple = (640, 480)
     damaged: bool = False
 
@@ -48,6 +50,11 @@ def row_of(channel, m):
         # mu (eq. 11-12) and avoid's activity once the servo blends; absent before.
         return {"lambdas": list(m.lambdas), "mu": getattr(m, "mu", None), "state": m.state,
                 "s_star_px": [list(p) for p in m.s_star_px], "error_max_px": m.error_max_px}
+    if channel == WALL:
+        if m.task == "idle":
+            return None
+        return {"task": m.task, "state": m.state, "wall_distance_m": m.wall_distance_m,
+                "wall_angle": m.wall_angle, "e": list(m.e), "blending": bool(m.blending), "mu": m.mu}
     return None
 
 
@@ -69,10 +76,13 @@ def load(path, types=None, warn=None):
         m = types.decode(e.data)
         if m is None:
             continue
+        row = row_of(e.channel, m)
+        if row is None:
+            continue
         series = {TRUTH: data.truth, ODOMETRY: data.odometry, MOTORS: data.motors,
-                  FEATURES: data.features, SERVO: data.servo}[e.channel]
+                  FEATURES: data.features, SERVO: data.servo, WALL: data.wall}[e.channel]
         series.t.append(t)
-        series.rows.append(row_of(e.channel, m))
+        series.rows.append(row)
     data.image_size = sizes or data.image_size
     data.damaged = log.damaged
     return data
