@@ -65,7 +65,7 @@ add_subdirectory(framework/runtime)
 # parts can grow side by side without editing this file. HIBRE_PARTS (a list of
 # those folders) builds only some of them, e.g. -DHIBRE_PARTS="bench;sim".
 set(HIBRE_ALL_PARTS
-    libs/strict_yaml libs/checks libs/robot libs/render
+    libs/strict_yaml libs/checks libs/image_codec libs/robot libs/render
     framework/example
     modules/shared modules/base modules/sick modules/tracker modules/servo modules/avoid modules/pancomp
     sim supervisor tools bench test)

@@ -15,7 +15,9 @@
 namespace hibre::rt {
 
 size_t type_size_limit(const lcmschema::StructType& type) {
-  if (type.full_name == "hibre.image_t") return 8 + 20 + kMaxImagePixels;  // utime, width, height, size
+  // utime, width, height, size, a format name (a PNG is never much larger
+  // than the raw pixels it holds)
+  if (type.full_name == "hibre.image_t") return 8 + 20 + kMaxImageFormat + kMaxImagePixels;
   if (type.full_name == "hibre.request_t") return kMaxRequestSize;
   const auto largest = lcmschema::max_encoded_size(type);
   return largest ? std::min(*largest, kDefaultTypeLimit) : kDefaultTypeLimit;

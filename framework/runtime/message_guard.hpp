@@ -14,10 +14,11 @@ namespace hibre::rt {
 
 // Size limits, fingerprint included. No legitimate hibre message comes near
 // them; they bound what a well-formed but oversize message can cost.
-// Camera frames are 8-bit gray (image_t's size is width * height): up to
+// Camera frames are 8-bit gray (raw, width * height bytes, or PNG): up to
 // 4096 x 4096, the largest image the simulator's intrinsics allow (640 x 480
-// today, 300 KB).
+// today, 300 KB raw).
 inline constexpr size_t kMaxImagePixels = size_t{4096} * 4096;
+inline constexpr size_t kMaxImageFormat = 64;  // image_t.format: "gray8", "png"
 // Requests are small: a service's input (a few numbers, strings, a goal's
 // points) and its header.
 inline constexpr size_t kMaxRequestSize = size_t{64} << 10;

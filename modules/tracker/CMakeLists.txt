@@ -17,7 +17,7 @@ target_link_libraries(hibre_tracker_test PRIVATE hibre_tracker_core hibre_render
 
 # The module process: the core behind the component runtime.
 add_library(hibre_tracker_module STATIC tracker_module.cpp)
-target_link_libraries(hibre_tracker_module PUBLIC hibre_tracker_core hibre_runtime)
+target_link_libraries(hibre_tracker_module PUBLIC hibre_tracker_core hibre_runtime hibre_image_codec)
 hibre_warnings(hibre_tracker_module)
 
 add_executable(hibre-tracker main.cpp)

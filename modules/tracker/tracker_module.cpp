@@ -8,6 +8,7 @@
 #include <hibre/empty_t.hpp>
 #include <hibre/track_t.hpp>
 
+#include "image_codec/image_codec.hpp"
 #include "runtime/context.hpp"
 #include "tracker/gray_view.hpp"
 #include "runtime/logging.hpp"
@@ -54,10 +55,6 @@ std::string frame_problem(const hibre::image_t& image, int expected_width, int e
   const std::string dims = std::to_string(image.width) + "x" + std::to_string(image.height);
   if (image.width <= 0 || image.height <= 0 || image.width > 16384 || image.height > 16384)
     return "frame dimensions " + dims + " are not usable";
-  const int64_t pixels = static_cast<int64_t>(image.width) * image.height;
-  if (image.size != pixels || static_cast<int64_t>(image.data.size()) != pixels)
-    return "frame " + dims + " carries " + std::to_string(image.size) + " bytes, not width * height = " +
-           std::to_string(pixels);
   if ((expected_width > 0 && image.width != expected_width) ||
       (expected_height > 0 && image.height != expected_height))
     return "frame is " + dims + ", expected " + std::to_string(expected_width) + "x" +
@@ -77,6 +74,7 @@ struct State {
   int64_t bad_frames = 0;       // since the module started
   hibre::features_t detection;  // the poster of the latest detection (Track's output)
   rt::LogLimiter refusals;      // a broken camera must not flood the log
+  std::vector<uint8_t> pixels;  // a compressed frame, decoded (reused)
 };
 State& shared(rt::Context& ctx) { return ctx.state<State>(); }
 
@@ -125,7 +123,11 @@ void on_period(rt::Context& ctx, const Ports& io) {
   const std::string problem = frame_problem(*image, static_cast<int>(io.image_width.get()),
                                             static_cast<int>(io.image_height.get()));
   if (!problem.empty()) return refuse_frame(ctx, problem);
-  const GrayView view(image->data.data(), image->width, image->height);
+  // Raw or PNG (image_t.format): the one decoder every frame reader shares.
+  const image_codec::Gray gray = image_codec::decode_gray(
+      image->format, image->data.data(), image->data.size(), image->width, image->height, st.pixels);
+  if (!gray.pixels) return refuse_frame(ctx, gray.problem);
+  const GrayView view(gray.pixels, image->width, image->height);
   TrackerOutput out;
   try {
     out = st.tracker->process(view, static_cast<double>(image->utime) * 1e-6);
@@ -228,7 +230,7 @@ rt::ModuleSpec make_spec() {
       spec.poster<hibre::features_t>("features",
                                      "the target's points in the last frame (pixels and normalized), validity, "
                                      "quality, status, centre of gravity, state, the frame's stamp; once per frame"),
-      spec.input<hibre::image_t>("image", kDefaultCameraChannel, "camera frames (8-bit gray)"),
+      spec.input<hibre::image_t>("image", kDefaultCameraChannel, "camera frames (8-bit gray, raw or PNG)"),
   });
   spec.exception(kNotDetected, "Track: the target was not detected within the timeout");
   spec.activity<Track>("Track",

@@ -3,7 +3,7 @@
 // target tracker core (tracker.hpp) as a GenoM-style module. Its declaration
 // is make_spec() in tracker_module.cpp:
 //
-//   input     image     hibre.image_t     HIBRE_HW/camera (8-bit gray frames)
+//   input     image     hibre.image_t     HIBRE_HW/camera (8-bit gray frames, raw or PNG)
 //   poster    features  hibre.features_t  HIBRE/tracker/features, once per frame processed
 //   services  Track (activity, hibre.track_t -> hibre.features_t): start tracking the
 //               target; DONE at its first detection (tracking goes on), not_detected
@@ -41,8 +41,9 @@ hibre::features_t to_message(const TrackerOutput& out, const CameraIntrinsics& c
                              int64_t frame_utime);
 
 // Why an image message cannot be a frame for the tracker, or "" when it can:
-// non-positive or too large dimensions, size != width * height, or (when the
-// expected dimensions are > 0) other dimensions than those.
+// non-positive or too large dimensions, or (when the expected dimensions are
+// > 0) other dimensions than those. Its bytes are checked by their decoder
+// (libs/image_codec: a gray8 size that is not width * height, a bad PNG).
 std::string frame_problem(const hibre::image_t& image, int expected_width, int expected_height);
 
 }  // namespace hibre::tracker

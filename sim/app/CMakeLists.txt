@@ -6,7 +6,7 @@ target_link_libraries(hibre_sim_core PUBLIC hibre_sim_world hibre_render)
 hibre_warnings(hibre_sim_core)
 
 add_library(hibre_sim_module STATIC sim_module.cpp sim_process.cpp truth_message.cpp)
-target_link_libraries(hibre_sim_module PUBLIC hibre_sim_core hibre_runtime PRIVATE CLI11::CLI11)
+target_link_libraries(hibre_sim_module PUBLIC hibre_sim_core hibre_runtime hibre_image_codec PRIVATE CLI11::CLI11)
 hibre_warnings(hibre_sim_module)
 
 add_executable(hibre-sim sim_main.cpp)

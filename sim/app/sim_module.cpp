@@ -7,6 +7,7 @@
 #include <hibre/hw_encoders_t.hpp>
 #include <hibre/hw_motors_t.hpp>
 
+#include "image_codec/image_codec.hpp"
 #include "runtime/context.hpp"
 #include "app/truth_message.hpp"
 #include "world/world_file.hpp"
@@ -40,7 +41,7 @@ void step_world(rt::Context& ctx, const Ports& io) {
     io.laser.send(st.laser);
   }
   if (due.camera) {
-    to_message(sim.frame(), t, st.image);
+    to_message(sim.frame(), t, st.camera_format, st.image);
     io.camera.send(st.image);
   }
   io.truth.send(to_message(sim.truth()));
@@ -68,6 +69,12 @@ rt::ModuleSpec make_sim_spec() {
                  v::in_range(0, 1))
       .parameter("camera_rate_hz", ParamType::Number, 10.0, "camera frames per second (0: none)",
                  v::in_range(0, 1000))
+      // PNG by default: a frame of a few kB instead of 300 kB on the bus (every
+      // socket of the group copies it) and in the log, for ~2 ms of encoding
+      // (docs/performance.md measures both ways).
+      .parameter("camera_format", ParamType::String, std::string(image_codec::kPng),
+                 "how frames are sent: png (lossless, compressed) or gray8 (raw)",
+                 v::one_of({image_codec::kPng, image_codec::kGray8}))
       .parameter("camera_px", ParamType::Number, 600.0, "focal length in pixels, x", v::positive())
       .parameter("camera_py", ParamType::Number, 600.0, "focal length in pixels, y", v::positive())
       .parameter("camera_u0", ParamType::Number, 320.0, "principal point u (px)", v::in_range(0, 4096))
@@ -138,6 +145,7 @@ void prepare_simulator(rt::ModuleSpec& spec, const std::string& world_file) {
   SimState& st = *spec.state_as<SimState>();
   st.sim = std::make_unique<Simulator>(world::load_world(world_file), config_from_parameters(spec.params()));
   spec.period(st.sim->config().dt);
+  st.camera_format = spec.params().string("camera_format");
 }
 
 }  // namespace hibre::sim

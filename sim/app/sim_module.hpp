@@ -27,6 +27,7 @@ struct SimState {
   std::unique_ptr<Simulator> sim;  // made once the world and the parameters are known
   bool stop_requested = false;     // the Stop service
   bool reported_collision = false;
+  std::string camera_format = "png";  // parameter camera_format: "png" or "gray8"
   // Reused from step to step: a camera frame is 300 kB.
   hibre::hw_laser_t laser{};
   hibre::image_t image{};

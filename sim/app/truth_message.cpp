@@ -1,5 +1,7 @@
 #include "app/truth_message.hpp"
 
+#include "image_codec/image_codec.hpp"
+
 #include <cstring>
 
 namespace hibre::sim {
@@ -46,13 +48,19 @@ void to_message(const world::LaserScan& scan, float range_max, int64_t utime, hi
   for (size_t i = 0; i < scan.ranges.size(); ++i) out.ranges[i] = static_cast<float>(scan.ranges[i]);
 }
 
-void to_message(const render::Image8& frame, int64_t utime, hibre::image_t& out) {
+void to_message(const render::Image8& frame, int64_t utime, const std::string& format,
+                hibre::image_t& out) {
   out.utime = utime;
   out.width = frame.width;
   out.height = frame.height;
-  out.size = static_cast<int32_t>(frame.data.size());
-  out.data.resize(frame.data.size());
-  std::memcpy(out.data.data(), frame.data.data(), frame.data.size());
+  out.format = format;
+  if (format == image_codec::kPng) {
+    out.data = image_codec::encode_png(frame.data.data(), frame.width, frame.height);
+  } else {
+    out.data.resize(frame.data.size());
+    std::memcpy(out.data.data(), frame.data.data(), frame.data.size());
+  }
+  out.size = static_cast<int32_t>(out.data.size());
 }
 
 }  // namespace hibre::sim

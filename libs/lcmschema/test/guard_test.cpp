@@ -45,17 +45,18 @@ TEST(LcmGuard, AFullCameraFrameIsOneBoundsCheck) {
   hibre::image_t image{};
   image.width = 640;
   image.height = 480;
+  image.format = "gray8";  // its length and bytes: 4 + 6
   image.size = 640 * 480;
   image.data.assign(640 * 480, 77);
   Bytes frame = cpp_encode(image);
   const Guard guard(type("hibre.image_t"));
   EXPECT_TRUE(guard.accepts(frame.data(), frame.size()));
-  put_be(frame, 8 + 8 + 4 + 4, 4, 640 * 480 + 1);  // one pixel more than sent
+  put_be(frame, 8 + 8 + 4 + 4 + 10, 4, 640 * 480 + 1);  // one pixel more than sent
   EXPECT_EQ(guard.explain(frame.data(), frame.size()),
-            "hibre.image_t.data: 307201 elements of at least 1 bytes at byte 28, 307200 bytes left");
-  put_be(frame, 8 + 8 + 4 + 4, 4, 640 * 480 - 1);  // one fewer: a byte left over
+            "hibre.image_t.data: 307201 elements of at least 1 bytes at byte 38, 307200 bytes left");
+  put_be(frame, 8 + 8 + 4 + 4 + 10, 4, 640 * 480 - 1);  // one fewer: a byte left over
   EXPECT_EQ(guard.explain(frame.data(), frame.size()),
-            "hibre.image_t: 1 bytes after the end of the message (307227 bytes)");
+            "hibre.image_t: 1 bytes after the end of the message (307237 bytes)");
 }
 
 TEST(LcmGuard, StringLengthsBelowOneOrPastTheEnd) {

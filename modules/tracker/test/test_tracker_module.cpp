@@ -16,6 +16,7 @@
 #include <hibre/track_t.hpp>
 
 #include "frames.hpp"
+#include "image_codec/image_codec.hpp"
 #include "render/scene_builders.hpp"
 #include "runtime/testing/rig.hpp"
 #include "tracker/tracker_module.hpp"
@@ -216,6 +217,49 @@ TEST(TrackerModule, BadFramesAreCountedAndRefusedWithoutHarm) {
   EXPECT_EQ(f.bad_frames, 4);
   EXPECT_EQ(f.state, "tracking");
   expect_matches_truth(f, good);
+}
+
+// The same frames as PNG (image_t.format "png", as the simulator publishes
+// them) give the same posters as raw; a PNG that is damaged, cut short or of
+// another size is refused and counted, and the next good frame is tracked.
+TEST(TrackerModule, PngFramesTrackAsRawAndBadOnesAreRefused) {
+  const auto as_png = [](const render::Image8& img, int64_t stamp_us) {
+    hibre::image_t m = Rig::to_image(img, stamp_us);
+    m.format = image_codec::kPng;
+    m.data = image_codec::encode_png(img.data.data(), img.width, img.height);
+    m.size = static_cast<int32_t>(m.data.size());
+    return m;
+  };
+  Rig raw, png;
+  raw.track();
+  png.track();
+  for (int i = 0; i < 3; ++i) {
+    const test::TruthFrame f = test::render_frame(raw.scene, looking_at_plate(3.0 - 0.2 * i));
+    raw.send_image(Rig::to_image(f.image, 100000 * (i + 1)));
+    png.send_image(as_png(f.image, 100000 * (i + 1)));
+  }
+  ASSERT_EQ(png.posters.size(), 3u);
+  for (size_t i = 0; i < 3; ++i) EXPECT_EQ(rt::encode(png.posters[i]), rt::encode(raw.posters[i]));
+
+  const test::TruthFrame good = test::render_frame(png.scene, looking_at_plate(2.4));
+  hibre::image_t cut = as_png(good.image, 400000);
+  cut.data.resize(cut.data.size() / 2);
+  cut.size = static_cast<int32_t>(cut.data.size());
+  png.send_image(cut);
+  hibre::image_t flipped = as_png(good.image, 410000);
+  flipped.data[flipped.data.size() / 2] ^= 0xff;
+  png.send_image(flipped);
+  hibre::image_t other = as_png(good.image, 420000);
+  other.width = 320;  // not the camera's size
+  png.send_image(other);
+  hibre::image_t unknown = Rig::to_image(good.image, 430000);
+  unknown.format = "jpeg";
+  png.send_image(unknown);
+  EXPECT_EQ(png.posters.size(), 3u);
+  png.send_image(as_png(good.image, 500000));
+  ASSERT_EQ(png.posters.size(), 4u);
+  EXPECT_EQ(png.posters.back().bad_frames, 4);
+  expect_matches_truth(png.posters.back(), good);
 }
 
 TEST(TrackerModule, TrackRefusesBadTargetsAndTimesOutWithoutOne) {

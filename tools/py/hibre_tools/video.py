@@ -11,6 +11,7 @@ import shutil
 import sys
 
 from . import draw, logio, rundata
+from . import image as image_frame
 
 LASER = "HIBRE_HW/laser"
 
@@ -109,7 +110,12 @@ def render(path, out, speed, types):
             laser.set_data([p[0] for p in pts], [p[1] for p in pts])
             if data is not None:
                 img = img_t.decode(data)
-                image.set_data(memoryview(img.data).cast("B", (img.height, img.width)))
+                try:
+                    pixels = image_frame.gray_pixels(img)
+                except image_frame.FrameError as err:  # one bad frame: said, and the last one kept
+                    print(f"{path}: camera frame at {t:.3f} s: {err}", file=sys.stderr)
+                else:
+                    image.set_data(memoryview(pixels).cast("B", (img.height, img.width)))
                 pts = features.get(img.utime, [])
                 ok_pts.set_data([p[0] for p in pts if p[2]], [p[1] for p in pts if p[2]])
                 bad_pts.set_data([p[0] for p in pts if not p[2]], [p[1] for p in pts if not p[2]])
