@@ -45,6 +45,7 @@ struct Args {
   bool force = false;
   bool out_given = false;
   double dead_after = 0.5;
+  std::vector<std::string> log_exclude, log_decimate;  // channel patterns; CHANNEL=N
 };
 
 std::string self_exe() {
@@ -133,6 +134,15 @@ void isolate(int argc, char** argv) {
 int run(const Args& a, int argc, char** argv) {
   if (a.out_given && a.out.empty())
     return bad_input("--out: an empty folder name (leave --out out for runs/<mission>-<time>/)");
+  LogFilterSpec log_filter;
+  log_filter.exclude = a.log_exclude;
+  for (const auto& d : a.log_decimate)
+    if (auto err = add_decimation(log_filter, d); !err.empty()) return bad_input("--log-decimate " + err);
+  try {
+    LogFilter check_patterns(log_filter);
+  } catch (const std::invalid_argument& e) {
+    return bad_input(e.what());
+  }
   Prepared p;
   try {
     p = prepare(a, "", nullptr);  // the file alone, before anything else
@@ -186,6 +196,7 @@ int run(const Args& a, int argc, char** argv) {
   config.dead_after_s = a.dead_after;
   config.show_progress = !a.no_progress;
   config.tty = ::isatty(2) != 0;
+  config.log_filter = log_filter;
   try {
     MissionRun mission_run(config);
     return mission_run.run(g_signals);
@@ -238,6 +249,11 @@ int main(int argc, char** argv) {
                       "seconds without a status poster after which a module is dead")
       ->check(CLI::Range(0.05, 60.0))
       ->capture_default_str();
+  run_cmd->add_option("--log-exclude", a.log_exclude,
+                      "leave a channel out of run.lcmlog (an LCM regular expression; repeatable)");
+  run_cmd->add_option("--log-decimate", a.log_decimate,
+                      "CHANNEL=N: log the first message of CHANNEL (a regular expression) and then "
+                      "1 in N (repeatable)");
   run_cmd->footer(
       "\nWrites into the run's folder: run.lcmlog (every channel, LCM log format), summary.json, "
       "<module>.log (each module's output), supervisor.log, mission.yaml.");

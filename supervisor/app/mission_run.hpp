@@ -28,6 +28,7 @@
 #include "run/figures.hpp"
 #include "run/interface_book.hpp"
 #include "run/liveness.hpp"
+#include "run/log_filter.hpp"
 #include "run/lockstep_follower.hpp"
 #include "run/run_plan.hpp"
 #include "run/run_state.hpp"
@@ -45,6 +46,7 @@ struct RunConfig {
   double startup_s = 15.0;    // time for a module to publish its first status
   bool show_progress = true;
   bool tty = false;
+  LogFilterSpec log_filter;   // channels left out of the log or decimated
 };
 
 // Exit codes of `hibre run`.

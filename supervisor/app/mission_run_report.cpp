@@ -98,6 +98,10 @@ int MissionRun::write_summary() {
   in.log_file = "run.lcmlog";
   in.log_events = recorder_->events();
   in.log_channels = recorder_->channels();
+  std::error_code size_error;  // the file as written (LCM's event headers included)
+  const auto log_size = fs::file_size(fs::path(config_.out_dir) / "run.lcmlog", size_error);
+  in.log_bytes = size_error ? recorder_->bytes() : static_cast<int64_t>(log_size);
+  if (!recorder_->filter().empty()) in.log_filter = recorder_->filter().to_json();
   if (recorder_->failed()) {
     in.log_error = "writing it failed (" + recorder_->error() + ")";
     in.log_lost = recorder_->lost();

@@ -11,8 +11,8 @@
 
 namespace hibre::supervisor {
 
-Recorder::Recorder(const std::string& path, const std::string& lcm_url)
-    : path_(path), lcm_(lcm_url), log_(std::make_unique<lcm::LogFile>(path, "w")) {
+Recorder::Recorder(const std::string& path, const std::string& lcm_url, LogFilterSpec filter)
+    : path_(path), filter_(std::move(filter)), lcm_(lcm_url), log_(std::make_unique<lcm::LogFile>(path, "w")) {
   if (!log_->good()) throw std::runtime_error("cannot create the log file " + path);
   if (!lcm_.good()) throw std::runtime_error("the recorder cannot open LCM at " + lcm_url);
   lcm_.subscribe(".*", &Recorder::on_message, this)->setQueueCapacity(kQueueCapacity);
@@ -36,7 +36,7 @@ void Recorder::on_message(const lcm::ReceiveBuffer* rbuf, const std::string& cha
     ++lost_;
     return;
   }
-  if (!log_) return;
+  if (!log_ || !filter_.keep(channel)) return;
   lcm::LogEvent e;
   e.eventnum = events_;
   e.timestamp = rbuf->recv_utime;

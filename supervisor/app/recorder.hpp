@@ -25,6 +25,7 @@
 
 #include <lcm/lcm-cpp.hpp>
 
+#include "run/log_filter.hpp"
 
 namespace hibre::supervisor {
 
@@ -35,8 +36,9 @@ class Recorder {
   static constexpr int kQueueCapacity = 100000;  // messages waiting for drain()
 
   // Creates (truncates) `path` and subscribes on `lcm_url`; throws
-  // std::runtime_error when either fails.
-  Recorder(const std::string& path, const std::string& lcm_url);
+  // std::runtime_error when either fails. `filter` leaves channels out or
+  // decimates them (hibre run --log-exclude, --log-decimate).
+  Recorder(const std::string& path, const std::string& lcm_url, LogFilterSpec filter = {});
   ~Recorder();
   Recorder(const Recorder&) = delete;
   Recorder& operator=(const Recorder&) = delete;
@@ -51,6 +53,7 @@ class Recorder {
   int64_t events() const { return events_; }
   int64_t bytes() const { return bytes_; }
   const std::map<std::string, int64_t>& channels() const { return channels_; }
+  const LogFilter& filter() const { return filter_; }
   bool failed() const { return failed_; }  // a write failed (disk full...)
   const std::string& error() const { return error_; }  // why, when failed()
   int64_t lost() const { return lost_; }  // messages not in the file because of it
@@ -60,6 +63,7 @@ class Recorder {
   void fail(int error);  // a write failed: cut back to the last whole message, stop
 
   std::string path_;
+  LogFilter filter_;
   lcm::LCM lcm_;
   std::unique_ptr<lcm::LogFile> log_;
   int64_t events_ = 0;

@@ -11,7 +11,8 @@ add_library(hibre_run STATIC
   summary.cpp
   progress.cpp
   run_paths.cpp
-  run_state.cpp)
+  run_state.cpp
+  log_filter.cpp)
 # Included as "run/run_plan.hpp".
 target_include_directories(hibre_run PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/..)
 target_link_libraries(hibre_run PUBLIC hibre_mission hibre_launcher hibre_lcm_schema

@@ -125,6 +125,12 @@ json make_summary(const SummaryInput& in) {
               {"events", in.log_events},
               {"channels", in.log_channels},
               {"complete", in.log_error.empty()}};
+  // Bytes of the messages per simulated second: what a log costs to keep
+  // (docs/performance.md), with the camera at its rate.
+  s["log"]["bytes"] = in.log_bytes;
+  if (in.sim_time_s && *in.sim_time_s > 0)
+    s["log"]["bytes_per_sim_s"] = static_cast<double>(in.log_bytes) / *in.sim_time_s;
+  if (!in.log_filter.is_null()) s["log"]["filter"] = in.log_filter;
   if (!in.log_error.empty()) {
     s["log"]["error"] = in.log_error;
     s["log"]["lost"] = in.log_lost;

@@ -59,6 +59,8 @@ struct SummaryInput {
   std::string log_file;  // relative to the run folder
   int64_t log_events = 0;
   std::map<std::string, int64_t> log_channels;  // messages per channel
+  int64_t log_bytes = 0;                        // of the messages recorded
+  nlohmann::json log_filter;  // null, or LogFilter::to_json(): what was left out
   // Why the log could not be written whole (a full disk), empty when it was;
   // then log_lost messages are missing from its end and the run is no success.
   std::string log_error;
