@@ -1,9 +1,12 @@
 #include "runtime/bus.hpp"
 
 #include <poll.h>
+#include <sys/epoll.h>
+#include <unistd.h>
 #include <sys/time.h>
 
 #include <chrono>
+#include <optional>
 #include <cstdlib>
 #include <stdexcept>
 
@@ -49,17 +52,66 @@ struct Bus::Subscription {
   }
 };
 
+static std::runtime_error cannot_open(const std::string& url) {
+  return std::runtime_error("cannot open LCM at '" + url +
+                            "' (for udpm, is there a multicast route? see tools/netns-run)");
+}
+
 Bus::Bus(const std::string& url) : url_(resolve_url(url)), lcm_(url_) {
-  if (!lcm_.good()) {
-    throw std::runtime_error("cannot open LCM at '" + url_ +
-                             "' (for udpm, is there a multicast route? see tools/netns-run)");
+  if (!lcm_.good()) throw cannot_open(url_);
+  if (lanes_enabled()) lanes_ = lanes_of(url_);
+  lane_ends_.resize(lanes_.size());
+  if (!lanes_.empty()) {
+    epoll_fd_ = ::epoll_create1(EPOLL_CLOEXEC);
+    if (epoll_fd_ < 0) throw std::runtime_error("cannot create an epoll descriptor for the bus");
+    epoll_event ev{};
+    ev.events = EPOLLIN;
+    ::epoll_ctl(epoll_fd_, EPOLL_CTL_ADD, lcm_.getFileno(), &ev);
   }
 }
 
-Bus::~Bus() = default;
+Bus::~Bus() {
+  if (epoll_fd_ >= 0) ::close(epoll_fd_);
+}
+
+lcm::LCM& Bus::lane_lcm(size_t lane) {
+  auto& end = lane_ends_[lane];
+  if (!end.lcm) {
+    end.lcm = std::make_unique<lcm::LCM>(lanes_[lane].url);
+    if (!end.lcm->good()) {
+      end.lcm.reset();
+      throw cannot_open(lanes_[lane].url);
+    }
+  }
+  return *end.lcm;
+}
+
+void Bus::receive_on(size_t lane) {
+  auto& end = lane_ends_[lane];
+  if (end.receiving) return;
+  epoll_event ev{};
+  ev.events = EPOLLIN;
+  // getFileno() makes LCM join the lane's group.
+  ::epoll_ctl(epoll_fd_, EPOLL_CTL_ADD, lane_lcm(lane).getFileno(), &ev);
+  end.receiving = true;
+}
+
+int Bus::fileno() { return epoll_fd_ >= 0 ? epoll_fd_ : lcm_.getFileno(); }
+
+std::vector<std::string> Bus::receiving_urls() const {
+  std::vector<std::string> out{url_};
+  for (size_t i = 0; i < lanes_.size(); ++i)
+    if (lane_ends_[i].receiving) out.push_back(lanes_[i].url);
+  return out;
+}
 
 void Bus::publish(const std::string& channel, const void* data, size_t size) {
-  lcm_.publish(channel, data, static_cast<unsigned int>(size));
+  lcm::LCM& lcm = [&]() -> lcm::LCM& {
+    if (lanes_.empty()) return lcm_;
+    const auto lane = lane_of_channel(lanes_, channel);
+    return lane ? lane_lcm(*lane) : lcm_;
+  }();
+  lcm.publish(channel, data, static_cast<unsigned int>(size));
 }
 
 void Bus::subscribe(const std::string& channel, Handler handler, int queue_capacity,
@@ -68,22 +120,42 @@ void Bus::subscribe(const std::string& channel, Handler handler, int queue_capac
   sub->handler = std::move(handler);
   sub->max_size = max_size;
   sub->oversize_dropped = &oversize_dropped_;
-  lcm::Subscription* s = lcm_.subscribe(channel, &Subscription::on_message, sub.get());
-  if (s && queue_capacity > 0) s->setQueueCapacity(queue_capacity);
+  const auto on = [&](lcm::LCM& lcm) {
+    lcm::Subscription* s = lcm.subscribe(channel, &Subscription::on_message, sub.get());
+    if (s && queue_capacity > 0) s->setQueueCapacity(queue_capacity);
+  };
+  // A lane's own channel is only on its lane; a pattern (`hibre watch .*`,
+  // a recorder) on the main URL and on every lane it may match.
+  const auto exact = lanes_.empty() ? std::nullopt : lane_of_channel(lanes_, channel);
+  if (!exact) on(lcm_);
+  for (const size_t lane : exact ? std::vector<size_t>{*exact} : lanes_of_pattern(lanes_, channel)) {
+    receive_on(lane);
+    on(lane_lcm(lane));
+  }
   subscriptions_.push_back(std::move(sub));
 }
 
 int Bus::handle(int timeout_ms) {
   // lcm::handleTimeout blocks for the whole timeout on some providers when no
-  // message comes; poll the file descriptor ourselves, then drain.
+  // message comes; poll the file descriptors ourselves, then drain.
+  std::vector<lcm::LCM*> sources{&lcm_};
+  for (auto& end : lane_ends_)
+    if (end.receiving) sources.push_back(end.lcm.get());
+  std::vector<pollfd> pfds;
+  for (auto* l : sources) pfds.push_back({l->getFileno(), POLLIN, 0});
   int handled = 0;
-  pollfd pfd{lcm_.getFileno(), POLLIN, 0};
-  int r = ::poll(&pfd, 1, timeout_ms < 0 ? -1 : timeout_ms);
-  while (r > 0 && (pfd.revents & POLLIN)) {
-    if (lcm_.handle() != 0) break;
-    ++handled;
-    pfd.revents = 0;
-    r = ::poll(&pfd, 1, 0);
+  int r = ::poll(pfds.data(), pfds.size(), timeout_ms < 0 ? -1 : timeout_ms);
+  while (r > 0) {
+    bool any = false;
+    for (size_t i = 0; i < pfds.size(); ++i) {
+      if (!(pfds[i].revents & POLLIN)) continue;
+      if (sources[i]->handle() != 0) continue;
+      ++handled;
+      any = true;
+    }
+    if (!any) break;
+    for (auto& p : pfds) p.revents = 0;
+    r = ::poll(pfds.data(), pfds.size(), 0);
   }
   return handled;
 }

@@ -11,6 +11,7 @@
 
 #include <lcm/lcm-cpp.hpp>
 
+#include "runtime/bus_lanes.hpp"
 #include "runtime/message_guard.hpp"
 
 namespace hibre::rt {
@@ -31,6 +32,10 @@ std::string default_lcm_url();
 class Bus {
  public:
   // url: an LCM provider URL; "" means $HIBRE_LCM_URL or default_lcm_url().
+  // With $HIBRE_LCM_LANES=1 and a udpm URL, the channels of the lanes
+  // (bus_lanes.hpp) travel on URLs of their own, joined only by the
+  // processes that subscribe to them; publish, subscribe and handle route
+  // by channel, so callers see one bus.
   // Throws std::runtime_error when LCM cannot be initialised.
   explicit Bus(const std::string& url = "");
   ~Bus();
@@ -64,12 +69,26 @@ class Bus {
   // already there). Returns the number of messages handled (0 on timeout).
   int handle(int timeout_ms);
 
-  int fileno() { return lcm_.getFileno(); }
+  // A descriptor that is readable when a message is waiting (for poll()):
+  // LCM's own, or with lanes an epoll descriptor of every URL subscribed.
+  int fileno();
+
+  // The URLs this bus receives from: the main one, then the lanes it joined.
+  std::vector<std::string> receiving_urls() const;
 
  private:
   struct Subscription;
+  struct LaneEndpoint {
+    std::unique_ptr<lcm::LCM> lcm;  // made on first use
+    bool receiving = false;         // subscribed: its socket has joined the lane
+  };
+  lcm::LCM& lane_lcm(size_t lane);
+  void receive_on(size_t lane);
   std::string url_;
   lcm::LCM lcm_;
+  std::vector<Lane> lanes_;  // empty when lanes are off
+  std::vector<LaneEndpoint> lane_ends_;
+  int epoll_fd_ = -1;        // with lanes: every receiving URL's descriptor
   std::vector<std::unique_ptr<Subscription>> subscriptions_;
   int64_t oversize_dropped_ = 0;
 };

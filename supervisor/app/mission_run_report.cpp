@@ -93,6 +93,7 @@ int MissionRun::write_summary() {
     r.state = launcher::to_string(p.state);
     r.last_exit = p.last_exit ? p.last_exit->describe() : "";
     r.log = fs::path(p.output_path).filename().string();
+    r.peak_rss_kb = p.peak_rss_kb;
     in.modules.push_back(std::move(r));
   }
   in.log_file = "run.lcmlog";

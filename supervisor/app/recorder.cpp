@@ -1,6 +1,7 @@
 #include "app/recorder.hpp"
 
 #include <poll.h>
+#include <sys/epoll.h>
 #include <stdio_ext.h>
 #include <unistd.h>
 
@@ -9,6 +10,8 @@
 #include <cstring>
 #include <stdexcept>
 
+#include "runtime/bus_lanes.hpp"
+
 namespace hibre::supervisor {
 
 Recorder::Recorder(const std::string& path, const std::string& lcm_url, LogFilterSpec filter)
@@ -16,17 +19,42 @@ Recorder::Recorder(const std::string& path, const std::string& lcm_url, LogFilte
   if (!log_->good()) throw std::runtime_error("cannot create the log file " + path);
   if (!lcm_.good()) throw std::runtime_error("the recorder cannot open LCM at " + lcm_url);
   lcm_.subscribe(".*", &Recorder::on_message, this)->setQueueCapacity(kQueueCapacity);
+  // Every lane too: the log holds every channel wherever it travels.
+  if (rt::lanes_enabled()) {
+    for (const auto& lane : rt::lanes_of(lcm_url)) {
+      lanes_.push_back(std::make_unique<lcm::LCM>(lane.url));
+      if (!lanes_.back()->good()) throw std::runtime_error("the recorder cannot open LCM at " + lane.url);
+      lanes_.back()->subscribe(".*", &Recorder::on_message, this)->setQueueCapacity(kQueueCapacity);
+    }
+  }
+  if (!lanes_.empty()) {
+    epoll_fd_ = ::epoll_create1(EPOLL_CLOEXEC);
+    if (epoll_fd_ < 0) throw std::runtime_error("the recorder cannot create an epoll descriptor");
+    epoll_event ev{};
+    ev.events = EPOLLIN;
+    ::epoll_ctl(epoll_fd_, EPOLL_CTL_ADD, lcm_.getFileno(), &ev);
+    for (auto& l : lanes_) ::epoll_ctl(epoll_fd_, EPOLL_CTL_ADD, l->getFileno(), &ev);
+  }
 }
 
-Recorder::~Recorder() { close(); }
+Recorder::~Recorder() {
+  close();
+  if (epoll_fd_ >= 0) ::close(epoll_fd_);
+}
 
 int Recorder::drain() {
+  std::vector<lcm::LCM*> sources{&lcm_};
+  for (auto& l : lanes_) sources.push_back(l.get());
   int n = 0;
-  pollfd p{lcm_.getFileno(), POLLIN, 0};
-  while (::poll(&p, 1, 0) > 0 && (p.revents & POLLIN)) {
-    if (lcm_.handle() != 0) break;
-    ++n;
-    p.revents = 0;
+  for (bool any = true; any;) {
+    any = false;
+    for (auto* l : sources) {
+      pollfd p{l->getFileno(), POLLIN, 0};
+      if (::poll(&p, 1, 0) > 0 && (p.revents & POLLIN) && l->handle() == 0) {
+        ++n;
+        any = true;
+      }
+    }
   }
   return n;
 }

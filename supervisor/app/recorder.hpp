@@ -22,6 +22,7 @@
 #include <map>
 #include <memory>
 #include <string>
+#include <vector>
 
 #include <lcm/lcm-cpp.hpp>
 
@@ -45,7 +46,9 @@ class Recorder {
 
   // Records what has come, without waiting; returns the number of messages.
   int drain();
-  int fileno() { return lcm_.getFileno(); }
+  // Readable when a message waits: LCM's descriptor, or with lanes
+  // (framework/runtime/bus_lanes.hpp) an epoll descriptor of every URL.
+  int fileno() { return epoll_fd_ >= 0 ? epoll_fd_ : lcm_.getFileno(); }
   void flush();
   void close();  // idempotent; nothing is recorded afterwards
 
@@ -65,6 +68,8 @@ class Recorder {
   std::string path_;
   LogFilter filter_;
   lcm::LCM lcm_;
+  std::vector<std::unique_ptr<lcm::LCM>> lanes_;  // with $HIBRE_LCM_LANES: every lane, joined
+  int epoll_fd_ = -1;
   std::unique_ptr<lcm::LogFile> log_;
   int64_t events_ = 0;
   int64_t bytes_ = 0;

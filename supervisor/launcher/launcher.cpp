@@ -1,9 +1,11 @@
 #include "launcher/launcher.hpp"
 
 #include <signal.h>
+#include <sys/resource.h>
 #include <sys/wait.h>
 #include <time.h>
 
+#include <algorithm>
 #include <cerrno>
 #include <cstring>
 #include <fstream>
@@ -200,8 +202,10 @@ void Launcher::reap(Child& c, Clock::time_point now) {
   }
   kill(-c.pid, SIGKILL);  // what the child left in its group dies with it
   int wait_status = 0;
-  while (waitpid(c.pid, &wait_status, 0) < 0 && errno == EINTR) {
+  rusage usage{};  // its peak resident size, for summary.json
+  while (wait4(c.pid, &wait_status, 0, &usage) < 0 && errno == EINTR) {
   }
+  c.peak_rss_kb = std::max(c.peak_rss_kb, static_cast<long>(usage.ru_maxrss));
   on_exit(c, ExitStatus::from_wait_status(wait_status), now);
 }
 
@@ -294,7 +298,8 @@ void Launcher::emit(Event e) { events_.push_back(std::move(e)); }
 
 ProcessInfo Launcher::info(const std::string& name) const {
   const Child& c = child(name);
-  return {c.spec.name, c.state, c.pid, c.restarts, c.last_exit, c.executable, c.spec.output_path};
+  return {c.spec.name, c.state,      c.pid,          c.restarts,
+          c.last_exit, c.executable, c.spec.output_path, c.peak_rss_kb};
 }
 
 std::vector<ProcessInfo> Launcher::processes() const {

@@ -71,6 +71,9 @@ struct ProcessInfo {
   std::optional<ExitStatus> last_exit;
   std::string executable;  // the resolved path
   std::string output_path;
+  // The largest peak resident size (VmHWM, kB) of its processes that have
+  // ended, restarts included (wait4's ru_maxrss); 0 while none has.
+  long peak_rss_kb = 0;
 };
 
 class Launcher {
@@ -126,6 +129,7 @@ class Launcher {
     Clock::time_point kill_at{};
     Clock::time_point restart_at{};
     std::optional<ExitStatus> last_exit;
+    long peak_rss_kb = 0;
   };
 
   pid_t launch(Child& child);  // spawns; updates pid and state; throws LaunchError

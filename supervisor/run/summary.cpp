@@ -113,13 +113,13 @@ json make_summary(const SummaryInput& in) {
   s["world"] = in.world_file;
   s["startup_wall_time_s"] = tidy(in.startup_wall_s);
   json modules = json::array();
-  for (const auto& mr : in.modules)
-    modules.push_back({{"name", mr.name},
-                       {"pids", mr.pids},
-                       {"restarts", mr.restarts},
-                       {"state", mr.state},
-                       {"last_exit", mr.last_exit},
-                       {"log", mr.log}});
+  for (const auto& mr : in.modules) {
+    json entry = {{"name", mr.name},   {"pids", mr.pids},           {"restarts", mr.restarts},
+                  {"state", mr.state}, {"last_exit", mr.last_exit}, {"log", mr.log}};
+    // Peak resident size (VmHWM) over the run, known once the process ended.
+    if (mr.peak_rss_kb > 0) entry["peak_rss_mb"] = tidy(static_cast<double>(mr.peak_rss_kb) / 1024.0);
+    modules.push_back(std::move(entry));
+  }
   s["modules"] = std::move(modules);
   s["log"] = {{"file", in.log_file},
               {"events", in.log_events},

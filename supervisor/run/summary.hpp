@@ -39,6 +39,7 @@ struct ModuleReport {
   std::string state;      // the launcher's last state
   std::string last_exit;  // "exited with code 0", "killed by signal 9 (SIGKILL)", ""
   std::string log;        // its output file, relative to the run folder
+  long peak_rss_kb = 0;   // largest peak resident size of its ended processes (0: none ended)
 };
 
 struct SummaryInput {
