@@ -33,7 +33,7 @@ MissionRun::MissionRun(RunConfig config)
       console_(config_.show_progress, config_.tty),
       bus_(""),
       recorder_(std::make_unique<Recorder>((fs::path(config_.out_dir) / "run.lcmlog").string(),
-                                           bus_.url(), config_.log_filter)),
+                                           bus_, config_.log_filter)),
       client_(bus_, kSupervisorName),
       link_(client_, *config_.book),
       seq_(mission_),

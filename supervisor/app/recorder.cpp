@@ -1,7 +1,5 @@
 #include "app/recorder.hpp"
 
-#include <poll.h>
-#include <sys/epoll.h>
 #include <stdio_ext.h>
 #include <unistd.h>
 
@@ -10,56 +8,20 @@
 #include <cstring>
 #include <stdexcept>
 
-#include "runtime/bus_lanes.hpp"
 
 namespace hibre::supervisor {
 
-Recorder::Recorder(const std::string& path, const std::string& lcm_url, LogFilterSpec filter)
-    : path_(path), filter_(std::move(filter)), lcm_(lcm_url), log_(std::make_unique<lcm::LogFile>(path, "w")) {
+Recorder::Recorder(const std::string& path, rt::Bus& bus, LogFilterSpec filter)
+    : path_(path), filter_(std::move(filter)), bus_(bus), log_(std::make_unique<lcm::LogFile>(path, "w")) {
   if (!log_->good()) throw std::runtime_error("cannot create the log file " + path);
-  if (!lcm_.good()) throw std::runtime_error("the recorder cannot open LCM at " + lcm_url);
-  lcm_.subscribe(".*", &Recorder::on_message, this)->setQueueCapacity(kQueueCapacity);
-  // Every lane too: the log holds every channel wherever it travels.
-  if (rt::lanes_enabled()) {
-    for (const auto& lane : rt::lanes_of(lcm_url)) {
-      lanes_.push_back(std::make_unique<lcm::LCM>(lane.url));
-      if (!lanes_.back()->good()) throw std::runtime_error("the recorder cannot open LCM at " + lane.url);
-      lanes_.back()->subscribe(".*", &Recorder::on_message, this)->setQueueCapacity(kQueueCapacity);
-    }
-  }
-  if (!lanes_.empty()) {
-    epoll_fd_ = ::epoll_create1(EPOLL_CLOEXEC);
-    if (epoll_fd_ < 0) throw std::runtime_error("the recorder cannot create an epoll descriptor");
-    epoll_event ev{};
-    ev.events = EPOLLIN;
-    ::epoll_ctl(epoll_fd_, EPOLL_CTL_ADD, lcm_.getFileno(), &ev);
-    for (auto& l : lanes_) ::epoll_ctl(epoll_fd_, EPOLL_CTL_ADD, l->getFileno(), &ev);
-  }
+  // Any size: the log keeps what came, even what no module would decode.
+  bus_.subscribe(".*", [this](const rt::Message& m) { on_message(m); }, kQueueCapacity, SIZE_MAX);
 }
 
-Recorder::~Recorder() {
-  close();
-  if (epoll_fd_ >= 0) ::close(epoll_fd_);
-}
+Recorder::~Recorder() { close(); }
 
-int Recorder::drain() {
-  std::vector<lcm::LCM*> sources{&lcm_};
-  for (auto& l : lanes_) sources.push_back(l.get());
-  int n = 0;
-  for (bool any = true; any;) {
-    any = false;
-    for (auto* l : sources) {
-      pollfd p{l->getFileno(), POLLIN, 0};
-      if (::poll(&p, 1, 0) > 0 && (p.revents & POLLIN) && l->handle() == 0) {
-        ++n;
-        any = true;
-      }
-    }
-  }
-  return n;
-}
-
-void Recorder::on_message(const lcm::ReceiveBuffer* rbuf, const std::string& channel) {
+void Recorder::on_message(const rt::Message& m) {
+  const std::string& channel = m.channel;
   if (failed_) {
     ++lost_;
     return;
@@ -67,10 +29,10 @@ void Recorder::on_message(const lcm::ReceiveBuffer* rbuf, const std::string& cha
   if (!log_ || !filter_.keep(channel)) return;
   lcm::LogEvent e;
   e.eventnum = events_;
-  e.timestamp = rbuf->recv_utime;
+  e.timestamp = m.recv_utime;
   e.channel = channel;
-  e.datalen = static_cast<int32_t>(rbuf->data_size);
-  e.data = rbuf->data;
+  e.datalen = static_cast<int32_t>(m.size);
+  e.data = const_cast<uint8_t*>(m.data);
   errno = 0;
   if (log_->writeEvent(&e) != 0) {
     ++events_;  // counted, then taken back with the rest of the unflushed ones
@@ -78,7 +40,7 @@ void Recorder::on_message(const lcm::ReceiveBuffer* rbuf, const std::string& cha
     return;
   }
   ++events_;
-  bytes_ += static_cast<int64_t>(rbuf->data_size);
+  bytes_ += static_cast<int64_t>(m.size);
   ++channels_[channel];
   if (++unflushed_ >= kFlushEvery) flush();
 }

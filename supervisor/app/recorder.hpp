@@ -3,12 +3,14 @@
 // as lcm-logger writes it: readable by lcm-logplayer, lcm-spy and Python's
 // lcm.EventLog).
 //
-// It has an LCM instance of its own, subscribed to every channel, so that
-// it also records the supervisor's own requests and acknowledgements (LCM
-// delivers multicast to every socket, the sender's own included), and so
-// that its subscription can queue many messages: LCM drops a message when
-// every subscription to its channel already has its queue full (30 messages
-// by default), and a recorder must not lose any when its loop is late.
+// It subscribes to every channel on the supervisor's own Bus (one socket
+// per URL for the whole process: with an LCM instance of its own, every
+// message of the run was copied and received twice in the supervisor, its
+// biggest cost in a profile of fig05), with a queue deep enough: LCM drops a
+// message when every subscription to its channel already has its queue
+// full (30 messages by default), and a recorder must not lose any when its
+// loop is late. It records the supervisor's own requests and
+// acknowledgements too: LCM delivers multicast to the sender's socket.
 //
 // The file is flushed often (every kFlushEvery events and on flush()), so
 // that a crash loses at most the last few, and is closed by close() or the
@@ -27,6 +29,7 @@
 #include <lcm/lcm-cpp.hpp>
 
 #include "run/log_filter.hpp"
+#include "runtime/bus.hpp"
 
 namespace hibre::supervisor {
 
@@ -36,19 +39,19 @@ class Recorder {
 
   static constexpr int kQueueCapacity = 100000;  // messages waiting for drain()
 
-  // Creates (truncates) `path` and subscribes on `lcm_url`; throws
-  // std::runtime_error when either fails. `filter` leaves channels out or
-  // decimates them (hibre run --log-exclude, --log-decimate).
-  Recorder(const std::string& path, const std::string& lcm_url, LogFilterSpec filter = {});
+  // Creates (truncates) `path` and subscribes to every channel of `bus`
+  // (every lane included); throws std::runtime_error when the file cannot
+  // be created. `filter` leaves channels out or decimates them (hibre run
+  // --log-exclude, --log-decimate).
+  Recorder(const std::string& path, rt::Bus& bus, LogFilterSpec filter = {});
   ~Recorder();
   Recorder(const Recorder&) = delete;
   Recorder& operator=(const Recorder&) = delete;
 
-  // Records what has come, without waiting; returns the number of messages.
-  int drain();
-  // Readable when a message waits: LCM's descriptor, or with lanes
-  // (framework/runtime/bus_lanes.hpp) an epoll descriptor of every URL.
-  int fileno() { return epoll_fd_ >= 0 ? epoll_fd_ : lcm_.getFileno(); }
+  // Handles what has come on the bus (for every subscriber, the recorder
+  // included), without waiting; returns the number of messages.
+  int drain() { return bus_.handle(0); }
+  int fileno() { return bus_.fileno(); }
   void flush();
   void close();  // idempotent; nothing is recorded afterwards
 
@@ -62,14 +65,12 @@ class Recorder {
   int64_t lost() const { return lost_; }  // messages not in the file because of it
 
  private:
-  void on_message(const lcm::ReceiveBuffer* rbuf, const std::string& channel);
+  void on_message(const rt::Message& m);
   void fail(int error);  // a write failed: cut back to the last whole message, stop
 
   std::string path_;
   LogFilter filter_;
-  lcm::LCM lcm_;
-  std::vector<std::unique_ptr<lcm::LCM>> lanes_;  // with $HIBRE_LCM_LANES: every lane, joined
-  int epoll_fd_ = -1;
+  rt::Bus& bus_;
   std::unique_ptr<lcm::LogFile> log_;
   int64_t events_ = 0;
   int64_t bytes_ = 0;
