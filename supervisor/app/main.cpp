@@ -197,11 +197,6 @@ int run(const Args& a, int argc, char** argv) {
   config.show_progress = !a.no_progress;
   config.tty = ::isatty(2) != 0;
   config.log_filter = log_filter;
-  // Lockstep runs keep the acknowledgements and the motor command on a lane
-  // of their own (framework/runtime/bus_lanes.hpp): only the simulator and
-  // the supervisor hear them. Every process of the run inherits it; a user's
-  // HIBRE_LCM_LANES (0: one URL for everything) wins.
-  if (lockstep) ::setenv("HIBRE_LCM_LANES", "1", 0);
   try {
     MissionRun mission_run(config);
     return mission_run.run(g_signals);

@@ -56,7 +56,7 @@ TEST(MessageGuard, PerTypeLimits) {
   EXPECT_EQ(request_guard.max_size(), kMaxRequestSize);
   EXPECT_EQ(guard_of<hibre::hw_motors_t>().max_size(),
             static_cast<size_t>(hibre::hw_motors_t{}.getEncodedSize()));
-  EXPECT_EQ(guard_of<hibre::image_t>().max_size(), 28 + kMaxImagePixels);
+  EXPECT_EQ(guard_of<hibre::image_t>().max_size(), 28 + kMaxImageFormat + kMaxImagePixels);
 
   // A request of exactly the limit decodes; one byte more does not.
   hibre::request_t r{};
