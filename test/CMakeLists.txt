@@ -48,6 +48,7 @@ hibre_process_test(process.replay.verify_core replay/test_verify_core.py)
 hibre_process_test(process.replay.verify_loop replay/test_verify_loop.py)
 # Issue 13: frames as PNG in the log, the log filter, peak memory, lcm-logplayer into a tracker.
 hibre_process_test(process.perf.log_frames perf/test_log_frames.py)
+hibre_process_test(process.perf.bench_all perf/test_bench_all.py)
 # Not passing yet (the target is lost while the loop goes around these
 # obstacles: modules/servo/README.md, "Where the blend stands"): disabled, so
 # that ctest lists them as not run instead of hiding them. nav.gap reaches

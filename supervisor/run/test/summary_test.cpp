@@ -235,3 +235,32 @@ TEST(Summary, TextThatIsNotUtf8IsWrittenWithReplacementCharacters) {
 
 }  // namespace
 }  // namespace hibre::supervisor
+
+namespace hibre::supervisor {
+namespace {
+
+// Issue 13: what a log costs per simulated second, what the filter left
+// out, and each module's peak resident size (only once a process ended).
+TEST(Summary, LogBytesPerSimulatedSecondFilterAndPeakMemory) {
+  Fixture f;
+  f.in.log_bytes = 1499000;  // over 7.495 simulated seconds
+  f.in.log_filter = {{"exclude", {"HIBRE/.*/status"}}, {"dropped", {{"HIBRE/base/status", 3}}}};
+  f.in.modules[0].peak_rss_kb = 8192;
+  ModuleReport sim;
+  sim.name = "sim";  // still running: no peak size yet
+  f.in.modules.push_back(sim);
+  const nlohmann::json s = make_summary(f.in);
+  EXPECT_EQ(s["log"]["bytes"], 1499000);
+  EXPECT_DOUBLE_EQ(s["log"]["bytes_per_sim_s"].get<double>(), 200000.0);
+  EXPECT_EQ(s["log"]["filter"]["dropped"]["HIBRE/base/status"], 3);
+  EXPECT_DOUBLE_EQ(s["modules"][0]["peak_rss_mb"].get<double>(), 8.0);
+  EXPECT_FALSE(s["modules"][1].contains("peak_rss_mb"));
+  f.in.log_filter = nullptr;
+  f.in.sim_time_s.reset();
+  const nlohmann::json unfiltered = make_summary(f.in);
+  EXPECT_FALSE(unfiltered["log"].contains("filter"));
+  EXPECT_FALSE(unfiltered["log"].contains("bytes_per_sim_s"));  // no simulated time: no rate
+}
+
+}  // namespace
+}  // namespace hibre::supervisor
