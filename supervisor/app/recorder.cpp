@@ -1,6 +1,5 @@
 #include "app/recorder.hpp"
 
-#include <poll.h>
 #include <stdio_ext.h>
 #include <unistd.h>
 
@@ -9,40 +8,31 @@
 #include <cstring>
 #include <stdexcept>
 
+
 namespace hibre::supervisor {
 
-Recorder::Recorder(const std::string& path, const std::string& lcm_url)
-    : path_(path), lcm_(lcm_url), log_(std::make_unique<lcm::LogFile>(path, "w")) {
+Recorder::Recorder(const std::string& path, rt::Bus& bus, LogFilterSpec filter)
+    : path_(path), filter_(std::move(filter)), bus_(bus), log_(std::make_unique<lcm::LogFile>(path, "w")) {
   if (!log_->good()) throw std::runtime_error("cannot create the log file " + path);
-  if (!lcm_.good()) throw std::runtime_error("the recorder cannot open LCM at " + lcm_url);
-  lcm_.subscribe(".*", &Recorder::on_message, this)->setQueueCapacity(kQueueCapacity);
+  // Any size: the log keeps what came, even what no module would decode.
+  bus_.subscribe(".*", [this](const rt::Message& m) { on_message(m); }, kQueueCapacity, SIZE_MAX);
 }
 
 Recorder::~Recorder() { close(); }
 
-int Recorder::drain() {
-  int n = 0;
-  pollfd p{lcm_.getFileno(), POLLIN, 0};
-  while (::poll(&p, 1, 0) > 0 && (p.revents & POLLIN)) {
-    if (lcm_.handle() != 0) break;
-    ++n;
-    p.revents = 0;
-  }
-  return n;
-}
-
-void Recorder::on_message(const lcm::ReceiveBuffer* rbuf, const std::string& channel) {
+void Recorder::on_message(const rt::Message& m) {
+  const std::string& channel = m.channel;
   if (failed_) {
     ++lost_;
     return;
   }
-  if (!log_) return;
+  if (!log_ || !filter_.keep(channel)) return;
   lcm::LogEvent e;
   e.eventnum = events_;
-  e.timestamp = rbuf->recv_utime;
+  e.timestamp = m.recv_utime;
   e.channel = channel;
-  e.datalen = static_cast<int32_t>(rbuf->data_size);
-  e.data = rbuf->data;
+  e.datalen = static_cast<int32_t>(m.size);
+  e.data = const_cast<uint8_t*>(m.data);
   errno = 0;
   if (log_->writeEvent(&e) != 0) {
     ++events_;  // counted, then taken back with the rest of the unflushed ones
@@ -50,7 +40,7 @@ void Recorder::on_message(const lcm::ReceiveBuffer* rbuf, const std::string& cha
     return;
   }
   ++events_;
-  bytes_ += static_cast<int64_t>(rbuf->data_size);
+  bytes_ += static_cast<int64_t>(m.size);
   ++channels_[channel];
   if (++unflushed_ >= kFlushEvery) flush();
 }

@@ -113,18 +113,24 @@ json make_summary(const SummaryInput& in) {
   s["world"] = in.world_file;
   s["startup_wall_time_s"] = tidy(in.startup_wall_s);
   json modules = json::array();
-  for (const auto& mr : in.modules)
-    modules.push_back({{"name", mr.name},
-                       {"pids", mr.pids},
-                       {"restarts", mr.restarts},
-                       {"state", mr.state},
-                       {"last_exit", mr.last_exit},
-                       {"log", mr.log}});
+  for (const auto& mr : in.modules) {
+    json entry = {{"name", mr.name},   {"pids", mr.pids},           {"restarts", mr.restarts},
+                  {"state", mr.state}, {"last_exit", mr.last_exit}, {"log", mr.log}};
+    // Peak resident size (VmHWM) over the run, known once the process ended.
+    if (mr.peak_rss_kb > 0) entry["peak_rss_mb"] = tidy(static_cast<double>(mr.peak_rss_kb) / 1024.0);
+    modules.push_back(std::move(entry));
+  }
   s["modules"] = std::move(modules);
   s["log"] = {{"file", in.log_file},
               {"events", in.log_events},
               {"channels", in.log_channels},
               {"complete", in.log_error.empty()}};
+  // Bytes of the messages per simulated second: what a log costs to keep
+  // (docs/performance.md), with the camera at its rate.
+  s["log"]["bytes"] = in.log_bytes;
+  if (in.sim_time_s && *in.sim_time_s > 0)
+    s["log"]["bytes_per_sim_s"] = static_cast<double>(in.log_bytes) / *in.sim_time_s;
+  if (!in.log_filter.is_null()) s["log"]["filter"] = in.log_filter;
   if (!in.log_error.empty()) {
     s["log"]["error"] = in.log_error;
     s["log"]["lost"] = in.log_lost;
