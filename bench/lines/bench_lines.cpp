@@ -69,7 +69,7 @@ void bench_lines(hibre::bench::Report& report) {
     for (int i = 0; i < n; ++i) {
       const render::Image8& img = frames[static_cast<size_t>(i)];
       const auto t0 = Clock::now();
-      const LineOutput o = tracker.process(tracker::GrayView(img.data.data(), img.width, img.height), i * 0.04);
+      const LineOutput o = tracker.process(image_codec::GrayView(img.data.data(), img.width, img.height), i * 0.04);
       const double dt = seconds_since(t0);
       if (i > 0 && o.state == LineState::tracking) track_s.push_back(dt);
       if (rep == 0 && o.valid) ++tracked;
@@ -81,7 +81,7 @@ void bench_lines(hibre::bench::Report& report) {
   std::vector<double> visp_s;
   for (int rep = 0; rep < 3; ++rep) {
     const auto det = detect_boundary(
-        tracker::GrayView(frames[0].data.data(), frames[0].width, frames[0].height), config());
+        image_codec::GrayView(frames[0].data.data(), frames[0].width, frames[0].height), config());
     if (!det) break;
     vpMe me;
     me.setRange(20);
@@ -108,7 +108,7 @@ void bench_lines(hibre::bench::Report& report) {
   for (int i = 0; i < n; i += 10) {
     const render::Image8& img = frames[static_cast<size_t>(i)];
     const auto t0 = Clock::now();
-    (void)detect_boundary(tracker::GrayView(img.data.data(), img.width, img.height), config());
+    (void)detect_boundary(image_codec::GrayView(img.data.data(), img.width, img.height), config());
     detect_s.push_back(seconds_since(t0));
   }
 

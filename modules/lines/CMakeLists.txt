@@ -11,10 +11,10 @@ target_include_directories(hibre_lines_floor PUBLIC ${PROJECT_SOURCE_DIR}/module
 hibre_warnings(hibre_lines_floor)
 
 add_library(hibre_lines_core STATIC config.cpp boundary.cpp detector.cpp line_tracker.cpp)
-# Included as "lines/<name>.hpp"; the frame view is the tracker's (tracker/gray_view.hpp).
+# Included as "lines/<name>.hpp"; frames are image_codec::GrayView (libs/image_codec).
 target_include_directories(hibre_lines_core PUBLIC ${PROJECT_SOURCE_DIR}/modules)
 target_include_directories(hibre_lines_core SYSTEM PUBLIC ${OpenCV_INCLUDE_DIRS} ${VISP_INCLUDE_DIRS})
-target_link_libraries(hibre_lines_core PUBLIC hibre_lines_floor Eigen3::Eigen opencv_core opencv_imgproc ${VISP_LIBRARIES})
+target_link_libraries(hibre_lines_core PUBLIC hibre_lines_floor hibre_image_codec Eigen3::Eigen opencv_core opencv_imgproc ${VISP_LIBRARIES})
 hibre_warnings(hibre_lines_core)
 
 hibre_gtest(hibre_lines_test
@@ -23,10 +23,10 @@ hibre_gtest(hibre_lines_test
 target_include_directories(hibre_lines_test PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/test)
 target_link_libraries(hibre_lines_test PRIVATE hibre_lines_core hibre_render)
 
-# The module process: the core behind the component runtime. Frames are read
-# with the tracker's frame_problem and GrayView (hibre_tracker_module).
+# The module process: the core behind the component runtime. Frames, raw or
+# PNG, are read as the tracker reads them (hibre_camera_frame, modules/shared).
 add_library(hibre_lines_module STATIC lines_module.cpp)
-target_link_libraries(hibre_lines_module PUBLIC hibre_lines_core hibre_tracker_module hibre_runtime)
+target_link_libraries(hibre_lines_module PUBLIC hibre_lines_core hibre_camera_frame hibre_runtime)
 hibre_warnings(hibre_lines_module)
 
 add_executable(hibre-lines main.cpp)

@@ -11,11 +11,11 @@
 
 #include "lines/config.hpp"
 #include "lines/floor_line.hpp"
-#include "tracker/gray_view.hpp"
+#include "image_codec/gray_view.hpp"
 
 namespace hibre::lines {
 
-using tracker::GrayView;
+using image_codec::GrayView;
 
 // A line in pixels with its frame of reference: the unit normal n = (A, B)
 // toward the wall side, the unit direction t toward the far end (up in the

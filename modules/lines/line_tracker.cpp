@@ -19,7 +19,7 @@ namespace {
 
 // A non-owning vpImage over the frame (vpImage's (array, h, w, false)
 // constructor; the tracker never writes to it).
-vpImage<unsigned char> as_vpimage(const tracker::GrayView& g) {
+vpImage<unsigned char> as_vpimage(const image_codec::GrayView& g) {
   return vpImage<unsigned char>(const_cast<unsigned char*>(g.data), static_cast<unsigned int>(g.height),
                                 static_cast<unsigned int>(g.width), false);
 }
@@ -46,7 +46,7 @@ void LineTracker::reset() {
   me_line_.reset();
 }
 
-bool LineTracker::start_moving_edges(const tracker::GrayView& frame, const Eigen::Vector2d& far,
+bool LineTracker::start_moving_edges(const image_codec::GrayView& frame, const Eigen::Vector2d& far,
                                      const Eigen::Vector2d& near) {
   vpImage<unsigned char> I = as_vpimage(frame);
   auto line = std::make_unique<vpMeLine>();
@@ -65,7 +65,7 @@ bool LineTracker::start_moving_edges(const tracker::GrayView& frame, const Eigen
   return true;
 }
 
-std::string LineTracker::measure(const tracker::GrayView& frame, const PixelLine& line, const Eigen::Vector2d& seed,
+std::string LineTracker::measure(const image_codec::GrayView& frame, const PixelLine& line, const Eigen::Vector2d& seed,
                                  double seed_range, LineOutput& out) {
   const ProbeConfig& pc = config_.probe;
   const TrackConfig& tc = config_.track;
@@ -124,7 +124,7 @@ std::string LineTracker::measure(const tracker::GrayView& frame, const PixelLine
   return "";
 }
 
-std::string LineTracker::track(const tracker::GrayView& frame, LineOutput& out) {
+std::string LineTracker::track(const image_codec::GrayView& frame, LineOutput& out) {
   PixelLine line;
   Eigen::Vector2d seed;
   double range = 0;
@@ -151,7 +151,7 @@ std::string LineTracker::track(const tracker::GrayView& frame, LineOutput& out) 
   return "";
 }
 
-LineOutput LineTracker::detect(const tracker::GrayView& frame) {
+LineOutput LineTracker::detect(const image_codec::GrayView& frame) {
   LineOutput out;
   out.state = state_;
   const std::optional<Detection> det = detect_boundary(frame, config_);
@@ -173,7 +173,7 @@ LineOutput LineTracker::detect(const tracker::GrayView& frame) {
   return m;
 }
 
-LineOutput LineTracker::process(const tracker::GrayView& frame, double stamp_s) {
+LineOutput LineTracker::process(const image_codec::GrayView& frame, double stamp_s) {
   frame.validate("LineTracker::process");
   if (!std::isfinite(stamp_s) || (have_stamp_ && stamp_s <= last_stamp_))
     throw std::invalid_argument("LineTracker::process: stamp " + std::to_string(stamp_s) +

@@ -10,7 +10,7 @@
 
 #include "lines/config.hpp"
 #include "lines/output.hpp"
-#include "tracker/gray_view.hpp"
+#include "image_codec/gray_view.hpp"
 
 class vpMe;
 class vpMeLine;
@@ -27,7 +27,7 @@ class LineTracker {
 
   // One frame. Throws std::invalid_argument (and changes nothing) on a frame
   // GrayView::validate refuses or a stamp that does not increase.
-  LineOutput process(const tracker::GrayView& frame, double stamp_s);
+  LineOutput process(const image_codec::GrayView& frame, double stamp_s);
 
   // Back to detecting (the counters are the caller's).
   void reset();
@@ -36,13 +36,13 @@ class LineTracker {
 
  private:
   // A tracking frame: "" with `out` filled, or why the line is lost.
-  std::string track(const tracker::GrayView& frame, LineOutput& out);
+  std::string track(const image_codec::GrayView& frame, LineOutput& out);
   // A search of the whole frame (detecting or lost); tracking when found.
-  LineOutput detect(const tracker::GrayView& frame);
-  bool start_moving_edges(const tracker::GrayView& frame, const Eigen::Vector2d& far, const Eigen::Vector2d& near);
+  LineOutput detect(const image_codec::GrayView& frame);
+  bool start_moving_edges(const image_codec::GrayView& frame, const Eigen::Vector2d& far, const Eigen::Vector2d& near);
   // Measures the boundary near `line` (from the detector or the moving
   // edges); "" on success, else why not.
-  std::string measure(const tracker::GrayView& frame, const PixelLine& line, const Eigen::Vector2d& seed,
+  std::string measure(const image_codec::GrayView& frame, const PixelLine& line, const Eigen::Vector2d& seed,
                       double seed_range, LineOutput& out);
 
   LineConfig config_;

@@ -4,6 +4,7 @@
 #include <memory>
 #include <stdexcept>
 #include <string>
+#include <vector>
 
 #include <hibre/empty_t.hpp>
 #include <hibre/image_t.hpp>
@@ -13,8 +14,8 @@
 #include "runtime/context.hpp"
 #include "runtime/logging.hpp"
 #include "runtime/one_step.hpp"
-#include "tracker/gray_view.hpp"
-#include "tracker/tracker_module.hpp"  // frame_problem: frames are read as the tracker reads them
+#include "image_codec/gray_view.hpp"
+#include "shared/camera_frame.hpp"
 
 namespace hibre::lines {
 
@@ -57,6 +58,7 @@ struct State {
   int64_t bad_frames = 0;                // since the module started
   hibre::line_t detection;               // the poster of the latest detection (TrackLine's output)
   rt::LogLimiter refusals;               // a broken camera must not flood the log
+  std::vector<uint8_t> pixels;           // a compressed frame, decoded (reused)
 };
 State& shared(rt::Context& ctx) { return ctx.state<State>(); }
 
@@ -100,10 +102,11 @@ void on_period(rt::Context& ctx, const Ports& io) {
     publish(ctx, io, idle);
     return;
   }
-  const std::string problem = tracker::frame_problem(*image, static_cast<int>(io.image_width.get()),
-                                                     static_cast<int>(io.image_height.get()));
-  if (!problem.empty()) return refuse_frame(ctx, problem);
-  const tracker::GrayView view(image->data.data(), image->width, image->height);
+  // Raw or PNG (image_t.format): read as every frame reader reads it.
+  const shared::CameraFrame frame = shared::read_camera_frame(
+      *image, static_cast<int>(io.image_width.get()), static_cast<int>(io.image_height.get()), st.pixels);
+  if (!frame.problem.empty()) return refuse_frame(ctx, frame.problem);
+  const image_codec::GrayView& view = frame.view;
   LineOutput out;
   try {
     out = st.tracker->process(view, static_cast<double>(image->utime) * 1e-6);
@@ -186,7 +189,7 @@ rt::ModuleSpec make_spec() {
       spec.poster<hibre::line_t>("line",
                                  "the wall/floor boundary in the last frame: (rho, theta) normalized, its end points, "
                                  "end_visible with the wall's end, state; once per frame"),
-      spec.input<hibre::image_t>("image", tracker::kDefaultCameraChannel, "camera frames (8-bit gray)"),
+      spec.input<hibre::image_t>("image", shared::kCameraChannel, "camera frames (8-bit gray, raw or PNG)"),
   });
   spec.exception(kNotDetected, "TrackLine: no boundary of the asked side within the timeout");
   spec.exception(kBadRequest, "TrackLine: a side other than left or right, or a bad timeout or contrast");

@@ -14,8 +14,8 @@
 //             image_height, me_range, me_threshold
 //   period    20 ms (each new frame is processed at the first period after it)
 //
-// Frames are read as the tracker reads them (tracker::frame_problem and
-// GrayView); a refused frame is counted in line_t.bad_frames and never stops
+// Frames, raw or PNG, are read as the tracker reads them
+// (shared::read_camera_frame); a refused frame is counted in line_t.bad_frames and never stops
 // the module.
 #include <cstdint>
 

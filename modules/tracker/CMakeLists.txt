@@ -5,7 +5,7 @@ add_library(hibre_tracker_core STATIC config.cpp kalman.cpp blob_finder.cpp dete
 # Included as "tracker/<name>.hpp".
 target_include_directories(hibre_tracker_core PUBLIC ${PROJECT_SOURCE_DIR}/modules)
 target_include_directories(hibre_tracker_core SYSTEM PUBLIC ${OpenCV_INCLUDE_DIRS})
-target_link_libraries(hibre_tracker_core PUBLIC Eigen3::Eigen opencv_core opencv_imgproc)
+target_link_libraries(hibre_tracker_core PUBLIC hibre_image_codec Eigen3::Eigen opencv_core opencv_imgproc)
 hibre_warnings(hibre_tracker_core)
 
 
@@ -17,7 +17,7 @@ target_link_libraries(hibre_tracker_test PRIVATE hibre_tracker_core hibre_render
 
 # The module process: the core behind the component runtime.
 add_library(hibre_tracker_module STATIC tracker_module.cpp)
-target_link_libraries(hibre_tracker_module PUBLIC hibre_tracker_core hibre_runtime hibre_image_codec)
+target_link_libraries(hibre_tracker_module PUBLIC hibre_tracker_core hibre_camera_frame hibre_runtime)
 hibre_warnings(hibre_tracker_module)
 
 add_executable(hibre-tracker main.cpp)

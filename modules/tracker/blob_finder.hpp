@@ -12,10 +12,12 @@
 
 #include <Eigen/Core>
 
-#include "tracker/gray_view.hpp"
+#include "image_codec/gray_view.hpp"
 #include "tracker/output.hpp"
 
 namespace hibre::tracker {
+
+using image_codec::GrayView;  // the frames the core reads (libs/image_codec)
 
 struct Blob {
   Eigen::Vector2d centroid{0, 0};  // darkness-weighted, pixels

@@ -12,9 +12,11 @@
 
 #include "tracker/blob_finder.hpp"
 #include "tracker/config.hpp"
-#include "tracker/gray_view.hpp"
+#include "image_codec/gray_view.hpp"
 
 namespace hibre::tracker {
+
+using image_codec::GrayView;  // the frames the core reads (libs/image_codec)
 
 struct Detection {
   std::array<Blob, 4> dots;  // top-left, top-right, bottom-right, bottom-left in the image

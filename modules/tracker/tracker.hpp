@@ -13,11 +13,13 @@
 #include "tracker/blob_finder.hpp"
 #include "tracker/config.hpp"
 #include "tracker/detector.hpp"
-#include "tracker/gray_view.hpp"
+#include "image_codec/gray_view.hpp"
 #include "tracker/kalman.hpp"
 #include "tracker/output.hpp"
 
 namespace hibre::tracker {
+
+using image_codec::GrayView;  // the frames the core reads (libs/image_codec)
 
 class TargetTracker {
  public:

@@ -8,9 +8,9 @@
 #include <hibre/empty_t.hpp>
 #include <hibre/track_t.hpp>
 
-#include "image_codec/image_codec.hpp"
 #include "runtime/context.hpp"
-#include "tracker/gray_view.hpp"
+#include "shared/camera_frame.hpp"
+#include "image_codec/gray_view.hpp"
 #include "runtime/logging.hpp"
 #include "tracker/tracker.hpp"
 
@@ -49,17 +49,6 @@ hibre::features_t to_message(const TrackerOutput& out, const CameraIntrinsics& c
   m.u0 = camera.u0;
   m.v0 = camera.v0;
   return m;
-}
-
-std::string frame_problem(const hibre::image_t& image, int expected_width, int expected_height) {
-  const std::string dims = std::to_string(image.width) + "x" + std::to_string(image.height);
-  if (image.width <= 0 || image.height <= 0 || image.width > 16384 || image.height > 16384)
-    return "frame dimensions " + dims + " are not usable";
-  if ((expected_width > 0 && image.width != expected_width) ||
-      (expected_height > 0 && image.height != expected_height))
-    return "frame is " + dims + ", expected " + std::to_string(expected_width) + "x" +
-           std::to_string(expected_height) + " (parameters image_width, image_height)";
-  return "";
 }
 
 namespace {
@@ -120,14 +109,11 @@ void on_period(rt::Context& ctx, const Ports& io) {
     publish(ctx, io, idle);
     return;
   }
-  const std::string problem = frame_problem(*image, static_cast<int>(io.image_width.get()),
-                                            static_cast<int>(io.image_height.get()));
-  if (!problem.empty()) return refuse_frame(ctx, problem);
-  // Raw or PNG (image_t.format): the one decoder every frame reader shares.
-  const image_codec::Gray gray = image_codec::decode_gray(
-      image->format, image->data.data(), image->data.size(), image->width, image->height, st.pixels);
-  if (!gray.pixels) return refuse_frame(ctx, gray.problem);
-  const GrayView view(gray.pixels, image->width, image->height);
+  // Raw or PNG (image_t.format): read as every frame reader reads it.
+  const shared::CameraFrame frame = shared::read_camera_frame(
+      *image, static_cast<int>(io.image_width.get()), static_cast<int>(io.image_height.get()), st.pixels);
+  if (!frame.problem.empty()) return refuse_frame(ctx, frame.problem);
+  const GrayView& view = frame.view;
   TrackerOutput out;
   try {
     out = st.tracker->process(view, static_cast<double>(image->utime) * 1e-6);

@@ -27,10 +27,11 @@
 #include "tracker/config.hpp"
 #include "tracker/output.hpp"
 #include "runtime/spec.hpp"
+#include "shared/camera_frame.hpp"
 
 namespace hibre::tracker {
 
-inline const char* const kDefaultCameraChannel = "HIBRE_HW/camera";
+inline const char* const kDefaultCameraChannel = shared::kCameraChannel;
 inline const char* const kNotDetected = "not_detected";  // Track: no detection within its timeout
 
 rt::ModuleSpec make_spec();
@@ -39,11 +40,5 @@ rt::ModuleSpec make_spec();
 // TrackerOutput). Counters are left to the caller.
 hibre::features_t to_message(const TrackerOutput& out, const CameraIntrinsics& camera,
                              int64_t frame_utime);
-
-// Why an image message cannot be a frame for the tracker, or "" when it can:
-// non-positive or too large dimensions, or (when the expected dimensions are
-// > 0) other dimensions than those. Its bytes are checked by their decoder
-// (libs/image_codec: a gray8 size that is not width * height, a bad PNG).
-std::string frame_problem(const hibre::image_t& image, int expected_width, int expected_height);
 
 }  // namespace hibre::tracker

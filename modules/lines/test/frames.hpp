@@ -11,7 +11,7 @@
 #include "render/image8.hpp"
 #include "render/render.hpp"
 #include "render/scene.hpp"
-#include "tracker/gray_view.hpp"
+#include "image_codec/gray_view.hpp"
 
 namespace hibre::lines::test {
 
@@ -35,8 +35,8 @@ struct WallFrame {
 WallFrame render_wall(const render::Scene& scene, const Eigen::Isometry3d& world_T_camera,
                       const render::RenderOptions& options = {});
 
-inline tracker::GrayView view(const render::Image8& img) {
-  return tracker::GrayView(img.data.data(), img.width, img.height);
+inline image_codec::GrayView view(const render::Image8& img) {
+  return image_codec::GrayView(img.data.data(), img.width, img.height);
 }
 
 // The tracker's config for render::Intrinsics{}.

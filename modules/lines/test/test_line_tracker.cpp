@@ -152,8 +152,8 @@ TEST(LineTracker, BadFramesChangeNothing) {
   ASSERT_EQ(tracker.process(view(f.image), 1.0).state, LineState::tracking);
   EXPECT_THROW(tracker.process(view(f.image), 1.0), std::invalid_argument);  // same stamp
   EXPECT_THROW(tracker.process(view(f.image), NAN), std::invalid_argument);
-  EXPECT_THROW(tracker.process(hibre::tracker::GrayView(nullptr, 640, 480), 2.0), std::invalid_argument);
-  EXPECT_THROW(tracker.process(hibre::tracker::GrayView(f.image.data.data(), 640, 480, 100), 2.0), std::invalid_argument);
+  EXPECT_THROW(tracker.process(hibre::image_codec::GrayView(nullptr, 640, 480), 2.0), std::invalid_argument);
+  EXPECT_THROW(tracker.process(hibre::image_codec::GrayView(f.image.data.data(), 640, 480, 100), 2.0), std::invalid_argument);
   EXPECT_EQ(tracker.state(), LineState::tracking);
   EXPECT_TRUE(tracker.process(view(f.image), 2.0).valid);
 }

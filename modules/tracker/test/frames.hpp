@@ -6,7 +6,7 @@
 #include <Eigen/Geometry>
 
 #include "tracker/config.hpp"
-#include "tracker/gray_view.hpp"
+#include "image_codec/gray_view.hpp"
 #include "render/image8.hpp"
 #include "render/render.hpp"
 #include "render/scene.hpp"
@@ -26,7 +26,7 @@ struct TruthFrame {
 TruthFrame render_frame(const render::Scene& scene, const Eigen::Isometry3d& world_T_camera,
                         const render::RenderOptions& options = {});
 
-inline GrayView view(const render::Image8& img) { return GrayView(img.data.data(), img.width, img.height); }
+inline image_codec::GrayView view(const render::Image8& img) { return image_codec::GrayView(img.data.data(), img.width, img.height); }
 
 // Camera intrinsics of render::Intrinsics{} for the tracker.
 TrackerConfig default_config();

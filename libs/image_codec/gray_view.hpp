@@ -1,12 +1,13 @@
 #pragma once
 // A read-only view of an 8-bit gray frame (row-major, `stride` bytes per row):
-// what the tracker core takes, so that it runs on an LCM message's bytes, a
-// cv::Mat, a vpImage or hibre::render::Image8 without a copy.
+// what the trackers' cores (dots, lines) take, so that they run on an LCM
+// message's bytes, a decoded PNG, a cv::Mat, a vpImage or
+// hibre::render::Image8 without a copy.
 #include <cstdint>
 #include <stdexcept>
 #include <string>
 
-namespace hibre::tracker {
+namespace hibre::image_codec {
 
 struct GrayView {
   const uint8_t* data = nullptr;
@@ -34,4 +35,4 @@ struct GrayView {
   }
 };
 
-}  // namespace hibre::tracker
+}  // namespace hibre::image_codec
