@@ -24,6 +24,10 @@ class Context {
   int64_t now_utime() const { return now_utime_; }
   double now_s() const { return static_cast<double>(now_utime_) * 1e-6; }
   double period_s() const { return period_s_; }
+  // The time since the previous step, at most the period: the period in
+  // lockstep and on the wall clock's periods, less for a step that an input
+  // triggered (ModuleSpec::trigger). A rate or acceleration limit counts on it.
+  double step_s() const { return step_s_ < 0 ? period_s_ : step_s_; }
   Parameters& params() { return params_; }
   const Parameters& params() const { return params_; }
 
@@ -39,6 +43,7 @@ class Context {
   // For the runtime.
   void set_time(int64_t utime) { now_utime_ = utime; }
   void set_period(double s) { period_s_ = s; }
+  void set_step(double s) { step_s_ = s; }
   void set_state(std::any s) { state_ = std::move(s); }
 
  private:
@@ -46,6 +51,7 @@ class Context {
   Parameters& params_;
   int64_t now_utime_ = 0;
   double period_s_ = 0;
+  double step_s_ = -1;  // < 0: a period (lockstep, run_period by hand)
   std::any state_;
 };
 

@@ -5,6 +5,7 @@
 
 #include <algorithm>
 #include <chrono>
+#include <cmath>
 #include <csignal>
 #include <cstdlib>
 #include <exception>
@@ -81,7 +82,8 @@ Module::Module(ModuleSpec& spec, Bus& bus, ModuleOptions options)
     const std::string channel = it != options_.remap.end() ? it->second : in.default_channel;
     in.port->clear();
     InputPortBase* port = in.port.get();
-    bus_.subscribe(channel, [this, port](const Message& m) { on_input(*port, m); });
+    const bool triggers = in.triggers;
+    bus_.subscribe(channel, [this, port, triggers](const Message& m) { on_input(*port, triggers, m); });
   }
   if (options_.clock == ClockMode::Sim) {
     bus_.subscribe(kTickChannel, [this](const Message& m) { on_tick(m); });
@@ -123,22 +125,48 @@ void Module::spin_once(int timeout_ms) {
   // posters) is the wall clock, which they document.
   const int64_t now = options_.monotonic_clock();
   if (next_period_mono_ < 0) next_period_mono_ = now;
-  if (now >= next_period_mono_) {
-    run_period(options_.wall_clock());
-    const auto period_us = static_cast<int64_t>(spec_.period_s() * 1e6);
-    next_period_mono_ += period_us;
-    // Fell behind by more than a period: skip the missed ones (counted as overruns).
-    if (next_period_mono_ <= options_.monotonic_clock()) next_period_mono_ = options_.monotonic_clock() + period_us;
-  }
+  if (now >= next_period_mono_ || triggered_) wall_step(now, now < next_period_mono_);
   const int64_t wait_us = next_period_mono_ - options_.monotonic_clock();
   const int wait_ms = static_cast<int>(std::max<int64_t>(0, wait_us) / 1000);
   bus_.handle(std::min(timeout_ms, wait_ms));
+  // A trigger that came during handle() runs the task at once, after the
+  // dispatch (so with the latest of a burst, and never inside a handler).
+  if (triggered_) {
+    const int64_t after = options_.monotonic_clock();
+    wall_step(after, after < next_period_mono_);
+  }
 }
 
-void Module::on_input(InputPortBase& port, const Message& m) {
-  // Lockstep: pending until a tick promotes it (promote_inputs).
-  if (!port.receive(m.data, m.size, options_.clock == ClockMode::Sim, ctx_.now_utime()))
+void Module::wall_step(int64_t now_mono, bool triggered) {
+  // Cleared before the step: a message that comes while it runs (it cannot:
+  // handlers run in bus_.handle(), never inside a step) would trigger the next.
+  triggered_ = false;
+  // Rounded, not truncated: 0.1 s * 1e6 is 99999.99... in doubles.
+  const auto period_us = static_cast<int64_t>(std::llround(spec_.period_s() * 1e6));
+  // The codels' step length: the time since the last step, at most a period.
+  const int64_t since = last_step_mono_ < 0 ? period_us : now_mono - last_step_mono_;
+  ctx_.set_step(std::min(spec_.period_s(), static_cast<double>(std::max<int64_t>(since, 0)) * 1e-6));
+  last_step_mono_ = now_mono;
+  run_period(options_.wall_clock());
+  if (triggered) {
+    // A triggered step starts a new period: the period bounds the time
+    // between two steps (a watchdog still runs when the trigger stops).
+    next_period_mono_ = now_mono + period_us;
+    return;
+  }
+  next_period_mono_ += period_us;
+  // Fell behind by more than a period: skip the missed ones (counted as overruns).
+  if (next_period_mono_ <= options_.monotonic_clock()) next_period_mono_ = options_.monotonic_clock() + period_us;
+}
+
+void Module::on_input(InputPortBase& port, bool triggers, const Message& m) {
+  // Lockstep: pending until a tick promotes it (promote_inputs); a trigger
+  // changes nothing there (the step runs on its period's ticks).
+  const bool sim = options_.clock == ClockMode::Sim;
+  if (!port.receive(m.data, m.size, sim, ctx_.now_utime()))
     ++status_.undecodable;  // a message of the wrong type on an input channel
+  else if (triggers && !sim)
+    triggered_ = true;  // the step runs once this dispatch is over (spin_once), never inside it
 }
 
 // In lockstep, the task of tick T sees exactly the inputs stamped before T:

@@ -97,7 +97,10 @@ class Module {
                       std::vector<uint8_t>& out, bool& handled);
   void publish_status();
   void refresh_activities();
-  void on_input(InputPortBase& port, const Message& m);
+  void on_input(InputPortBase& port, bool triggers, const Message& m);
+  // Wall clock: runs the task now (period due or triggered); the next
+  // period's time after it.
+  void wall_step(int64_t now_mono, bool triggered);
   void promote_inputs(int64_t tick_utime);
   // Runs the spec's on_parameters codel when the parameters changed since.
   void sync_parameters();
@@ -116,6 +119,8 @@ class Module {
   hibre::module_status_t status_{};
   int64_t next_period_utime_ = -1;  // lockstep: module time of the next period
   int64_t next_period_mono_ = -1;   // wall clock: monotonic_utime() of the next period
+  int64_t last_step_mono_ = -1;     // wall clock: monotonic_utime() of the last step
+  bool triggered_ = false;          // wall clock: a trigger input got a message since the last step
   int64_t last_tick_ = -1;
   bool replied_since_ack_ = false;  // the next ack asks for the next step (lockstep)
   int64_t last_status_utime_ = 0;

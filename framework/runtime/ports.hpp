@@ -123,6 +123,7 @@ class Input {
   int64_t skipped() const { return port_->skipped; }
   int64_t stamp_utime() const { return port_->stamp_utime; }
   const std::string& name() const { return port_->name(); }
+  const std::shared_ptr<InputPort<T>>& port() const { return port_; }
 
  private:
   std::shared_ptr<InputPort<T>> port_;

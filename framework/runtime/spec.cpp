@@ -56,6 +56,15 @@ void ModuleSpec::check_new_port(const std::string& name) const {
     spec_bug(name_, "poster, input or output '" + name + "' declared twice");
 }
 
+void ModuleSpec::mark_trigger(const InputPortBase* port, const std::string& name) {
+  for (auto& i : inputs_)
+    if (i.port.get() == port) {
+      i.triggers = true;
+      return;
+    }
+  spec_bug(name_, "trigger '" + name + "' is not an input of this spec");
+}
+
 void ModuleSpec::check() const {
   if (!(period_s_ > 0)) spec_bug(name_, "period must be > 0");
   for (const auto& s : services_) {
@@ -107,6 +116,7 @@ nlohmann::json ModuleSpec::interface_json(const std::string& module_name) const 
     inputs.push_back({{"name", i.name},
                       {"type", i.type},
                       {"channel", i.default_channel},
+                      {"triggers", i.triggers},
                       {"doc", i.doc}});
   json outputs = json::array();
   for (const auto& o : outputs_)
@@ -154,8 +164,8 @@ std::string ModuleSpec::interface_text(const std::string& module_name) const {
   if (!inputs_.empty()) {
     o << "\ninputs (remap with --remap NAME=CHANNEL):\n";
     for (const auto& i : inputs_)
-      o << "  " << i.name << " <- " << i.default_channel << " (" << i.type << "): " << i.doc
-        << "\n";
+      o << "  " << i.name << " <- " << i.default_channel << " (" << i.type << ")"
+        << (i.triggers ? " [triggers the step]" : "") << ": " << i.doc << "\n";
   }
   if (!outputs_.empty()) {
     o << "\noutputs (remap with --remap NAME=CHANNEL):\n";

@@ -71,6 +71,7 @@ struct InputSpec {
   std::string default_channel;
   std::string doc;
   std::shared_ptr<InputPortBase> port;  // decodes and keeps the latest value
+  bool triggers = false;                // a new message runs the task's step at once (wall clock)
 };
 
 class ModuleSpec {
@@ -122,6 +123,19 @@ class ModuleSpec {
     auto port = std::make_shared<InputPort<T>>(name, lcm_type_name<T>());
     inputs_.push_back({std::move(name), lcm_type_name<T>(), std::move(default_channel), std::move(doc), port});
     return Input<T>(port);
+  }
+  // Declares that a new message on `in` runs the task's step (the
+  // every-period codel, then the running activities) at once, as a GenoM3
+  // codel woken by a port update or an rclcpp subscription callback: so a
+  // chain of modules passes a scan on in microseconds, not a period per hop.
+  // Wall clock only: the period stays the upper bound on the time between
+  // two steps (watchdogs), and one step runs at a time (messages that come
+  // during a step trigger one step after it). In lockstep (sim) the step runs
+  // on its period's ticks as without a trigger, so runs stay repeatable.
+  template <class T>
+  ModuleSpec& trigger(const Input<T>& in) {
+    mark_trigger(in.port().get(), in.name());
+    return *this;
   }
   // An output on a fixed channel, sent with Output<T>::send.
   template <class T>
@@ -222,6 +236,7 @@ class ModuleSpec {
  private:
   ServiceSpec& add_service(ServiceSpec s);
   void check_new_port(const std::string& name) const;  // aborts on a duplicate or reserved name
+  void mark_trigger(const InputPortBase* port, const std::string& name);  // aborts unless it is ours
 
   std::string name_;
   std::string doc_;
