@@ -241,6 +241,9 @@ rt::ModuleSpec make_spec() {
       spec.param<double>("max_goal_age_s", 0.3, "an older goal poster is not used (repulse mode)", v::positive()),
   };
   const IO io = std::make_shared<const Ports>(std::move(ports));
+  // A scan is answered when it comes (a step per scan): odometry and goals
+  // are read as they stand then.
+  spec.trigger(io->scan);
   spec.on_parameters([io](rt::Context& ctx) { configure(ctx, *io); });
   spec.exception(kNoOdometry, "no odometry: the robot's pose is unknown")
       .exception(kTimeout, "the goal was not reached within timeout_s");

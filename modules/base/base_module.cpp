@@ -150,7 +150,10 @@ void publish_safety(rt::Context& ctx, const Ports& io, const SafetyVerdict& v) {
 void every_period(rt::Context& ctx, const Ports& io) {
   State& st = base(ctx);
   read_inputs(ctx, io);
-  const PeriodOutput out = st.driver.period(ctx.now_utime(), ctx.period_s());
+  // The acceleration limit counts on the time since the last step (shorter
+  // than a period when a command triggered it); the pan's angle limits on
+  // the period, the longest a command stays in force.
+  const PeriodOutput out = st.driver.period(ctx.now_utime(), ctx.period_s(), ctx.step_s());
   hibre::hw_motors_t m{};
   m.utime = ctx.now_utime();
   m.q_ri = out.motors.q_ri;
@@ -274,6 +277,9 @@ rt::ModuleSpec make_spec() {
       spec.poster<hibre::base_safety_t>("safety",
                                         "the safety layer's state, scale and free distance; every period"),
   });
+  // A command reaches the motors when it comes; the period (10 ms) still
+  // runs the watchdog, the ramps and the odometry when no command comes.
+  spec.trigger(io->command).trigger(io->goal_command);
   spec.exception(kDisabled, "the base is disabled (SetVelocity refused, or ended by Disable)")
       .exception(kLimit, "the requested velocity is beyond the current limits")
       .exception(kStopped, "SetVelocity ended early by Stop");

@@ -152,7 +152,7 @@ void Driver::end_drive(uint64_t token) {
   drive_.reset();
 }
 
-PeriodOutput Driver::period(int64_t now_utime, double dt) {
+PeriodOutput Driver::period(int64_t now_utime, double dt, double since_s) {
   PeriodOutput out;
   if (!enabled_) {
     limiter_.reset();
@@ -192,7 +192,7 @@ PeriodOutput Driver::period(int64_t now_utime, double dt) {
   }
   std::optional<double> pan;
   if (encoders_) pan = encoders_->pan_angle;
-  out.motors = limiter_.step(wanted, pan, dt);
+  out.motors = limiter_.step(wanted, pan, dt, since_s > 0 ? since_s : dt);
   if (drive_ && drive_->phase == DrivePhase::Stopping && limiter_.at_rest())
     drive_->phase = DrivePhase::Finished;
   return out;

@@ -109,8 +109,9 @@ class Driver {
   // Forgets a drive. One still in progress (interrupted, aborted) ends like Stop.
   void end_drive(uint64_t token);
 
-  // One period at module time now_utime, for the next dt seconds.
-  PeriodOutput period(int64_t now_utime, double dt);
+  // One period at module time now_utime, for the next dt seconds (at most),
+  // since_s after the previous one (the acceleration limit's time; <= 0: dt).
+  PeriodOutput period(int64_t now_utime, double dt, double since_s = 0);
 
   const robot::BasePose& pose() const { return odometry_.pose(); }
   const std::optional<EncoderReading>& encoders() const { return encoders_; }

@@ -91,14 +91,22 @@ void Limiter::set_limits(const Limits& limits) {
 
 robot::WheelCommand Limiter::step(const robot::WheelCommand& wanted, std::optional<double> pan,
                                   double dt) {
+  return step(wanted, pan, dt, dt);
+}
+
+robot::WheelCommand Limiter::step(const robot::WheelCommand& wanted, std::optional<double> pan, double dt,
+                                  double since_s) {
   if (!(dt > 0) || !std::isfinite(dt))
     throw std::invalid_argument("base limiter: the period must be finite and > 0, got " + number(dt));
+  if (!(since_s > 0) || !std::isfinite(since_s))
+    throw std::invalid_argument("base limiter: the time since the last step must be finite and > 0, got " +
+                                number(since_s));
   const robot::WheelCommand target =
       finite(wanted) ? clamp_wheel_speed(wanted, limits_.wheel_speed_max) : robot::WheelCommand{};
   // The speed limit is also a hard cap on what is sent: after SetLimits lowered
   // it, the robot slows down at once rather than at the acceleration limit.
   robot::WheelCommand out = clamp_wheel_speed(
-      limit_wheel_step(last_, target, limits_.wheel_accel_max * dt), limits_.wheel_speed_max);
+      limit_wheel_step(last_, target, limits_.wheel_accel_max * since_s), limits_.wheel_speed_max);
   out.q_pl = pan && std::isfinite(*pan) ? limit_pan_rate(target.q_pl, *pan, limits_, dt) : 0.0;
   last_ = out;
   return out;

@@ -66,7 +66,12 @@ class Limiter {
   // or nothing when it is not known yet (then the pan does not move, since its
   // angle limits cannot be enforced). A wanted command that is not finite is
   // taken as a stop. dt must be finite and > 0 (std::invalid_argument).
+  // since_s: the time since the last step, from which the acceleration limit
+  // counts (a step triggered by a command comes sooner than a period); the
+  // pan's angle limits count on dt, the longest the command stays in force.
   robot::WheelCommand step(const robot::WheelCommand& wanted, std::optional<double> pan, double dt);
+  robot::WheelCommand step(const robot::WheelCommand& wanted, std::optional<double> pan, double dt,
+                           double since_s);
 
   // Forgets the last command: the next step starts from rest (an immediate stop).
   void reset() { last_ = {}; }

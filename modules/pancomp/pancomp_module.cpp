@@ -166,6 +166,9 @@ rt::ModuleSpec make_spec() {
       spec.input<hibre::odometry_t>("odometry", kDefaultOdometryChannel, "the base's odometry (the pan angle)"),
       spec.input<hibre::servo_state_t>("servo", kDefaultServoChannel, "the servo's poster (Lambda e, depths)"),
   });
+  // One q^rep per AVOID poster, computed when the poster comes (the scan's
+  // chain to the motors passes through here on the wall clock).
+  spec.trigger(io->avoid);
   spec.on_parameters([io](rt::Context& ctx) { configure(ctx, *io); });
   spec.every_period([io](rt::Context& ctx) { every_period(ctx, *io); });
   return spec;

@@ -19,6 +19,7 @@ namespace {
 constexpr double kPeriodS = 0.025;
 constexpr double kMaxRateHz = 1 / kPeriodS;  // one scan per period at most
 constexpr double kMinRateHz = 1e-3;          // one scan in 1000 s
+constexpr int64_t kNever = INT64_MIN / 4;    // no publication yet: the next sweep goes out
 
 // The module's state. The filter is configured from the parameters by
 // configure(), when they change.
@@ -30,7 +31,7 @@ struct State {
   int64_t scan_laser_utime = 0;
   bool scan_pending = false;  // accepted but not published yet
   int64_t published = 0;
-  int64_t periods_since_publication = INT64_MAX / 2;
+  int64_t published_utime = kNever;  // module time of the last publication
 };
 State& sick(rt::Context& ctx) { return ctx.state<State>(); }
 
@@ -66,7 +67,17 @@ int64_t periods_per_scan(double rate_hz, double period_s) {
   return std::max<int64_t>(1, static_cast<int64_t>(std::ceil(1 / (rate_hz * period_s) - 1e-9)));
 }
 
-void publish(const Ports& io, State& st) {
+// The least time between two publications. The rate counts in time, not in
+// steps: a sweep triggers a step of its own (ModuleSpec::trigger), so on the
+// wall clock steps come more often than periods. Half a period of slack
+// absorbs the sweeps' jitter; in lockstep, where steps are whole periods
+// apart, this is "k periods since the last publication", as before.
+int64_t min_gap_us(const Ports& io, const rt::Context& ctx) {
+  const auto period_us = static_cast<int64_t>(std::llround(ctx.period_s() * 1e6));
+  return periods_per_scan(io.rate_hz.get(), ctx.period_s()) * period_us - period_us / 2;
+}
+
+void publish(const Ports& io, State& st, int64_t now_utime) {
   hibre::scan_t s{};
   s.laser_utime = st.scan_laser_utime;
   s.angle_min = st.scan.angle_min;
@@ -78,13 +89,12 @@ void publish(const Ports& io, State& st) {
   s.n_invalid = static_cast<int16_t>(st.scan.n_invalid);
   io.scan.publish(s);
   ++st.published;
+  st.published_utime = now_utime;
   st.scan_pending = false;
-  st.periods_since_publication = 0;
 }
 
 void every_period(rt::Context& ctx, const Ports& io) {
   State& st = sick(ctx);
-  ++st.periods_since_publication;
   // Taken even when not publishing, so that Start does not publish a stale sweep.
   if (const hibre::hw_laser_t* raw = io.laser.take_new(); raw && st.publishing) {
     if (!st.filter.filter(raw->angle_min, raw->angle_increment, raw->range_max, raw->n, raw->ranges,
@@ -93,9 +103,9 @@ void every_period(rt::Context& ctx, const Ports& io) {
       st.scan_pending = true;
     }
   }
-  if (st.publishing && st.scan_pending &&
-      st.periods_since_publication >= periods_per_scan(io.rate_hz.get(), ctx.period_s()))
-    publish(io, st);
+  // The rate in time, not in steps: a sweep triggers a step of its own.
+  if (st.publishing && st.scan_pending && ctx.now_utime() - st.published_utime >= min_gap_us(io, ctx))
+    publish(io, st, ctx.now_utime());
 }
 
 nlohmann::json statistics(const State& st, const Ports& io) {
@@ -142,11 +152,13 @@ rt::ModuleSpec make_spec() {
       spec.poster<hibre::scan_t>("scan", "the latest validated sweep, when a new one came"),
       spec.input<hibre::hw_laser_t>("laser", kDefaultLaserChannel, "raw sweeps (hardware)"),
   });
+  // A sweep is filtered and published when it comes, not at the next period.
+  spec.trigger(io->laser);
   spec.on_parameters([io](rt::Context& ctx) { configure(ctx, *io); });
   spec.function<Empty, Empty>("Start", "publish scans (the default)",
                               [](rt::Context& ctx, const Empty&, Empty&) {
                                 State& s = sick(ctx);
-                                if (!s.publishing) s.periods_since_publication = INT64_MAX / 2;
+                                if (!s.publishing) s.published_utime = kNever;
                                 s.publishing = true;
                                 return rt::Outcome::Ok();
                               });

@@ -54,6 +54,26 @@ TEST(Limiter, AccelerationRampFromRestKeepsTheCurvatureAndTheRate) {
   EXPECT_EQ(periods, 60);
 }
 
+TEST(Limiter, ATriggeredStepAcceleratesForTheTimeSinceTheLastOne) {
+  // A step that a command triggered 2 ms after the last one may change the
+  // wheels by 2 ms of acceleration, not a period's: the ramp takes as long
+  // in time however often it is stepped.
+  Limiter lim(kLimits);
+  const double since = 0.002;
+  const auto q = lim.step({6, 3, 0}, 0.0, kDt, since);
+  EXPECT_NEAR(q.q_ri, kLimits.wheel_accel_max * since, 1e-12);
+  EXPECT_NEAR(curvature(q), 1.0 / 3.0, 1e-12);  // (6 - 3) / (6 + 3): the arc is kept
+  int steps = 1;
+  while (!(lim.last().q_ri == 6 && lim.last().q_le == 3) && steps < 10000) {
+    lim.step({6, 3, 0}, 0.0, kDt, since);
+    ++steps;
+  }
+  EXPECT_NEAR(steps, 300, 1);  // 0.6 s, as in periods of 10 ms
+  // A time since the last step that is not finite and > 0 is refused.
+  EXPECT_THROW(lim.step({6, 3, 0}, 0.0, kDt, 0.0), std::invalid_argument);
+  EXPECT_THROW(lim.step({6, 3, 0}, 0.0, kDt, std::numeric_limits<double>::quiet_NaN()), std::invalid_argument);
+}
+
 TEST(Limiter, StoppingRampsDownAlongTheCurrentArcAndEndsAtExactlyZero) {
   Limiter lim(kLimits);
   for (int i = 0; i < 100; ++i) lim.step({4, -2, 0}, 0.0, kDt);  // spinning on a tight arc
