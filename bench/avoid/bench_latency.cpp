@@ -225,9 +225,10 @@ void bench_scan_to_motor(Report& report, const LatencyOptions& o) {
               "p99 < 1000 (wall clock; sick, avoid, base as processes)"});
   report.add({"sweep to motor command, p99", quantile(c.to_motor, 0.99), "us", quantile(raw, 0.99), anchor,
               "< 1000"});
-  report.add({"  sweep to scan poster (sick), p50", median(c.to_scan), "us", {}, "", "period 25 ms"});
-  report.add({"  scan to avoid command (avoid), p50", median(c.to_command), "us", {}, "", "period 25 ms"});
-  report.add({"  avoid command to motors (base), p50", median(c.command_to_motor), "us", {}, "", "period 10 ms"});
+  // Each hop is a step that its input triggered (framework/runtime: spec.trigger), not a period.
+  report.add({"  sweep to scan poster (sick), p50", median(c.to_scan), "us", {}, "", "step on the sweep"});
+  report.add({"  scan to avoid command (avoid), p50", median(c.to_command), "us", {}, "", "step on the scan"});
+  report.add({"  avoid command to motors (base), p50", median(c.command_to_motor), "us", {}, "", "step on the command"});
   report.add({"sweeps measured (chained to a motor command)", static_cast<double>(c.to_motor.size()), "sweeps",
               {}, "", ""});
   procs.stop_all();
