@@ -264,45 +264,6 @@ void Module::on_request(const Message& m) {
   handle_builtin_or_service(req);
 }
 
-void Module::handle_builtin_or_service(const hibre::request_t& req) {
-  const std::string& client = req.header.client;
-  const int64_t id = req.header.request_id;
-  std::vector<uint8_t> out;
-  bool handled = false;
-  Outcome o = run_builtin(req.service, req, out, handled);
-  if (!handled) {
-    const ServiceSpec* svc = spec_.find_service(req.service);
-    if (!svc) {
-      o = Outcome::Error(exc::kUnknownService,
-                         "module '" + name_ + "' has no service '" + req.service + "'");
-    } else if (svc->is_activity) {
-      start_activity(req, *svc);
-      return;
-    } else {
-      // A function that declares interrupts (e.g. Stop) ends those activities first.
-      for (size_t i = 0; i < running_.size();) {
-        const auto& victims = svc->interrupt_list;
-        if (std::find(victims.begin(), victims.end(), running_[i].service->name) != victims.end()) {
-          interrupt(running_[i], "interrupted by " + svc->name + " from " + client);
-          running_.erase(running_.begin() + static_cast<long>(i));
-        } else {
-          ++i;
-        }
-      }
-      sync_parameters();
-      try {
-        o = svc->run_function(ctx_, req.payload.data(), req.payload.size(), out);
-      } catch (const std::exception& e) {
-        o = Outcome::Error(exc::kInternal, std::string("function threw: ") + e.what());
-      }
-    }
-  }
-  if (o.ok)
-    reply(client, id, req.service, Reply::DONE, "", "", std::move(out));
-  else
-    reply(client, id, req.service, Reply::ERROR, o.exception, o.message);
-}
-
 void Module::start_activity(const hibre::request_t& req, const ServiceSpec& svc) {
   const std::string& client = req.header.client;
   const int64_t id = req.header.request_id;

@@ -1,7 +1,12 @@
 // The services every module has (ModuleSpec's kBuiltins): Interface,
-// GetParameters, SetParameter and Abort, answered by the Module itself.
+// GetParameters, SetParameter and Abort, answered by the Module itself; and
+// the dispatch of a request to them or to the spec's own services.
+#include <algorithm>
+#include <exception>
+
 #include <hibre/abort_t.hpp>
 #include <hibre/empty_t.hpp>
+#include <hibre/reply_header_t.hpp>
 #include <hibre/set_parameter_t.hpp>
 #include <hibre/text_t.hpp>
 
@@ -64,6 +69,45 @@ Outcome Module::run_builtin(const std::string& service, const hibre::request_t& 
   }
   handled = false;
   return Outcome::Ok();
+}
+
+void Module::handle_builtin_or_service(const hibre::request_t& req) {
+  const std::string& client = req.header.client;
+  const int64_t id = req.header.request_id;
+  std::vector<uint8_t> out;
+  bool handled = false;
+  Outcome o = run_builtin(req.service, req, out, handled);
+  if (!handled) {
+    const ServiceSpec* svc = spec_.find_service(req.service);
+    if (!svc) {
+      o = Outcome::Error(exc::kUnknownService,
+                         "module '" + name_ + "' has no service '" + req.service + "'");
+    } else if (svc->is_activity) {
+      start_activity(req, *svc);
+      return;
+    } else {
+      // A function that declares interrupts (e.g. Stop) ends those activities first.
+      for (size_t i = 0; i < running_.size();) {
+        const auto& victims = svc->interrupt_list;
+        if (std::find(victims.begin(), victims.end(), running_[i].service->name) != victims.end()) {
+          interrupt(running_[i], "interrupted by " + svc->name + " from " + client);
+          running_.erase(running_.begin() + static_cast<long>(i));
+        } else {
+          ++i;
+        }
+      }
+      sync_parameters();
+      try {
+        o = svc->run_function(ctx_, req.payload.data(), req.payload.size(), out);
+      } catch (const std::exception& e) {
+        o = Outcome::Error(exc::kInternal, std::string("function threw: ") + e.what());
+      }
+    }
+  }
+  if (o.ok)
+    reply(client, id, req.service, hibre::reply_header_t::DONE, "", "", std::move(out));
+  else
+    reply(client, id, req.service, hibre::reply_header_t::ERROR, o.exception, o.message);
 }
 
 }  // namespace hibre::rt
