@@ -4,8 +4,14 @@
 # corridor, follows the wall on its left there (the face x = 8.1) along +y,
 # and goes to a place in front of fig05's target on the end wall. Light walls
 # on a dark floor (a clear wall/floor boundary); two posts 0.6 m high (below
-# the camera's line of sight, seen by the laser) stand beside the path, one in
-# each corridor.
+# the camera's line of sight, seen by the laser) stand in the way: the first
+# in the band the first follow-wall sweeps (the robot, 0.6 m wide, holds y = 0
+# at d* = 1 m; the post reaches y = -0.2: AVOID stops it, then pushes it off
+# the line, toward the wall, and the task brings it back), the second between
+# the second corridor's follow-wall and the target (go-to-object goes round
+# it, as in fig12). A post across y = 0 itself is a fixed point of the
+# follow-wall's blend (AVOID in repulse mode opposes the task's speed: the
+# robot stops in front of it until the timeout): see missions/README.md.
 name: nav_fig14
 robot:
   preset: hibre2bis
@@ -19,8 +25,8 @@ walls:
   - {from: [8.05, 10.0], to: [10.7, 10.0], thickness: 0.1, height: 2.5, gray: 210}   # the end wall, with the target
   - {from: [-1.0, -1.6], to: [-1.0, 1.05], thickness: 0.1, height: 2.5, gray: 170}   # behind the start
 circles:
-  - {centre: [3.5, -0.75], radius: 0.2, height: 0.6, gray: 100}
-  - {centre: [9.85, 4.0], radius: 0.2, height: 0.6, gray: 110}
+  - {centre: [3.5, -0.4], radius: 0.2, height: 0.6, gray: 100}    # in the first follow-wall's way
+  - {centre: [8.6, 6.8], radius: 0.2, height: 0.6, gray: 110}     # between follow-wall-2's end and the target
 targets:
   # fig05's target, on the end wall (face y = 9.95), facing -y, its centre at
   # the camera's height: the goal view (s* from 1 m) is fig05's.

@@ -13,11 +13,18 @@ import yaml
 sys.path.insert(0, os.path.join(os.path.dirname(__file__), "..", "vs"))
 from vs_common import read_log, report, run_mission  # noqa: E402
 from vs_common import hibre  # noqa: E402,F401
-from hibre import ground_truth_t, wall_state_t  # noqa: E402
+from hibre import ground_truth_t, servo_state_t, wall_state_t  # noqa: E402
 
 SOURCE = os.environ.get("HIBRE_SOURCE_DIR", os.path.join(os.path.dirname(__file__), "..", ".."))
-# FollowWall's distance counts once settled: this long after the task's first poster.
+# FollowWall's distance counts once settled: at least SETTLE_S after the
+# task's first poster, and at least RECOVER_S after the last period in which
+# AVOID drove with it (the wall poster's `blending`): while AVOID pushes the
+# robot round a post, and while the task brings it back, the distance is
+# AVOID's, not the task's.
 SETTLE_S = 8.0
+RECOVER_S = 6.0
+# A post in a follow-wall's way: AVOID pushes the robot this far off d* at least.
+PUSHED_OFF_M = 0.15
 
 
 def world_walls(world):
@@ -43,12 +50,15 @@ class WallRun:
 
     def __init__(self, out_dir):
         self.truth, self.wall = [], []
+        self.avoided_while_servoing = False  # GotoObject blended AVOID's q^rep in some period
         for channel, _t, data in read_log(os.path.join(out_dir, "run.lcmlog"),
-                                          {"HIBRE_SIM/truth", "HIBRE/servo/wall"}):
+                                          {"HIBRE_SIM/truth", "HIBRE/servo/wall", "HIBRE/servo/servo"}):
             if channel == "HIBRE_SIM/truth":
                 self.truth.append(ground_truth_t.decode(data))
-            else:
+            elif channel == "HIBRE/servo/wall":
                 self.wall.append(wall_state_t.decode(data))
+            elif servo_state_t.decode(data).blending:
+                self.avoided_while_servoing = True
 
     def spans(self, task):
         """(start, end) sim utime of each run of `task` (FollowWall, TurnCorner) in the wall poster."""
@@ -64,6 +74,15 @@ class WallRun:
         if start is not None:
             out.append((start, last))
         return out
+
+
+def assert_in_the_way(test, figures, run):
+    """The posts are in the way, from the log: AVOID pushed a follow-wall at
+    least PUSHED_OFF_M off d* (a post beside the path only brushes the
+    influence distance), and it was active during go-to-object."""
+    test.assertGreaterEqual(figures["pushed_off_m"], PUSHED_OFF_M,
+                            "no follow-wall was pushed off d*: no post in its way")
+    test.assertTrue(run.avoided_while_servoing, "AVOID was never active during go-to-object: no post in its way")
 
 
 def run_walls(test, name, out, d_stars=(1.0, 1.0), tolerance=0.10, world=None, sequence=None, extra=()):
@@ -92,11 +111,23 @@ def run_walls(test, name, out, d_stars=(1.0, 1.0), tolerance=0.10, world=None, s
     walls = world_walls(world or summary["world"])
     follows = run.spans("FollowWall")
     test.assertEqual(len(follows), len(d_stars), "FollowWall tasks in the wall poster")
-    worst, samples = 0.0, 0
+    blended = [s.header.utime for s in run.wall if s.blending and s.task == "FollowWall"]
+    worst, samples, pushed = 0.0, 0, 0.0
     for (start, end), d_star in zip(follows, d_stars):
+        last_blend = None
+        bi = 0
         for t in run.truth:
-            if start + SETTLE_S * 1e6 <= t.utime <= end:
-                worst = max(worst, abs(distance_to_wall(t.x, t.y, walls) - d_star))
+            if not start <= t.utime <= end:
+                continue
+            while bi < len(blended) and blended[bi] <= t.utime:
+                last_blend = blended[bi]
+                bi += 1
+            error = abs(distance_to_wall(t.x, t.y, walls) - d_star)
+            if last_blend is not None and t.utime - last_blend < 0.2e6:
+                pushed = max(pushed, error)  # AVOID is driving now
+            if t.utime >= start + SETTLE_S * 1e6 and (last_blend is None or
+                                                      t.utime - last_blend >= RECOVER_S * 1e6):
+                worst = max(worst, error)
                 samples += 1
     if follows:
         test.assertGreater(samples, 100, "too little settled wall following to judge")
@@ -106,6 +137,7 @@ def run_walls(test, name, out, d_stars=(1.0, 1.0), tolerance=0.10, world=None, s
                "min_clearance_m": round(clearance, 3), "path_length_m": summary["path_length_m"],
                "follow_walls": len(follows), "turns": len(run.spans("TurnCorner")),
                "wall_distance_worst_error_m": round(worst, 3), "settled_samples": samples,
+               "pushed_off_m": round(pushed, 3),
                "blended_periods": sum(1 for s in run.wall if s.blending)}
     report(name + (" --world " + world if world else ""), figures)
     return figures, run
