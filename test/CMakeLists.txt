@@ -54,6 +54,9 @@ hibre_process_test(process.replay.drive_square replay/test_replay_drive_square.p
 hibre_process_test(process.replay.video replay/test_video.py)
 hibre_process_test(process.replay.verify_core replay/test_verify_core.py)
 hibre_process_test(process.replay.verify_loop replay/test_verify_loop.py)
+# Issue 13: frames as PNG in the log, the log filter, peak memory, lcm-logplayer into a tracker.
+hibre_process_test(process.perf.log_frames perf/test_log_frames.py)
+hibre_process_test(process.perf.bench_all perf/test_bench_all.py)
 # Not passing yet: fig13 and nav-field time out wedged against the U's mouth
 # and between posts (AVOID finds no safe command and the servo's share of the
 # blend cannot free it; modules/servo/README.md, "Where the blend stands").

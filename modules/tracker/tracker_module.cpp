@@ -9,7 +9,8 @@
 #include <hibre/track_t.hpp>
 
 #include "runtime/context.hpp"
-#include "tracker/gray_view.hpp"
+#include "shared/camera_frame.hpp"
+#include "image_codec/gray_view.hpp"
 #include "runtime/logging.hpp"
 #include "tracker/tracker.hpp"
 
@@ -50,21 +51,6 @@ hibre::features_t to_message(const TrackerOutput& out, const CameraIntrinsics& c
   return m;
 }
 
-std::string frame_problem(const hibre::image_t& image, int expected_width, int expected_height) {
-  const std::string dims = std::to_string(image.width) + "x" + std::to_string(image.height);
-  if (image.width <= 0 || image.height <= 0 || image.width > 16384 || image.height > 16384)
-    return "frame dimensions " + dims + " are not usable";
-  const int64_t pixels = static_cast<int64_t>(image.width) * image.height;
-  if (image.size != pixels || static_cast<int64_t>(image.data.size()) != pixels)
-    return "frame " + dims + " carries " + std::to_string(image.size) + " bytes, not width * height = " +
-           std::to_string(pixels);
-  if ((expected_width > 0 && image.width != expected_width) ||
-      (expected_height > 0 && image.height != expected_height))
-    return "frame is " + dims + ", expected " + std::to_string(expected_width) + "x" +
-           std::to_string(expected_height) + " (parameters image_width, image_height)";
-  return "";
-}
-
 namespace {
 
 // What the codels share.
@@ -77,6 +63,7 @@ struct State {
   int64_t bad_frames = 0;       // since the module started
   hibre::features_t detection;  // the poster of the latest detection (Track's output)
   rt::LogLimiter refusals;      // a broken camera must not flood the log
+  std::vector<uint8_t> pixels;  // a compressed frame, decoded (reused)
 };
 State& shared(rt::Context& ctx) { return ctx.state<State>(); }
 
@@ -122,10 +109,11 @@ void on_period(rt::Context& ctx, const Ports& io) {
     publish(ctx, io, idle);
     return;
   }
-  const std::string problem = frame_problem(*image, static_cast<int>(io.image_width.get()),
-                                            static_cast<int>(io.image_height.get()));
-  if (!problem.empty()) return refuse_frame(ctx, problem);
-  const GrayView view(image->data.data(), image->width, image->height);
+  // Raw or PNG (image_t.format): read as every frame reader reads it.
+  const shared::CameraFrame frame = shared::read_camera_frame(
+      *image, static_cast<int>(io.image_width.get()), static_cast<int>(io.image_height.get()), st.pixels);
+  if (!frame.problem.empty()) return refuse_frame(ctx, frame.problem);
+  const GrayView& view = frame.view;
   TrackerOutput out;
   try {
     out = st.tracker->process(view, static_cast<double>(image->utime) * 1e-6);
@@ -228,7 +216,7 @@ rt::ModuleSpec make_spec() {
       spec.poster<hibre::features_t>("features",
                                      "the target's points in the last frame (pixels and normalized), validity, "
                                      "quality, status, centre of gravity, state, the frame's stamp; once per frame"),
-      spec.input<hibre::image_t>("image", kDefaultCameraChannel, "camera frames (8-bit gray)"),
+      spec.input<hibre::image_t>("image", kDefaultCameraChannel, "camera frames (8-bit gray, raw or PNG)"),
   });
   spec.exception(kNotDetected, "Track: the target was not detected within the timeout");
   spec.activity<Track>("Track",

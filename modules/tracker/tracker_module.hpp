@@ -3,7 +3,7 @@
 // target tracker core (tracker.hpp) as a GenoM-style module. Its declaration
 // is make_spec() in tracker_module.cpp:
 //
-//   input     image     hibre.image_t     HIBRE_HW/camera (8-bit gray frames)
+//   input     image     hibre.image_t     HIBRE_HW/camera (8-bit gray frames, raw or PNG)
 //   poster    features  hibre.features_t  HIBRE/tracker/features, once per frame processed
 //   services  Track (activity, hibre.track_t -> hibre.features_t): start tracking the
 //               target; DONE at its first detection (tracking goes on), not_detected
@@ -27,10 +27,11 @@
 #include "tracker/config.hpp"
 #include "tracker/output.hpp"
 #include "runtime/spec.hpp"
+#include "shared/camera_frame.hpp"
 
 namespace hibre::tracker {
 
-inline const char* const kDefaultCameraChannel = "HIBRE_HW/camera";
+inline const char* const kDefaultCameraChannel = shared::kCameraChannel;
 inline const char* const kNotDetected = "not_detected";  // Track: no detection within its timeout
 
 rt::ModuleSpec make_spec();
@@ -39,10 +40,5 @@ rt::ModuleSpec make_spec();
 // TrackerOutput). Counters are left to the caller.
 hibre::features_t to_message(const TrackerOutput& out, const CameraIntrinsics& camera,
                              int64_t frame_utime);
-
-// Why an image message cannot be a frame for the tracker, or "" when it can:
-// non-positive or too large dimensions, size != width * height, or (when the
-// expected dimensions are > 0) other dimensions than those.
-std::string frame_problem(const hibre::image_t& image, int expected_width, int expected_height);
 
 }  // namespace hibre::tracker

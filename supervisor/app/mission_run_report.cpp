@@ -93,11 +93,16 @@ int MissionRun::write_summary() {
     r.state = launcher::to_string(p.state);
     r.last_exit = p.last_exit ? p.last_exit->describe() : "";
     r.log = fs::path(p.output_path).filename().string();
+    r.peak_rss_kb = p.peak_rss_kb;
     in.modules.push_back(std::move(r));
   }
   in.log_file = "run.lcmlog";
   in.log_events = recorder_->events();
   in.log_channels = recorder_->channels();
+  std::error_code size_error;  // the file as written (LCM's event headers included)
+  const auto log_size = fs::file_size(fs::path(config_.out_dir) / "run.lcmlog", size_error);
+  in.log_bytes = size_error ? recorder_->bytes() : static_cast<int64_t>(log_size);
+  if (!recorder_->filter().empty()) in.log_filter = recorder_->filter().to_json();
   if (recorder_->failed()) {
     in.log_error = "writing it failed (" + recorder_->error() + ")";
     in.log_lost = recorder_->lost();
