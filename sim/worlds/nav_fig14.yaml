@@ -11,7 +11,7 @@
 # the second corridor's follow-wall and the target (go-to-object goes round
 # it, as in fig12). A post across y = 0 itself is a fixed point of the
 # follow-wall's blend (AVOID in repulse mode opposes the task's speed: the
-# robot stops in front of it until the timeout): see missions/README.md.
+# robot stops in front of it until the timeout): modules/servo/README.md.
 name: nav_fig14
 robot:
   preset: hibre2bis

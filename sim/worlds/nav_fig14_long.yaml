@@ -1,6 +1,7 @@
 # A --world variant of nav_fig14 (supervisor/missions/fig14.yaml runs on it
 # unchanged): both legs of the L longer (the corner at (11.1, 1.0), the end
-# wall at y = 12), the posts elsewhere (the first larger and further on).
+# wall at y = 12), the posts elsewhere: the first in the first follow-wall's
+# way further on, the second between follow-wall-2's end and the target.
 name: nav_fig14_long
 robot:
   preset: hibre2bis
@@ -14,8 +15,8 @@ walls:
   - {from: [11.05, 12.0], to: [13.7, 12.0], thickness: 0.1, height: 2.5, gray: 210}   # the end wall, with the target
   - {from: [-1.0, -1.6], to: [-1.0, 1.05], thickness: 0.1, height: 2.5, gray: 170}   # behind the start
 circles:
-  - {centre: [6.0, -0.8], radius: 0.25, height: 0.6, gray: 100}
-  - {centre: [12.9, 5.0], radius: 0.2, height: 0.6, gray: 110}
+  - {centre: [5.0, -0.4], radius: 0.2, height: 0.6, gray: 100}     # in the first follow-wall's way
+  - {centre: [11.6, 8.8], radius: 0.2, height: 0.6, gray: 110}    # between follow-wall-2's end and the target
 targets:
   # fig05's target, on the end wall (face y = 11.95), facing -y, its centre at
   # the camera's height: the goal view (s* from 1 m) is fig05's.

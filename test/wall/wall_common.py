@@ -18,11 +18,16 @@ from hibre import ground_truth_t, servo_state_t, wall_state_t  # noqa: E402
 SOURCE = os.environ.get("HIBRE_SOURCE_DIR", os.path.join(os.path.dirname(__file__), "..", ".."))
 # FollowWall's distance counts once settled: at least SETTLE_S after the
 # task's first poster, and at least RECOVER_S after the last period in which
-# AVOID drove with it (the wall poster's `blending`): while AVOID pushes the
-# robot round a post, and while the task brings it back, the distance is
-# AVOID's, not the task's.
+# AVOID drove with it (the wall poster's `blending`, with AVOID's weight 1 -
+# mu at least DRIVE_SHARE): while AVOID pushes the robot round a post, and
+# while the task brings it back, the distance is AVOID's, not the task's.
+# Below DRIVE_SHARE AVOID only leans on the task (mu_max = 0.95 leaves it
+# 0.05 whenever anything is within its influence distance, e.g. a wall 0.5 m
+# beside the robot all along wall-doorway's corridor): the distance is the
+# task's, and counts.
 SETTLE_S = 8.0
 RECOVER_S = 6.0
+DRIVE_SHARE = 0.10
 # A post in a follow-wall's way: AVOID pushes the robot this far off d* at least.
 PUSHED_OFF_M = 0.15
 
@@ -111,7 +116,8 @@ def run_walls(test, name, out, d_stars=(1.0, 1.0), tolerance=0.10, world=None, s
     walls = world_walls(world or summary["world"])
     follows = run.spans("FollowWall")
     test.assertEqual(len(follows), len(d_stars), "FollowWall tasks in the wall poster")
-    blended = [s.header.utime for s in run.wall if s.blending and s.task == "FollowWall"]
+    blended = [s.header.utime for s in run.wall
+               if s.blending and 1 - s.mu >= DRIVE_SHARE and s.task == "FollowWall"]
     worst, samples, pushed = 0.0, 0, 0.0
     for (start, end), d_star in zip(follows, d_stars):
         last_blend = None
