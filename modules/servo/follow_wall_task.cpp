@@ -16,9 +16,9 @@ namespace hibre::servo {
 
 namespace {
 
-class FollowWall : public rt::Activity<hibre::follow_wall_t, hibre::wall_result_t> {
+class FollowWall : public LineTask<hibre::follow_wall_t> {
  public:
-  explicit FollowWall(WallIOPtr io) : core_(std::move(io), "FollowWall") {}
+  explicit FollowWall(WallIOPtr io) : LineTask(std::move(io), "FollowWall") {}
 
   rt::Outcome start(rt::Context& ctx) override {
     try {
@@ -40,18 +40,8 @@ class FollowWall : public rt::Activity<hibre::follow_wall_t, hibre::wall_result_
     return rt::Outcome::Ok();
   }
 
-  // A core's std::invalid_argument (an input no check foresaw) ends the
-  // task with an exception, never the module.
-  rt::Step step(rt::Context& ctx) override {
-    try {
-      return period(ctx);
-    } catch (const std::invalid_argument& e) {
-      return finish(ctx, "failed", rt::Step::Fail(kLineLost, std::string("unusable input: ") + e.what()));
-    }
-  }
-
  private:
-  rt::Step period(rt::Context& ctx) {
+  rt::Step period(rt::Context& ctx) override {
     const double elapsed = core_.elapsed(ctx);
     if (elapsed >= task_.timeout_s)
       return finish(ctx, "failed", rt::Step::Fail(kTimeout, "still following after " + format(task_.timeout_s) +
@@ -146,13 +136,9 @@ class FollowWall : public rt::Activity<hibre::follow_wall_t, hibre::wall_result_
 
 
  public:
-  void stop(rt::Context& ctx) override { core_.stop(ctx); }
   std::string state() const override { return following_ ? "following" : "acquiring"; }
 
  private:
-  rt::Step finish(rt::Context& ctx, const char* state, rt::Step how) { return core_.end(ctx, state, how, output); }
-
-  WallTaskCore core_;
   FollowWallTask task_;
   ImageLine s_star_;
   Eigen::Vector3d twist_{0, 0, 0};

@@ -28,9 +28,9 @@ constexpr double kCornerMoveMax = 0.5;
 // The next line is at least this share of the radius away, on the turn's side.
 constexpr double kMinLineDistanceShare = 0.5;
 
-class TurnCorner : public rt::Activity<hibre::turn_corner_t, hibre::wall_result_t> {
+class TurnCorner : public LineTask<hibre::turn_corner_t> {
  public:
-  explicit TurnCorner(WallIOPtr io) : core_(std::move(io), "TurnCorner") {}
+  explicit TurnCorner(WallIOPtr io) : LineTask(std::move(io), "TurnCorner") {}
 
   rt::Outcome start(rt::Context& ctx) override {
     const std::string problem = core_.start(ctx);
@@ -44,18 +44,8 @@ class TurnCorner : public rt::Activity<hibre::turn_corner_t, hibre::wall_result_
     return rt::Outcome::Ok();
   }
 
-  // A core's std::invalid_argument (an input no check foresaw) ends the
-  // task with an exception, never the module.
-  rt::Step step(rt::Context& ctx) override {
-    try {
-      return period(ctx);
-    } catch (const std::invalid_argument& e) {
-      return finish(ctx, "failed", rt::Step::Fail(kLineLost, std::string("unusable input: ") + e.what()));
-    }
-  }
-
  private:
-  rt::Step period(rt::Context& ctx) {
+  rt::Step period(rt::Context& ctx) override {
     const double elapsed = core_.elapsed(ctx);
     if (elapsed >= task_.timeout_s)
       return finish(ctx, "failed", rt::Step::Fail(kTimeout, "still turning after " + format(task_.timeout_s) + " s"));
@@ -127,7 +117,6 @@ class TurnCorner : public rt::Activity<hibre::turn_corner_t, hibre::wall_result_
 
 
  public:
-  void stop(rt::Context& ctx) override { core_.stop(ctx); }
   std::string state() const override { return planned_ ? to_string(state_.phase) : "acquiring"; }
 
  private:
@@ -154,9 +143,6 @@ class TurnCorner : public rt::Activity<hibre::turn_corner_t, hibre::wall_result_
     return "";
   }
 
-  rt::Step finish(rt::Context& ctx, const char* state, rt::Step how) { return core_.end(ctx, state, how, output); }
-
-  WallTaskCore core_;
   TurnCornerTask task_;
   CornerPlan plan_;
   TurnState state_;

@@ -6,6 +6,7 @@
 #include <deque>
 #include <memory>
 #include <optional>
+#include <stdexcept>
 #include <string>
 
 #include <Eigen/Core>
@@ -102,6 +103,33 @@ class WallTaskCore {
   double covered_ = 0, turned_ = 0;
   std::string line_problem_;
   int64_t periods_ = 0;
+};
+
+// The activity of a line task (FollowWall, TurnCorner): the shared core, the
+// end, the stop, and a core's std::invalid_argument (an input no check
+// foresaw) ending the task with an exception, never the module. Each task
+// writes its period().
+template <class Input>
+class LineTask : public rt::Activity<Input, hibre::wall_result_t> {
+ public:
+  LineTask(WallIOPtr io, const char* task) : core_(std::move(io), task) {}
+
+  rt::Step step(rt::Context& ctx) override {
+    try {
+      return period(ctx);
+    } catch (const std::invalid_argument& e) {
+      return finish(ctx, "failed", rt::Step::Fail(kLineLost, std::string("unusable input: ") + e.what()));
+    }
+  }
+  void stop(rt::Context& ctx) override { core_.stop(ctx); }
+
+ protected:
+  virtual rt::Step period(rt::Context& ctx) = 0;
+  rt::Step finish(rt::Context& ctx, const char* state, rt::Step how) {
+    return core_.end(ctx, state, how, this->output);
+  }
+
+  WallTaskCore core_;
 };
 
 // Each declares its activity (follow_wall_task.cpp, turn_corner_task.cpp).

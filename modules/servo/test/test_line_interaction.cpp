@@ -12,23 +12,13 @@
 #include <visp3/core/vpLine.h>
 #include <visp3/visual_features/vpFeatureLine.h>
 
+#include "robot/geometry_yaml.hpp"
 #include "robot/kinematics.hpp"
 #include "servo/line_interaction.hpp"
 #include "visp_oracle.hpp"
 
 namespace hibre::servo {
 namespace {
-
-robot::Geometry hibre2bis() {
-  robot::Geometry g;
-  g.wheel_radius = 0.1;
-  g.half_axle = 0.25;
-  g.pan_axis_forward = 0.15;
-  g.camera_forward = 0.10;
-  g.camera_left = 0.0;
-  g.camera_height = 1.05;
-  return g;
-}
 
 vpHomogeneousMatrix camera_M_base(const robot::Geometry& g, double pan) {
   const Eigen::Matrix4d m = robot::base_T_camera(g, pan).inverse().matrix();
@@ -59,8 +49,8 @@ std::vector<Case> cases() {
 }
 
 TEST(LineInteraction, ProjectionMatchesVpLine) {
-  for (const robot::Geometry& g : {hibre2bis(), [] {
-         robot::Geometry o = hibre2bis();
+  for (const robot::Geometry& g : {robot::load_preset("hibre2bis"), [] {
+         robot::Geometry o = robot::load_preset("hibre2bis");
          o.camera_left = 0.07;
          return o;
        }()}) {
@@ -80,7 +70,7 @@ TEST(LineInteraction, ProjectionMatchesVpLine) {
 }
 
 TEST(LineInteraction, MatchesVpFeatureLine) {
-  const robot::Geometry g = hibre2bis();
+  const robot::Geometry g = robot::load_preset("hibre2bis");
   for (const Case& c : cases()) {
     const ImageLine s = project_floor_line(g, c.pan, c.p, c.d);
     const CameraPlane P = floor_plane(g, c.pan);
@@ -98,7 +88,7 @@ TEST(LineInteraction, MatchesVpFeatureLine) {
 }
 
 TEST(LineInteraction, FloorPlaneIsTheCameraHeightBelow) {
-  const robot::Geometry g = hibre2bis();
+  const robot::Geometry g = robot::load_preset("hibre2bis");
   for (double pan : {-1.0, 0.0, 0.7}) {
     const CameraPlane P = floor_plane(g, pan);
     // The optical axis is level: the floor is y = height (y down), whatever the pan.
@@ -113,7 +103,7 @@ TEST(LineInteraction, FloorPlaneIsTheCameraHeightBelow) {
 // twist (v, omega, pan_rate): central differences of its projection from
 // the moved camera against line_task_jacobian * twist.
 TEST(LineInteraction, TaskJacobianPredictsTheLineMotion) {
-  const robot::Geometry g = hibre2bis();
+  const robot::Geometry g = robot::load_preset("hibre2bis");
   std::mt19937 rng(12);
   std::uniform_real_distribution<double> u(-1, 1);
   const double dt = 1e-6;
@@ -138,7 +128,7 @@ TEST(LineInteraction, TaskJacobianPredictsTheLineMotion) {
 }
 
 TEST(LineInteraction, BackProjectionInvertsTheProjection) {
-  const robot::Geometry g = hibre2bis();
+  const robot::Geometry g = robot::load_preset("hibre2bis");
   for (const Case& c : cases()) {
     const ImageLine s = project_floor_line(g, c.pan, c.p, c.d);
     const auto f = floor_line_of(g, c.pan, s);
@@ -161,7 +151,7 @@ TEST(LineInteraction, BackProjectionInvertsTheProjection) {
 TEST(LineInteraction, RefusesUnusableInput) {
   EXPECT_THROW(line_interaction({0.1, 0.2}, {0, 1, 0, 0}), std::invalid_argument);
   EXPECT_THROW(line_interaction({NAN, 0.2}, {0, 1, 0, -1}), std::invalid_argument);
-  const robot::Geometry g = hibre2bis();
+  const robot::Geometry g = robot::load_preset("hibre2bis");
   EXPECT_THROW(project_floor_line(g, 0, {1, 1}, {0, 0}), std::invalid_argument);
 }
 

@@ -7,18 +7,11 @@
 
 #include <gtest/gtest.h>
 
+#include "robot/geometry_yaml.hpp"
 #include "servo/turn_corner.hpp"
 
 namespace hibre::servo {
 namespace {
-
-robot::Geometry hibre2bis() {
-  robot::Geometry g;
-  g.pan_axis_forward = 0.15;
-  g.camera_forward = 0.10;
-  g.camera_height = 1.05;
-  return g;
-}
 
 struct TurnRun {
   double min_distance = 1e9, max_distance = 0;  // from K, on the arc
@@ -28,7 +21,7 @@ struct TurnRun {
 };
 
 TurnRun drive(const CornerPlan& plan, Eigen::Vector3d pose, double seconds) {
-  const robot::Geometry g = hibre2bis();
+  const robot::Geometry g = robot::load_preset("hibre2bis");
   TurnOptions o;
   TurnState st;
   TurnRun run;

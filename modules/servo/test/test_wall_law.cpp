@@ -7,19 +7,12 @@
 
 #include <gtest/gtest.h>
 
+#include "robot/geometry_yaml.hpp"
 #include "robot/kinematics.hpp"
 #include "servo/wall_law.hpp"
 
 namespace hibre::servo {
 namespace {
-
-robot::Geometry hibre2bis() {
-  robot::Geometry g;
-  g.pan_axis_forward = 0.15;
-  g.camera_forward = 0.10;
-  g.camera_height = 1.05;
-  return g;
-}
 
 // The wall face y = wall_y (world), seen from the pose.
 ImageLine seen(const robot::Geometry& g, const Eigen::Vector3d& pose, double pan, double wall_y) {
@@ -30,7 +23,7 @@ ImageLine seen(const robot::Geometry& g, const Eigen::Vector3d& pose, double pan
 }
 
 TEST(WallLaw, GoalIsTheWallAtTheSetDistance) {
-  const robot::Geometry g = hibre2bis();
+  const robot::Geometry g = robot::load_preset("hibre2bis");
   const ImageLine s = wall_line_goal(g, WallSide::left, 1.0, 0.8);
   const auto f = floor_line_of(g, 0.8, s);
   ASSERT_TRUE(f.has_value());
@@ -45,7 +38,7 @@ TEST(WallLaw, GoalIsTheWallAtTheSetDistance) {
 }
 
 TEST(WallLaw, OnePeriodIsTheFeedForwardLaw) {
-  const robot::Geometry g = hibre2bis();
+  const robot::Geometry g = robot::load_preset("hibre2bis");
   FollowWallInput in;
   in.s_star = wall_line_goal(g, WallSide::left, 1.0, 0.8);
   in.s = seen(g, {0.0, -0.2, 0.1}, 0.7, 1.0);
@@ -74,7 +67,7 @@ TEST(WallLaw, OnePeriodIsTheFeedForwardLaw) {
 }
 
 TEST(WallLaw, RefusesBadInput) {
-  const robot::Geometry g = hibre2bis();
+  const robot::Geometry g = robot::load_preset("hibre2bis");
   FollowWallInput in;
   in.s_star = wall_line_goal(g, WallSide::left, 1.0, 0.8);
   in.s = {NAN, 0};
@@ -91,7 +84,7 @@ struct LoopCase {
 
 // 40 s at 0.3 m/s from 0.3 m off the set distance and 0.15 rad off parallel.
 TEST(WallLaw, ClosedLoopSettlesOnTheWall) {
-  const robot::Geometry g = hibre2bis();
+  const robot::Geometry g = robot::load_preset("hibre2bis");
   const double d_star = 1.0, dt = 0.05;
   for (const LoopCase& c : {LoopCase{WallSide::left, 0.8, -0.3, 0.15, 0.7},
                             LoopCase{WallSide::left, 0.6, 0.25, -0.1, 0.8},
