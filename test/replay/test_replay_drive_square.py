@@ -137,6 +137,9 @@ class RunPlots(unittest.TestCase):
         r = rc.hibre("run", mission, "--out", failed, "--no-progress", "--dead-after", "5")
         self.assertEqual(r.returncode, 1, r.stdout + r.stderr)
         self.assertTrue(os.path.isfile(os.path.join(failed, "plots", "speeds.png")))
+        # The last line says where the plots are (the supervisor has said where the log and summary are).
+        self.assertIn(f"hibre: plots {os.path.join(failed, 'plots')} (", r.stderr)
+        self.assertIn("speeds", r.stderr.splitlines()[-1])
         unplotted = os.path.join(OUT, "unplotted")
         r = rc.hibre("run", mission, "--out", unplotted, "--no-progress", "--no-plot", "--dead-after", "5")
         self.assertEqual(r.returncode, 1, r.stdout + r.stderr)

@@ -47,6 +47,11 @@ class Fig14Replay(unittest.TestCase):
             follow = [d for d, t in zip(wall["distance_m"], wall["task"]) if t == "FollowWall"]
             self.assertGreater(len(follow), 100)
             self.assertIn("TurnCorner", wall["task"])
+            # The path figure marks where each servo task began: Fig. 14's sequence.
+            with open(os.path.join(plots, "figures.json")) as f:
+                starts = json.load(f)["runs"][0]["task_starts"]
+            self.assertEqual([s["task"] for s in starts], ["FollowWall", "TurnCorner", "FollowWall", "GotoObject"])
+            self.assertEqual([s["t"] for s in starts], sorted(s["t"] for s in starts))
 
 
 if __name__ == "__main__":

@@ -1,16 +1,19 @@
 """hibre plot LOG: the paper's figures from a run's log, as PNG and SVG.
 
-path     the robot's path with the obstacles, the target and the start (Figs. 2, 12-14 left)
+path     the robot's path with the obstacles, the target and the start (Figs. 2, 12-14 left);
+         where AVOID drove with the task and where each servo task began
 image    the feature trajectories in the image plane, its border, the desired points (Figs. 1, 2, 4, 5 right)
 gains    each lambda_i, and mu once the servo blends, over time (Fig. 3 right)
 speeds   linear and angular speeds, and the wheel speeds against their limit (Fig. 15B)
-wall     the line tasks (follow-wall, turn-corner; Fig. 14): the wall's distance and the
-         base's angle to it as the servo sees them, the line's error, where AVOID blended in
+wall     the line tasks (follow-wall, turn-corner; Fig. 14): the wall's distance (against
+         each follow-wall's d*) and the base's angle to it as the servo sees them, the line's
+         error, where AVOID blended in
          (only for runs that have them)
 
 Marks show where features were lost (and where avoid was active). figures.json
 holds the plotted series. `--compare LOG LOG...` overlays several runs."""
 import argparse
+import bisect
 import json
 import os
 import sys
@@ -32,9 +35,28 @@ def _save(fig, out, name, written):
         written.append(path)
 
 
-def _path(ax, d, color, label):
+def _at(ts, t):
+    """Index of the first sample at or after t (the last if none)."""
+    return min(bisect.bisect_left(ts, t), len(ts) - 1)
+
+
+def _path(ax, d, color, label, several):
     xs, ys = d.truth.column("x"), d.truth.column("y")
     ax.plot(xs, ys, color=color, lw=1.5, label=label)
+    if xs and not several:
+        # Where AVOID drove with the task (Figs. 12-14: the robot goes round the obstacles there).
+        near = set(_at(d.truth.t, t) for t in rundata.avoid_times(d))
+        spans = _spans(d.truth.t, [i in near or (i + 1) in near for i in range(len(xs))])
+        for k, (a, b) in enumerate(spans):
+            i, j = _at(d.truth.t, a), _at(d.truth.t, b) + 1
+            ax.plot(xs[i:j], ys[i:j], color="tab:orange", lw=3.5, alpha=0.6, solid_capstyle="round",
+                    label="AVOID blended in" if k == 0 else None)
+        # Where each task began (Fig. 14: follow a wall, turn the corner, follow a wall, go to the target).
+        for k, (t, name) in enumerate(rundata.task_starts(d)):
+            i = _at(d.truth.t, t)
+            ax.plot(xs[i], ys[i], "|", color="k", ms=12, mew=1.5, label="a task begins" if k == 0 else None)
+            ax.annotate(f"{k + 1}: {name}", (xs[i], ys[i]), textcoords="offset points", xytext=(4, -10),
+                        fontsize=7)
     lost = set(rundata.lost_times(d))
     marks = [(x, y) for t, x, y in zip(d.truth.t, xs, ys) if t in lost]
     if marks:
@@ -118,28 +140,37 @@ def _spans(ts, flags):
     return spans
 
 
-def _wall(axes, d, color, label, several):
+def _wall(axes, d, color, label, several, d_stars):
     ax_d, ax_a, ax_e = axes
     ts, rows = d.wall.t, d.wall.rows
-    # The wall's distance and angle are FollowWall's (TurnCorner steers on a
-    # path round the corner): gaps elsewhere.
+    # The wall's distance, angle and the line's error are FollowWall's
+    # (TurnCorner steers on a path round the corner, on no line error): gaps
+    # elsewhere.
     nan = float("nan")
     follow = [r["task"] == "FollowWall" and r["state"] == "following" for r in rows]
     ax_d.plot(ts, [r["wall_distance_m"] if f else nan for r, f in zip(rows, follow)], color=color, lw=1,
               label=label)
     ax_a.plot(ts, [r["wall_angle"] if f else nan for r, f in zip(rows, follow)], color=color, lw=1, label=label)
-    ax_e.plot(ts, [r["e"][0] for r in rows], color=color if several else "C0", lw=1,
+    ax_e.plot(ts, [r["e"][0] if f else nan for r, f in zip(rows, follow)], color=color if several else "C0", lw=1,
               label=f"{label}: rho" if several else "e_rho")
-    ax_e.plot(ts, [r["e"][1] for r in rows], color=color if several else "C1", lw=1, ls="--",
-              label=f"{label}: theta" if several else "e_theta (rad)")
+    ax_e.plot(ts, [r["e"][1] if f else nan for r, f in zip(rows, follow)], color=color if several else "C1", lw=1,
+              ls="--", label=f"{label}: theta" if several else "e_theta (rad)")
     if several:
         return
+    # Each FollowWall's d* (the mission's wall_distance_m) and the issue's +-0.10 m about it.
+    for k, ((a, b), d_star) in enumerate(zip(_spans(ts, follow), d_stars)):
+        if isinstance(d_star, (int, float)):
+            ax_d.hlines(d_star, a, b, color="k", lw=1, ls="--", label="d*" if k == 0 else None)
+            ax_d.fill_between([a, b], d_star - 0.10, d_star + 0.10, color="0.5", alpha=0.12, lw=0,
+                              label="d* +- 0.10 m" if k == 0 else None)
     for k, (a, b) in enumerate(_spans(ts, [r["blending"] for r in rows])):
         for ax in axes:
             ax.axvspan(a, b, color="tab:orange", alpha=0.15, label="AVOID blended in" if k == 0 and ax is ax_d else None)
-    # Where each task (and TurnCorner's phase) begins.
+    # Where each task (and TurnCorner's phase) begins; a task's end is the next one's start.
     last = None
     for t, r in zip(ts, rows):
+        if r["state"] in ("done", "failed", "stopped"):
+            continue
         name = r["task"] if r["task"] != "TurnCorner" else f"TurnCorner: {r['state']}"
         if name != last:
             ax_d.axvline(t, color="0.5", lw=0.7, ls=":")
@@ -156,7 +187,7 @@ def draw_all(runs, contexts, out):
     fig, ax = plt.subplots(figsize=(7, 5.5))
     draw.world_top_view(ax, contexts[0]["world"])
     for d, c in zip(runs, colors):
-        _path(ax, d, c, d.name)
+        _path(ax, d, c, d.name, several)
     ax.set_title("path (ground truth)")
     _legend(ax)
     _save(fig, out, "path", written)
@@ -195,9 +226,9 @@ def draw_all(runs, contexts, out):
 
     if any(d.wall.rows for d in runs):
         fig, axes = plt.subplots(3, 1, figsize=(8, 8), sharex=True)
-        for d, c in zip(runs, colors):
+        for d, c, ctx in zip(runs, colors, contexts):
             if d.wall.rows:
-                _wall(axes, d, c, d.name, several)
+                _wall(axes, d, c, d.name, several, ctx.get("wall_distances", []))
         axes[0].set_ylabel("wall distance (m)")
         axes[1].set_ylabel("angle to the wall (rad)")
         axes[2].set_ylabel("line error")
@@ -218,7 +249,8 @@ def figures_json(runs, out):
                      "features_lost_t": rundata.lost_times(d),
                      "desired_px": rundata.desired_points(d),
                      "wall": {"t": d.wall.t, "distance_m": d.wall.column("wall_distance_m"),
-                              "task": d.wall.column("task"), "blending": d.wall.column("blending")}}
+                              "task": d.wall.column("task"), "blending": d.wall.column("blending")},
+                     "task_starts": [{"t": t, "task": name} for t, name in rundata.task_starts(d)]}
                     for d in runs]}
     path = os.path.join(out, "figures.json")
     with open(path, "w") as f:

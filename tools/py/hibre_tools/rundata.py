@@ -49,7 +49,8 @@ def row_of(channel, m):
     if channel == SERVO:
         # mu (eq. 11-12) and avoid's activity once the servo blends; absent before.
         return {"lambdas": list(m.lambdas), "mu": getattr(m, "mu", None), "state": m.state,
-                "s_star_px": [list(p) for p in m.s_star_px], "error_max_px": m.error_max_px}
+                "s_star_px": [list(p) for p in m.s_star_px], "error_max_px": m.error_max_px,
+                "blending": bool(getattr(m, "blending", False))}
     if channel == WALL:
         if m.task == "idle":
             return None
@@ -109,13 +110,40 @@ def desired_points(data):
     return []
 
 
+def task_starts(data):
+    """(t, name) where each servo task began, in order: the line tasks from
+    the wall poster (FollowWall, TurnCorner), GotoObject where the servo
+    poster first says servoing after a stretch of not."""
+    marks, last = [], None
+    for t, r in zip(data.wall.t, data.wall.rows):
+        if r["task"] != last and r["state"] not in ("done", "failed", "stopped"):
+            marks.append((t, r["task"]))
+            last = r["task"]
+        elif r["state"] in ("done", "failed", "stopped"):
+            last = None
+    servoing = False
+    for t, r in zip(data.servo.t, data.servo.rows):
+        now = r["state"] == "servoing"
+        if now and not servoing:
+            marks.append((t, "GotoObject"))
+        servoing = now
+    return sorted(marks)
+
+
+def avoid_times(data):
+    """The times at which AVOID drove with the task (eq. 11 applied): the wall
+    poster's `blending` in the line tasks, the servo poster's in GotoObject."""
+    return sorted([t for t, r in zip(data.wall.t, data.wall.rows) if r["blending"]] +
+                  [t for t, r in zip(data.servo.t, data.servo.rows) if r["blending"]])
+
+
 def run_context(log_path):
     """The run's world (walls, circles, polygons, targets, start) and wheel
     speed limit, from the run folder's summary.json and mission.yaml; empty
     when those are missing (a log alone is still plotted)."""
     import yaml
     run_dir = os.path.dirname(os.path.abspath(log_path))
-    ctx = {"world": {}, "wheel_speed_max": 5.0}  # 5.0: the robot model's default limit
+    ctx = {"world": {}, "wheel_speed_max": 5.0, "wall_distances": []}  # 5.0: the robot model's default limit
     mission, world_file = {}, None
     try:
         with open(os.path.join(run_dir, "summary.json")) as f:
@@ -135,6 +163,10 @@ def run_context(log_path):
             ctx["world"] = yaml.safe_load(f) or {}
     except (OSError, TypeError, yaml.YAMLError):
         pass
+    # Each FollowWall's d* (its wall_distance_m), in the mission's order.
+    ctx["wall_distances"] = [(t.get("args") or {}).get("wall_distance_m")
+                             for t in ((mission.get("tasks") or []) if isinstance(mission, dict) else [])
+                             if isinstance(t, dict) and t.get("service") == "FollowWall"]
     for m in (mission.get("modules") or []) if isinstance(mission, dict) else []:
         if isinstance(m, dict) and m.get("name") == "base":
             limit = (m.get("parameters") or {}).get("max_wheel_speed", 0)
