@@ -76,6 +76,14 @@ Output Avoid::step(const Input& in) {
   }
   all_pts_ = scan_pts_;
   state_.memory.recalled(in.odom, all_pts_);
+  if (config_.plan) {
+    if (!state_.grid.started()) {
+      PlannerConfig pc;
+      pc.size = config_.plan_size;
+      state_.grid = GridPlanner(pc);
+    }
+    state_.grid.add_scan(in.odom, in.scan, robot_.laser, beams_);
+  }
 
   // Extended field: weigh points by the direction of motion (backward while backing up).
   const double motion = state_.mode == Mode::back_up ? M_PI : 0.0;
@@ -133,11 +141,29 @@ void Avoid::goal_mode(const Input& in, const std::vector<Vec2>& pts, const Repul
   const Config& c = config_;
   AvoidState& s = state_;
   const Vec2 g = goal_in_base(in.odom, *in.goal);
-  const double dist = g.norm(), gamma = std::atan2(g.y(), g.x());
-  if (dist <= c.goal_tolerance) {
+  const double straight = g.norm(), goal_bearing = std::atan2(g.y(), g.x());
+  if (straight <= c.goal_tolerance) {
     out.mode = Mode::arrived;
     s.monitoring = false;
     return;
+  }
+  const Vec2 here(in.odom.x, in.odom.y);
+  // With the planner, the pull is along the path (toward a point down it)
+  // and progress is the path's length: a way round that first leads away
+  // from the goal is progress, and a face already tried is not.
+  double dist = straight, gamma = goal_bearing;
+  if (c.plan) {
+    if (in.time - s.plan_time >= c.plan_period) {
+      s.has_plan = s.grid.plan(here, *in.goal);
+      s.plan_time = in.time;
+    }
+    if (s.has_plan) {
+      dist = s.grid.remaining(here);
+      if (const auto carrot = s.grid.carrot(here, c.plan_carrot)) {
+        const Vec2 cb = goal_in_base(in.odom, *carrot);
+        if (cb.norm() > 1e-6) gamma = std::atan2(cb.y(), cb.x());
+      }
+    }
   }
   // Progress monitor: the time since the goal last got progress_distance closer.
   if (!s.monitoring || dist < s.best_distance - c.progress_distance) {
@@ -161,12 +187,12 @@ void Avoid::goal_mode(const Input& in, const std::vector<Vec2>& pts, const Repul
   shut_.assign(static_cast<size_t>(c.directions), 0);
   if (c.goal_heading_limit < M_PI) {
     for (int k = 0; k < c.directions; ++k)
-      shut_[static_cast<size_t>(k)] = std::abs(wrap(direction_angle(k, c.directions) - gamma)) > c.goal_heading_limit;
+      shut_[static_cast<size_t>(k)] =
+          std::abs(wrap(direction_angle(k, c.directions) - goal_bearing)) > c.goal_heading_limit;
   }
-  const double need = std::min(c.lookahead, dist);
+  const double need = std::min(c.lookahead, straight);
   const bool goal_open =
       open_[static_cast<size_t>(direction_index(gamma, c.directions))] >= std::min(need, c.leave_open);
-  const Vec2 here(in.odom.x, in.odom.y);
 
   Mode mode = s.mode;
   if (mode != Mode::goal && mode != Mode::follow_left && mode != Mode::follow_right && mode != Mode::back_up)

@@ -23,6 +23,7 @@
 
 #include "avoid/config.hpp"
 #include "avoid/field.hpp"
+#include "avoid/planner.hpp"
 #include "avoid/points.hpp"
 #include "robot/kinematics.hpp"
 
@@ -78,6 +79,10 @@ struct AvoidState {
   // laser has never seen.
   std::vector<Vec2> trail;
   std::vector<double> trail_theta;  // the heading at each trail point: the footprint it covered
+  // The free-space memory and its plan (config's plan).
+  GridPlanner grid;
+  double plan_time = -1e18;      // when it last planned
+  bool has_plan = false;
 };
 
 class Avoid {

@@ -65,6 +65,8 @@ const Tunable kTunables[] = {
     {"follow_max", &Config::follow_max, "a wall-follow swaps sides after this (s)"},
     {"goal_heading_limit", &Config::goal_heading_limit,
      "goal mode: no heading farther off the goal's bearing is open (rad; pi: none)"},
+    {"plan_carrot", &Config::plan_carrot, "planner: the goal mode pulls toward the path's point this far along (m)"},
+    {"plan_period", &Config::plan_period, "planner: time between plans (s)"},
 };
 constexpr size_t kNTunables = sizeof(kTunables) / sizeof(kTunables[0]);
 
@@ -78,6 +80,7 @@ struct Ports {
   rt::Input<hibre::odometry_t> odometry;
   rt::Input<hibre::nav_goal_t> goal;
   rt::Param<double> max_goal_age_s;
+  rt::Param<bool> plan;
 };
 using IO = std::shared_ptr<const Ports>;
 
@@ -85,6 +88,7 @@ void configure(rt::Context& ctx, const Ports& io) {
   State& st = avoid_state(ctx);
   Config c;
   for (size_t i = 0; i < kNTunables; ++i) c.*(kTunables[i].field) = io.tunables[i].get();
+  c.plan = io.plan.get();
   try {
     Robot r{robot::load_robot(io.robot.get()), LaserMount{io.laser_x.get(), io.laser_y.get(), io.laser_yaw.get()}};
     st.core.emplace(c, r);
@@ -239,6 +243,9 @@ rt::ModuleSpec make_spec() {
       spec.input<hibre::nav_goal_t>("goal", kDefaultGoalChannel,
                                     "a goal for goal mode without a GotoGoal (pancomp's goal view estimate)"),
       spec.param<double>("max_goal_age_s", 0.3, "an older goal poster is not used (repulse mode)", v::positive()),
+      spec.param<bool>("plan", defaults.plan,
+                       "goal mode: a memory of free space (an occupancy grid of past scans) and A* over it "
+                       "choose the way (planner.hpp)"),
   };
   const IO io = std::make_shared<const Ports>(std::move(ports));
   spec.on_parameters([io](rt::Context& ctx) { configure(ctx, *io); });

@@ -62,6 +62,10 @@ void validate(const Config& c) {
   non_negative(c.back_up_loss, "back_up_loss");
   non_negative(c.memory_radius, "memory_radius");
   count(c.memory_max, 0, 100000, "memory_max");
+  positive(c.plan_period, "plan_period");
+  positive(c.plan_carrot, "plan_carrot");
+  positive(c.plan_size, "plan_size");
+  if (c.plan_size > 200) throw std::invalid_argument("avoid config: 'plan_size' must be at most 200 m");
 }
 
 void validate(const Robot& r) {

@@ -79,6 +79,16 @@ struct Config {
   // Short memory of obstacle points out of the laser's view (m around C).
   double memory_radius = 1.2;
   int memory_max = 600;
+
+  // The free-space memory and its planner (planner.hpp): off by default, so
+  // that the missions that blend avoid into the servo keep their behaviour.
+  // On, the goal mode pulls toward a point plan_carrot down an A* path over
+  // an occupancy grid of past scans, and the progress monitor measures the
+  // path's length instead of the straight distance.
+  bool plan = false;
+  double plan_period = 0.25;  // s between plans (the grid changes slowly)
+  double plan_carrot = 1.0;   // m down the path: the heading the goal mode pulls along
+  double plan_size = 24.0;    // m: the grid's side, centred on the first pose
 };
 
 // Throws std::invalid_argument naming the first bad field.

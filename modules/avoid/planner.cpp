@@ -1,0 +1,229 @@
+#include "avoid/planner.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <queue>
+
+namespace hibre::avoid {
+
+namespace {
+// Log-odds in small integers: a hit weighs twice a pass, so that beams
+// grazing a post (they cross its cell) do not erase it while others hit it.
+constexpr int8_t kHit = 2, kPass = -1, kMaxOdds = 6, kMinOdds = -4;
+constexpr float kBlocked = -1.0f;  // extra_ of an occupied cell: never entered
+}  // namespace
+
+void GridPlanner::start(const Vec2& centre) {
+  n_ = std::max(8, static_cast<int>(std::ceil(c_.size / c_.cell)));
+  origin_ = centre - Vec2(0.5 * n_ * c_.cell, 0.5 * n_ * c_.cell);
+  const size_t cells = static_cast<size_t>(n_) * static_cast<size_t>(n_);
+  odds_.assign(cells, 0);
+  extra_.assign(cells, 0.0f);
+  g_.assign(cells, 0.0f);
+  parent_.assign(cells, -1);
+  visit_.assign(cells, 0);
+  touched_.assign(cells, 0);
+  stamp_ = 0;
+  scan_id_ = 0;
+  dirty_ = true;
+  path_.clear();
+  length_ = 0;
+}
+
+int GridPlanner::index(const Vec2& p) const {
+  const double fx = (p.x() - origin_.x()) / c_.cell, fy = (p.y() - origin_.y()) / c_.cell;
+  if (!(fx >= 0 && fy >= 0 && fx < n_ && fy < n_)) return -1;
+  return static_cast<int>(fy) * n_ + static_cast<int>(fx);
+}
+
+Vec2 GridPlanner::centre_of(int i) const {
+  return origin_ + Vec2((i % n_ + 0.5) * c_.cell, (i / n_ + 0.5) * c_.cell);
+}
+
+bool GridPlanner::occupied(const Vec2& p) const {
+  const int i = index(p);
+  return i >= 0 && odds_[static_cast<size_t>(i)] > 0;
+}
+
+void GridPlanner::mark(const Vec2& p) {
+  if (!started()) start(p);
+  const int i = index(p);
+  if (i < 0) return;
+  odds_[static_cast<size_t>(i)] = kMaxOdds;
+  dirty_ = true;
+}
+
+void GridPlanner::add_scan(const robot::BasePose& odom, const ScanView& scan, const LaserMount& mount,
+                           const BeamTable& beams) {
+  const double c = std::cos(odom.theta), s = std::sin(odom.theta);
+  const Vec2 at(odom.x + c * mount.x - s * mount.y, odom.y + s * mount.x + c * mount.y);
+  if (!started()) start(Vec2(odom.x, odom.y));
+  const double no_hit = scan.range_max - 1e-3;
+  // Each cell changes at most once per scan, a hit before a pass: a post's
+  // cell is crossed by several beams that graze it while others hit it, and
+  // a cell at 2 m is crossed by six beams of a 0.5-degree scan.
+  if (++scan_id_ == 0) {
+    std::fill(touched_.begin(), touched_.end(), 0);
+    scan_id_ = 1;
+  }
+  const auto change = [&](int i, int by) {
+    if (touched_[static_cast<size_t>(i)] == scan_id_) return;
+    touched_[static_cast<size_t>(i)] = scan_id_;
+    auto& o = odds_[static_cast<size_t>(i)];
+    const bool was = o > 0;
+    o = static_cast<int8_t>(std::clamp<int>(o + by, kMinOdds, kMaxOdds));
+    if (was != (o > 0)) dirty_ = true;
+  };
+  const auto beam = [&](int b, double* r) {
+    if (scan.valid && !scan.valid[b]) return false;
+    *r = scan.ranges[b];
+    return *r > 0 && std::isfinite(*r);
+  };
+  const auto direction = [&](int b) {
+    const auto k = static_cast<size_t>(b);
+    return Vec2(c * beams.cos[k] - s * beams.sin[k], s * beams.cos[k] + c * beams.sin[k]);
+  };
+  const int n = std::min(scan.n, static_cast<int>(beams.cos.size()));
+  double r = 0;
+  for (int b = 0; b < n; ++b) {
+    if (!beam(b, &r) || r >= no_hit || r > c_.ray_max + 1.0) continue;
+    const int i = index(at + r * direction(b));
+    if (i >= 0) change(i, kHit);
+  }
+  for (int b = 0; b < n; ++b) {
+    if (!beam(b, &r)) continue;
+    const Vec2 u = direction(b);
+    // Free up to a cell short of the hit: the cell before the hit's keeps
+    // what other beams say of it.
+    const double clear = std::min(c_.ray_max, r < no_hit ? r - c_.cell : r);
+    for (double t = 0; t < clear; t += 0.5 * c_.cell) {
+      const int i = index(at + t * u);
+      if (i < 0) break;
+      change(i, kPass);
+    }
+  }
+}
+
+void GridPlanner::inflate() {
+  std::fill(extra_.begin(), extra_.end(), 0.0f);
+  const int reach = static_cast<int>(std::ceil(c_.near / c_.cell));
+  // The disc's offsets and their costs, once.
+  struct Offset {
+    int dx, dy;
+    float cost;
+  };
+  std::vector<Offset> disc;
+  for (int dy = -reach; dy <= reach; ++dy)
+    for (int dx = -reach; dx <= reach; ++dx) {
+      const double d = std::hypot(dx, dy) * c_.cell;
+      if (d > c_.near || (dx == 0 && dy == 0)) continue;
+      const double cost = d <= c_.lethal ? c_.lethal_cost
+                                         : c_.near_cost * (c_.near - d) / std::max(1e-9, c_.near - c_.lethal);
+      disc.push_back({dx, dy, static_cast<float>(cost)});
+    }
+  for (int i = 0; i < n_ * n_; ++i) {
+    if (odds_[static_cast<size_t>(i)] <= 0) continue;
+    const int x = i % n_, y = i / n_;
+    for (const auto& o : disc) {
+      const int xx = x + o.dx, yy = y + o.dy;
+      if (xx < 0 || yy < 0 || xx >= n_ || yy >= n_) continue;
+      float& e = extra_[static_cast<size_t>(yy * n_ + xx)];
+      if (e != kBlocked) e = std::max(e, o.cost);
+    }
+  }
+  for (int i = 0; i < n_ * n_; ++i)
+    if (odds_[static_cast<size_t>(i)] > 0) extra_[static_cast<size_t>(i)] = kBlocked;
+  dirty_ = false;
+}
+
+bool GridPlanner::plan(const Vec2& from, const Vec2& to) {
+  path_.clear();
+  length_ = 0;
+  if (!started()) start(from);
+  const int s = index(from), t = index(to);
+  if (s < 0 || t < 0) return false;
+  if (dirty_) inflate();
+  if (++stamp_ == 0) {  // the stamps wrapped: forget every visit
+    std::fill(visit_.begin(), visit_.end(), 0);
+    stamp_ = 1;
+  }
+  const auto h = [&](int i) {
+    const double dx = std::abs(i % n_ - t % n_), dy = std::abs(i / n_ - t / n_);
+    return static_cast<float>(c_.cell * (std::max(dx, dy) + (M_SQRT2 - 1) * std::min(dx, dy)));
+  };
+  using Item = std::pair<float, int>;
+  std::priority_queue<Item, std::vector<Item>, std::greater<>> open;
+  g_[static_cast<size_t>(s)] = 0;
+  parent_[static_cast<size_t>(s)] = -1;
+  visit_[static_cast<size_t>(s)] = stamp_;
+  open.push({h(s), s});
+  const int dxs[] = {1, -1, 0, 0, 1, 1, -1, -1}, dys[] = {0, 0, 1, -1, 1, -1, 1, -1};
+  bool found = false;
+  while (!open.empty()) {
+    const auto [f, i] = open.top();
+    open.pop();
+    const float gi = g_[static_cast<size_t>(i)];
+    if (f > gi + h(i) + 1e-4f) continue;  // a stale entry
+    if (i == t) {
+      found = true;
+      break;
+    }
+    const int x = i % n_, y = i / n_;
+    for (int k = 0; k < 8; ++k) {
+      const int xx = x + dxs[k], yy = y + dys[k];
+      if (xx < 0 || yy < 0 || xx >= n_ || yy >= n_) continue;
+      const int j = yy * n_ + xx;
+      const float e = extra_[static_cast<size_t>(j)];
+      if (e == kBlocked && j != t) continue;
+      const float step = static_cast<float>(c_.cell * (k < 4 ? 1.0 : M_SQRT2));
+      const float gj = gi + step * (1.0f + std::max(0.0f, e));
+      if (visit_[static_cast<size_t>(j)] == stamp_ && g_[static_cast<size_t>(j)] <= gj) continue;
+      visit_[static_cast<size_t>(j)] = stamp_;
+      g_[static_cast<size_t>(j)] = gj;
+      parent_[static_cast<size_t>(j)] = i;
+      open.push({gj + h(j), j});
+    }
+  }
+  if (!found) return false;
+  for (int i = t; i >= 0; i = parent_[static_cast<size_t>(i)]) path_.push_back(centre_of(i));
+  std::reverse(path_.begin(), path_.end());
+  path_.front() = from;
+  path_.back() = to;
+  for (size_t i = 1; i < path_.size(); ++i) length_ += (path_[i] - path_[i - 1]).norm();
+  return true;
+}
+
+namespace {
+size_t nearest_index(const std::vector<Vec2>& path, const Vec2& p) {
+  size_t best = 0;
+  double best_d = 1e18;
+  for (size_t i = 0; i < path.size(); ++i) {
+    const double d = (path[i] - p).squaredNorm();
+    if (d < best_d) best_d = d, best = i;
+  }
+  return best;
+}
+}  // namespace
+
+std::optional<Vec2> GridPlanner::carrot(const Vec2& p, double ahead) const {
+  if (path_.empty()) return std::nullopt;
+  size_t i = nearest_index(path_, p);
+  double left = ahead;
+  while (i + 1 < path_.size()) {
+    const double seg = (path_[i + 1] - path_[i]).norm();
+    if (seg >= left) return Vec2(path_[i] + (path_[i + 1] - path_[i]) * (left / seg));
+    left -= seg;
+    ++i;
+  }
+  return path_.back();
+}
+
+double GridPlanner::remaining(const Vec2& p) const {
+  if (path_.empty()) return 0;
+  size_t i = nearest_index(path_, p);
+  double d = (path_[i] - p).norm();
+  for (; i + 1 < path_.size(); ++i) d += (path_[i + 1] - path_[i]).norm();
+  return d;
+}
+
+}  // namespace hibre::avoid

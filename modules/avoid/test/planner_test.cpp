@@ -1,0 +1,114 @@
+// The free-space memory and its planner, on hand-made maps and scans.
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include "avoid/planner.hpp"
+#include "scan_builder.hpp"
+
+namespace hibre::avoid {
+namespace {
+
+// A wall of marked cells from a to b (odometry frame), every 5 cm.
+void wall(GridPlanner& g, Vec2 a, Vec2 b) {
+  const int n = static_cast<int>(std::ceil((b - a).norm() / 0.05));
+  for (int i = 0; i <= n; ++i) g.mark(a + (b - a) * (static_cast<double>(i) / n));
+}
+
+TEST(Planner, InTheOpenThePathIsTheStraightLine) {
+  GridPlanner g;
+  g.start({0, 0});
+  ASSERT_TRUE(g.plan({0, 0}, {5, 0}));
+  EXPECT_NEAR(g.path_length(), 5.0, 0.1);
+  const auto c = g.carrot({0, 0}, 1.0);
+  ASSERT_TRUE(c);
+  EXPECT_NEAR(c->x(), 1.0, 0.1);
+  EXPECT_NEAR(c->y(), 0.0, 0.1);
+}
+
+TEST(Planner, AWallWithAGapIsCrossedThroughTheGap) {
+  GridPlanner g;
+  g.start({0, 0});
+  // A wall across x = 2 from y = -5 to 5 with a 1 m gap centred at y = 2.
+  wall(g, {2, -5}, {2, 1.5});
+  wall(g, {2, 2.5}, {2, 5});
+  ASSERT_TRUE(g.plan({0, 0}, {4, 0}));
+  bool through = false;
+  for (const auto& p : g.path())
+    if (std::abs(p.x() - 2) < 0.06) through = through || (p.y() > 1.6 && p.y() < 2.4);
+  EXPECT_TRUE(through);
+  // The way starts toward the gap, to the left of the straight line.
+  const auto c = g.carrot({0, 0}, 1.0);
+  ASSERT_TRUE(c);
+  EXPECT_GT(std::atan2(c->y(), c->x()), 0.3);
+  EXPECT_GT(g.path_length(), 4.0 + 1.0);
+  EXPECT_NEAR(g.remaining({0, 0}), g.path_length(), 1e-9);
+}
+
+TEST(Planner, OutOfAUThatFacesTheGoalTheWayLeadsBackFirst) {
+  GridPlanner g;
+  g.start({0, 0});
+  // The robot at the bottom of a U open toward -x; the goal beyond its bottom.
+  wall(g, {-1.5, 1}, {1, 1});
+  wall(g, {-1.5, -1}, {1, -1});
+  wall(g, {1, -1}, {1, 1});
+  ASSERT_TRUE(g.plan({0, 0}, {3, 0}));
+  const auto c = g.carrot({0, 0}, 1.0);
+  ASSERT_TRUE(c);
+  EXPECT_LT(c->x(), -0.5);  // away from the goal, toward the U's mouth
+  // Never through a wall's cell.
+  for (const auto& p : g.path()) EXPECT_FALSE(g.occupied(p));
+}
+
+TEST(Planner, AGoalWalledOffHasNoPath) {
+  GridPlanner g;
+  g.start({0, 0});
+  wall(g, {2, -1}, {4, -1});
+  wall(g, {2, 1}, {4, 1});
+  wall(g, {2, -1}, {2, 1});
+  wall(g, {4, -1}, {4, 1});
+  EXPECT_FALSE(g.plan({0, 0}, {3, 0}));
+  EXPECT_TRUE(g.path().empty());
+  EXPECT_FALSE(g.plan({0, 0}, {100, 0}));  // outside the grid
+}
+
+TEST(Planner, AScanMarksItsHitsAndClearsTheWayToThem) {
+  GridPlanner g;
+  test::ScanBuilder s;
+  s.wall_across(3.0);
+  BeamTable beams;
+  std::vector<Vec2> pts;
+  const LaserMount mount{0.12, 0, 0};
+  scan_points(s.view(), mount, beams, pts);
+  g.add_scan({0, 0, 0}, s.view(), mount, beams);
+  EXPECT_TRUE(g.occupied({3.12, 0}));
+  EXPECT_TRUE(g.occupied({3.12, 1.0}));
+  EXPECT_FALSE(g.occupied({1.5, 0}));
+  // A wall seen once is forgotten only after several scans say the cell is free.
+  GridPlanner h;
+  h.start({0, 0});
+  h.mark({2.05, 0.05});
+  test::ScanBuilder open;  // nothing within 8 m
+  scan_points(open.view(), mount, beams, pts);
+  h.add_scan({0, 0, 0}, open.view(), mount, beams);
+  EXPECT_TRUE(h.occupied({2.05, 0.05}));
+  for (int i = 0; i < 6; ++i) h.add_scan({0, 0, 0}, open.view(), mount, beams);
+  EXPECT_FALSE(h.occupied({2.05, 0.05}));
+}
+
+TEST(Planner, ThePathKeepsToTheMiddleOfAPassage) {
+  GridPlanner g;
+  g.start({0, 0});
+  // A 1 m corridor from x = 0 to 4 between y = -0.5 and y = 0.5.
+  wall(g, {0, -0.5}, {4, -0.5});
+  wall(g, {0, 0.5}, {4, 0.5});
+  ASSERT_TRUE(g.plan({0.2, 0.2}, {3.8, 0.2}));
+  for (const auto& p : g.path()) {
+    if (p.x() > 1 && p.x() < 3) {
+      EXPECT_LT(std::abs(p.y()), 0.11);
+    }
+  }
+}
+
+}  // namespace
+}  // namespace hibre::avoid
