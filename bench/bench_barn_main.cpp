@@ -79,7 +79,8 @@ void set_parameter(avoid::Config& c, const std::string& assignment) {
       {"v_back", &c.v_back}, {"back_up_time", &c.back_up_time}, {"memory_radius", &c.memory_radius},
       {"tight_margin", &c.tight_margin}, {"back_up_loss", &c.back_up_loss}, {"leave_margin", &c.leave_margin},
       {"loop_radius", &c.loop_radius}, {"progress_distance", &c.progress_distance},
-      {"follow_retreat", &c.follow_retreat}, {"plan_carrot", &c.plan_carrot}, {"plan_period", &c.plan_period}};
+      {"follow_retreat", &c.follow_retreat}, {"plan_carrot", &c.plan_carrot}, {"plan_period", &c.plan_period},
+      {"plan_clearance", &c.plan_clearance}};
   if (name == "back_up_on_trail" || name == "plan") {
     (name == "plan" ? c.plan : c.back_up_on_trail) = v != 0;
     return;

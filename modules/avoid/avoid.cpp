@@ -80,6 +80,11 @@ Output Avoid::step(const Input& in) {
     if (!state_.grid.started()) {
       PlannerConfig pc;
       pc.size = config_.plan_size;
+      // Cells nearer an obstacle than the body's half width are priced as
+      // lethal: a plan through them asks the reactive layer for a heading it
+      // finds shut, and the robot stalls at the gap's mouth.
+      pc.lethal = std::max(pc.cell, outline_.half_width() + config_.plan_clearance);
+      pc.near = pc.lethal + 0.3;
       state_.grid = GridPlanner(pc);
     }
     state_.grid.add_scan(in.odom, in.scan, robot_.laser, beams_);

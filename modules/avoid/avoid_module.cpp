@@ -81,6 +81,7 @@ struct Ports {
   rt::Input<hibre::nav_goal_t> goal;
   rt::Param<double> max_goal_age_s;
   rt::Param<bool> plan;
+  rt::Param<double> plan_clearance;  // may be negative: not among the positive tunables
 };
 using IO = std::shared_ptr<const Ports>;
 
@@ -89,6 +90,7 @@ void configure(rt::Context& ctx, const Ports& io) {
   Config c;
   for (size_t i = 0; i < kNTunables; ++i) c.*(kTunables[i].field) = io.tunables[i].get();
   c.plan = io.plan.get();
+  c.plan_clearance = io.plan_clearance.get();
   try {
     Robot r{robot::load_robot(io.robot.get()), LaserMount{io.laser_x.get(), io.laser_y.get(), io.laser_yaw.get()}};
     st.core.emplace(c, r);
@@ -246,6 +248,9 @@ rt::ModuleSpec make_spec() {
       spec.param<bool>("plan", defaults.plan,
                        "goal mode: a memory of free space (an occupancy grid of past scans) and A* over it "
                        "choose the way (planner.hpp)"),
+      spec.param<double>("plan_clearance", defaults.plan_clearance,
+                         "planner: cells nearer an obstacle than the half width plus this are priced as lethal (m)",
+                         v::in_range(-0.2, 1.0)),
   };
   const IO io = std::make_shared<const Ports>(std::move(ports));
   spec.on_parameters([io](rt::Context& ctx) { configure(ctx, *io); });

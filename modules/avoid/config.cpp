@@ -65,6 +65,8 @@ void validate(const Config& c) {
   positive(c.plan_period, "plan_period");
   positive(c.plan_carrot, "plan_carrot");
   positive(c.plan_size, "plan_size");
+  if (!(std::abs(c.plan_clearance) <= 1.0))
+    throw std::invalid_argument("avoid config: 'plan_clearance' must be within [-1, 1] m");
   if (c.plan_size > 200) throw std::invalid_argument("avoid config: 'plan_size' must be at most 200 m");
 }
 

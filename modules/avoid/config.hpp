@@ -89,6 +89,10 @@ struct Config {
   double plan_period = 0.25;  // s between plans (the grid changes slowly)
   double plan_carrot = 1.0;   // m down the path: the heading the goal mode pulls along
   double plan_size = 24.0;    // m: the grid's side, centred on the first pose
+  // m: the plan passes no nearer to an occupied cell than the robot's half
+  // width plus this, but at a high price (a gap the body does not fit is
+  // the last way tried, not a way: the reactive layer would refuse it)
+  double plan_clearance = 0.0;
 };
 
 // Throws std::invalid_argument naming the first bad field.

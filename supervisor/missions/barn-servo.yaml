@@ -23,7 +23,8 @@ modules:
     binary: hibre-sick
   - name: avoid
     binary: hibre-avoid
-    parameters: {robot: jackal}
+    # plan: the free-space memory and A* over it choose the way (modules/avoid/README.md)
+    parameters: {robot: jackal, plan: true}
   - name: tracker
     binary: hibre-tracker
   - name: pancomp

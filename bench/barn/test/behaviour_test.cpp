@@ -88,10 +88,25 @@ TEST(AvoidBehaviour, DeepDeadEndNeedsTheEscape) {
   const auto cup = room({{{2, -2.5}, {2, 2.5}}, {{-1.5, 2.5}, {2, 2.5}}, {{-1.5, -2.5}, {2, -2.5}}}, {0, 0, 0});
   TrialConfig off;
   off.avoid.progress_window = 1000;
+  off.avoid.plan = false;
   EXPECT_EQ(drive(cup, {6, 0}, off).result.outcome, Outcome::timeout);
-  const Drive run = drive(cup, {6, 0});
+  TrialConfig follow = off;
+  follow.avoid.progress_window = TrialConfig{}.avoid.progress_window;
+  const Drive run = drive(cup, {6, 0}, follow);
   EXPECT_EQ(run.result.outcome, Outcome::success) << run.result.collided_with;
   EXPECT_GE(run.result.follows, 1);
+}
+
+TEST(AvoidBehaviour, TheFreeSpaceMemoryAloneLeadsOutOfTheDeepDeadEnd) {
+  // The same cup with the wall-follower never triggered: the occupancy grid
+  // remembers the bottom and the arms, and A* over it leads out past an arm.
+  const auto cup = room({{{2, -2.5}, {2, 2.5}}, {{-1.5, 2.5}, {2, 2.5}}, {{-1.5, -2.5}, {2, -2.5}}}, {0, 0, 0});
+  TrialConfig planner;
+  planner.avoid.progress_window = 1000;
+  ASSERT_TRUE(planner.avoid.plan);
+  const Drive run = drive(cup, {6, 0}, planner);
+  EXPECT_EQ(run.result.outcome, Outcome::success) << run.result.collided_with;
+  EXPECT_EQ(run.result.follows, 0);
 }
 
 TEST(AvoidBehaviour, PostsNarrowerThanTheRobotAreGoneAround) {

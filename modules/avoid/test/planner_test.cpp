@@ -110,5 +110,33 @@ TEST(Planner, ThePathKeepsToTheMiddleOfAPassage) {
   }
 }
 
+TEST(Planner, AGapNarrowerThanTheBodyIsPricedAboveAWayRound) {
+  // The avoid core prices cells within the body's half width of an obstacle
+  // as lethal: a 0.3 m gap on the straight line loses to a 1 m gap 2 m aside
+  // for a 0.43 m wide robot, and wins once lethal is below its half-width.
+  PlannerConfig wide;
+  wide.lethal = 0.215;
+  wide.near = 0.515;
+  PlannerConfig thin;
+  thin.lethal = 0.05;
+  thin.near = 0.1;
+  for (const bool body : {true, false}) {
+    GridPlanner g(body ? wide : thin);
+    g.start({0, 0});
+    wall(g, {2, -5}, {2, -0.15});
+    wall(g, {2, 0.15}, {2, 1.5});
+    wall(g, {2, 2.5}, {2, 5});
+    ASSERT_TRUE(g.plan({0, 0}, {4, 0}));
+    double y_at_wall = 0;
+    for (const auto& p : g.path())
+      if (std::abs(p.x() - 2) < 0.06) y_at_wall = p.y();
+    if (body) {
+      EXPECT_GT(y_at_wall, 1.6) << "through the wide gap";
+    } else {
+      EXPECT_LT(std::abs(y_at_wall), 0.15) << "through the narrow gap";
+    }
+  }
+}
+
 }  // namespace
 }  // namespace hibre::avoid
