@@ -90,13 +90,18 @@ void GridPlanner::add_scan(const robot::BasePose& odom, const ScanView& scan, co
     const int i = index(at + r * direction(b));
     if (i >= 0) change(i, kHit);
   }
-  for (int b = 0; b < n; ++b) {
+  // Clearing is the per-scan cost (a 361-beam scan crosses ~36000 cells at
+  // half-cell steps): every `stride`-th beam, so that neighbouring rays are
+  // still no more than a cell apart at ray_max, in steps of one cell.
+  const double spread = std::abs(scan.angle_increment) * c_.ray_max;
+  const int stride = std::max(1, static_cast<int>(c_.cell / std::max(spread, 1e-9)));
+  for (int b = 0; b < n; b += stride) {
     if (!beam(b, &r)) continue;
     const Vec2 u = direction(b);
     // Free up to a cell short of the hit: the cell before the hit's keeps
     // what other beams say of it.
     const double clear = std::min(c_.ray_max, r < no_hit ? r - c_.cell : r);
-    for (double t = 0; t < clear; t += 0.5 * c_.cell) {
+    for (double t = 0; t < clear; t += c_.cell) {
       const int i = index(at + t * u);
       if (i < 0) break;
       change(i, kPass);
