@@ -3,8 +3,8 @@
 //  - every other hibre-bench-NAME of the build whose --help offers --json
 //    (a benchmark added later is picked up as it is), with --quick when it
 //    offers that too; its JSON goes to DIR/NAME.json;
-//  - the whole system as a user runs it: the servo missions, fig12 (and
-//    fig14 once its mission exists) with `hibre run`, lockstep: each run's
+//  - the whole system as a user runs it: the servo missions, fig12 and
+//    fig14 (its target, x30, is the system's) with `hibre run`, lockstep: each run's
 //    real-time factor, log bytes per simulated second, and every module
 //    process's peak resident size, from its summary.json;
 //  - DIR/bench-all.md and DIR/bench-all.json: every figure with its anchor
@@ -91,7 +91,7 @@ int main(int argc, char** argv) {
   bool quick = false;
   app.add_option("--out", out, "the folder for bench-all.md, bench-all.json and each part's output")
       ->capture_default_str();
-  app.add_flag("--quick", quick, "a short run: fig05 and fig12 only, benchmarks with --quick where they have it");
+  app.add_flag("--quick", quick, "a short run: fig05, fig12 and fig14 only, benchmarks with --quick where they have it");
   CLI11_PARSE(app, argc, argv);
   std::error_code ec;
   fs::create_directories(fs::path(out) / "runs", ec);
@@ -132,12 +132,11 @@ int main(int argc, char** argv) {
   }
 
   // The whole system: missions as `hibre run` runs them.
-  const fs::path missions_dir = fs::path(HIBRE_SOURCE_DIR) / "supervisor" / "missions";
   std::vector<std::string> missions =
       quick ? std::vector<std::string>{"fig05", "fig12"}
             : std::vector<std::string>{"fig02", "fig03-exp", "fig03-linear", "fig04", "fig05", "goto4",
                                        "drive-square", "fig12"};
-  if (fs::exists(missions_dir / "fig14.yaml")) missions.push_back("fig14");
+  missions.push_back("fig14");
   json system = {{"benchmark", "the whole system (hibre run, lockstep)"}, {"figures", json::array()}};
   for (size_t i = 0; i < missions.size(); ++i) {
     const std::string& m = missions[i];

@@ -43,7 +43,8 @@ def with_json():
 class BenchAll(unittest.TestCase):
     def test_it_succeeds_with_progress_lines(self):
         self.assertEqual(RESULT.returncode, 0, RESULT.stderr)
-        self.assertIn("bench all: mission [2/2] fig12", RESULT.stderr)
+        self.assertIn("bench all: mission [2/3] fig12", RESULT.stderr)
+        self.assertIn("bench all: mission [3/3] fig14", RESULT.stderr)
         self.assertIn("| source | figure | value | unit | anchor | anchor is | ratio | target |", RESULT.stdout)
 
     def test_every_benchmark_with_json_and_the_system_are_sections(self):
