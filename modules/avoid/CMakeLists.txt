@@ -3,7 +3,7 @@
 # only). Its module process comes with the runtime's typed handles; its
 # benchmark (bench_avoid) and closed-loop tests in the simulator are in
 # bench/barn, the layer that may use the simulator.
-add_library(hibre_avoid_core STATIC config.cpp points.cpp field.cpp planner.cpp avoid.cpp)
+add_library(hibre_avoid_core STATIC config.cpp points.cpp field.cpp planner.cpp avoid.cpp recovery.cpp)
 # Headers are included as "avoid/<name>.hpp".
 target_include_directories(hibre_avoid_core PUBLIC ${PROJECT_SOURCE_DIR}/modules)
 target_link_libraries(hibre_avoid_core PUBLIC hibre_robot Eigen3::Eigen)
