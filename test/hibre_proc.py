@@ -14,9 +14,11 @@ def cli(*args, timeout=30):
                           timeout=timeout)
 
 
-def cli_bg(*args):
-    """Starts `hibre-cli ARGS` in the background."""
-    return subprocess.Popen([os.path.join(BIN, "hibre-cli"), *args], stdout=subprocess.PIPE,
+def cli_bg(*args, stdout=subprocess.PIPE):
+    """Starts `hibre-cli ARGS` in the background. A long-running watcher
+    should write to a file (`stdout=`): into an unread pipe it blocks once
+    the pipe is full, and the messages it then misses are lost."""
+    return subprocess.Popen([os.path.join(BIN, "hibre-cli"), *args], stdout=stdout,
                             stderr=subprocess.PIPE, text=True)
 
 

@@ -49,7 +49,10 @@ class WallAhead(unittest.TestCase):
             try:
                 for m in mods:
                     m.wait_ready()
-                watch = cli_bg("watch", "HIBRE/base/safety")
+                # Into a file, not a pipe: nothing reads a pipe until the end,
+                # and once it is full the watcher blocks and misses the stop.
+                watched = open(os.path.join(d, "safety.jsonl"), "w+")
+                watch = cli_bg("watch", "HIBRE/base/safety", stdout=watched)
                 r = cli("call", "base", "SetVelocity",
                         json.dumps({"v": FULL_SPEED, "w": 0.0, "pan_rate": 0.0, "duration_s": 3.0}),
                         "--timeout", "60")
@@ -59,7 +62,10 @@ class WallAhead(unittest.TestCase):
                 # last ones before it is ended (not a timing assertion).
                 time.sleep(1.5)
                 watch.terminate()
-                seen = [json.loads(line)["value"] for line in watch.communicate(timeout=10)[0].splitlines()]
+                watch.communicate(timeout=10)
+                watched.seek(0)
+                seen = [json.loads(line)["value"] for line in watched.read().splitlines()]
+                watched.close()
                 self.assertTrue(seen, "no safety poster seen")
                 return r, truth, seen
             finally:
