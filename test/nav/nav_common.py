@@ -8,7 +8,7 @@ import os
 import sys
 
 sys.path.insert(0, os.path.join(os.path.dirname(__file__), "..", "vs"))
-from vs_common import Run, all_in_image, feature_error_px, read_log, report, run_mission  # noqa: E402,F401
+from vs_common import Run, all_in_image, feature_error_px, read_log, report, run_mission, run_reached_safely  # noqa: E402,F401
 from vs_common import hibre  # noqa: E402
 
 
@@ -16,13 +16,7 @@ def run_nav(test, name, out, min_in_view):
     """Runs mission `name` into `out`; asserts no collision, a clearance of at
     least 0.05 m and the target in view in at least `min_in_view` of the
     frames, from the summary and from the log; returns (summary, run, figures)."""
-    rc, summary, log = run_mission(name, out, timeout=290)
-    test.assertIsNotNone(summary, log)
-    test.assertEqual(summary["outcome"], "reached", log[-3000:])
-    test.assertTrue(summary["success"], summary.get("failed_criteria"))
-    test.assertEqual(rc, 0, log[-3000:])
-    test.assertEqual(summary["collisions"], 0)
-    test.assertGreaterEqual(summary["min_clearance_m"], 0.05)
+    summary = run_reached_safely(test, name, out, timeout=290)
 
     run = Run(out)
     test.assertTrue(run.truth, "no ground truth in the log")

@@ -59,6 +59,20 @@ def run_mission(name, out_dir, timeout=280, extra=()):
     return proc.returncode, summary, proc.stdout + proc.stderr
 
 
+
+def run_reached_safely(test, name, out_dir, timeout=290, extra=()):
+    """Runs mission `name` (run_mission) and asserts what every navigation
+    mission must show in its summary: reached, a success, exit 0, no
+    collision and a clearance of 0.05 m at least; returns the summary."""
+    rc, summary, log = run_mission(name, out_dir, timeout=timeout, extra=extra)
+    test.assertIsNotNone(summary, log)
+    test.assertEqual(summary["outcome"], "reached", log[-3000:])
+    test.assertTrue(summary["success"], summary.get("failed_criteria"))
+    test.assertEqual(rc, 0, log[-3000:])
+    test.assertEqual(summary["collisions"], 0)
+    test.assertGreaterEqual(summary["min_clearance_m"], 0.05)
+    return summary
+
 class Run:
     """The decoded posters and truth of a run, and figures measured from them."""
 

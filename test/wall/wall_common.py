@@ -11,7 +11,7 @@ import sys
 import yaml
 
 sys.path.insert(0, os.path.join(os.path.dirname(__file__), "..", "vs"))
-from vs_common import read_log, report, run_mission  # noqa: E402
+from vs_common import read_log, report, run_reached_safely  # noqa: E402
 from vs_common import hibre  # noqa: E402,F401
 from hibre import ground_truth_t, servo_state_t, wall_state_t  # noqa: E402
 
@@ -97,13 +97,7 @@ def run_walls(test, name, out, d_stars=(1.0, 1.0), tolerance=0.10, world=None, s
     from the nearest wall in every follow-wall once settled, from the summary
     and from the log; returns (figures, the run's WallRun)."""
     args = ["--world", world] if world else []
-    rc, summary, log = run_mission(name, out, timeout=290, extra=list(args) + list(extra))
-    test.assertIsNotNone(summary, log)
-    test.assertEqual(summary["outcome"], "reached", log[-3000:])
-    test.assertTrue(summary["success"], summary.get("failed_criteria"))
-    test.assertEqual(rc, 0, log[-3000:])
-    test.assertEqual(summary["collisions"], 0)
-    test.assertGreaterEqual(summary["min_clearance_m"], 0.05)
+    summary = run_reached_safely(test, name, out, timeout=290, extra=list(args) + list(extra))
     if sequence:
         test.assertEqual([(t["name"], t["outcome"]) for t in summary["tasks"]],
                          [(n, "done") for n in sequence])
