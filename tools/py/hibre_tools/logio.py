@@ -9,6 +9,7 @@ import os
 import pkgutil
 import struct
 import sys
+from types import SimpleNamespace
 
 
 def lcmtypes_dir():
@@ -86,11 +87,32 @@ class Log:
         self._raw.seek(pos)
         head = self._raw.read(HEADER.size)
         if len(head) < HEADER.size:
-            return "cut" if head == SYNC[:len(head)] else "bad"
+            # A header cut short: a cut if what is there begins as a header does
+            # (the sync word, or as much of it as was written).
+            return "cut" if head[:len(SYNC)] == SYNC[:len(head)] else "bad"
         sync, _, _, clen, dlen = HEADER.unpack(head)
         if sync != SYNC or not 0 < clen <= MAX_CHANNEL or dlen < 0:
             return "bad"
         return "ok" if pos + HEADER.size + clen + dlen <= self.size else "cut"
+
+    def _end(self, pos):
+        """The offset after the event at pos, whose header is sound."""
+        self._raw.seek(pos)
+        _, _, _, clen, dlen = HEADER.unpack(self._raw.read(HEADER.size))
+        return pos + HEADER.size + clen + dlen
+
+    def _raw_event(self, pos):
+        """The event at pos read from its bytes (fields as LCM's Event), or
+        None when its channel is not UTF-8."""
+        self._raw.seek(pos)
+        _, number, utime, clen, dlen = HEADER.unpack(self._raw.read(HEADER.size))
+        channel = self._raw.read(clen)
+        try:
+            channel = channel.decode("utf-8")
+        except UnicodeDecodeError:
+            return None
+        return SimpleNamespace(eventnum=number, timestamp=utime, channel=channel,
+                               data=self._raw.read(dlen))
 
     def _next_sound(self, pos):
         """The offset of the next event with a sound header after pos, or None."""
@@ -127,17 +149,21 @@ class Log:
             except Exception:  # the C reader's errors surface as IOError/ValueError
                 event = None
             if event is None:
-                # LCM refuses a sound event that damaged bytes follow: skip it.
+                # LCM's C reader refuses a sound event that damage follows (it
+                # checks the next header too): the header is checked, so read
+                # the event from its bytes.
+                event = self._raw_event(self.position)
+            if event is None:
                 self.damaged = True
-                self._raw.seek(self.position)
-                _, _, _, clen, dlen = HEADER.unpack(self._raw.read(HEADER.size))
-                end = self.position + HEADER.size + clen + dlen
-                self.warn(f"{path}: bytes {self.position} to {end}: an event LCM cannot read "
-                          f"(damage after it), skipped")
+                end = self._end(self.position)
+                self.warn(f"{path}: bytes {self.position} to {end}: an event whose channel "
+                          f"is not text, skipped")
                 self.position = end
                 continue
             self.count += 1
-            self.position = self._log.tell()
+            # The event's end from its checked header, not LCM's tell(): after
+            # an event the C reader has read a byte ahead when a cut follows.
+            self.position = self._end(self.position)
             yield event
 
 
