@@ -1,6 +1,8 @@
 # The robot model of the paper's Section V: geometry and limits (YAML presets),
-# base kinematics (eq. 13) and the camera Jacobian (eq. 14-15). A pure core.
+# base kinematics (eq. 13), the camera Jacobian (eq. 14-15) and what the
+# camera sees of the floor (floor_view.hpp). A pure core.
 add_library(hibre_robot STATIC
+  floor_view.cpp
   geometry.cpp
   geometry_yaml.cpp
   joint_limits.cpp
@@ -13,6 +15,7 @@ hibre_warnings(hibre_robot)
 
 find_package(VISP REQUIRED)
 hibre_gtest(hibre_robot_test
+  test/floor_view_test.cpp
   test/kinematics_test.cpp
   test/visp_pioneer_pan_test.cpp
   test/geometry_yaml_test.cpp)

@@ -1,24 +1,18 @@
 # lines: the wall/floor boundary as a line feature (issue 11). A pure core
-# (OpenCV detection, ViSP moving edges, the floor geometry; no LCM, no clock)
+# (OpenCV detection, ViSP moving edges, image lines; no LCM, no clock)
 # and the module process hibre-lines.
 find_package(OpenCV REQUIRED COMPONENTS core imgproc)
 find_package(VISP REQUIRED COMPONENTS visp_core visp_me)
 
-# The floor geometry alone (no OpenCV, no ViSP): what the servo needs for s*
-# and its checks ("lines/floor_line.hpp").
-add_library(hibre_lines_floor STATIC floor_line.cpp)
-target_include_directories(hibre_lines_floor PUBLIC ${PROJECT_SOURCE_DIR}/modules)
-hibre_warnings(hibre_lines_floor)
-
-add_library(hibre_lines_core STATIC config.cpp boundary.cpp detector.cpp line_tracker.cpp)
+add_library(hibre_lines_core STATIC image_line.cpp config.cpp boundary.cpp detector.cpp line_tracker.cpp)
 # Included as "lines/<name>.hpp"; frames are image_codec::GrayView (libs/image_codec).
 target_include_directories(hibre_lines_core PUBLIC ${PROJECT_SOURCE_DIR}/modules)
 target_include_directories(hibre_lines_core SYSTEM PUBLIC ${OpenCV_INCLUDE_DIRS} ${VISP_INCLUDE_DIRS})
-target_link_libraries(hibre_lines_core PUBLIC hibre_lines_floor hibre_image_codec Eigen3::Eigen opencv_core opencv_imgproc ${VISP_LIBRARIES})
+target_link_libraries(hibre_lines_core PUBLIC hibre_robot hibre_image_codec Eigen3::Eigen opencv_core opencv_imgproc ${VISP_LIBRARIES})
 hibre_warnings(hibre_lines_core)
 
 hibre_gtest(hibre_lines_test
-  test/test_floor_line.cpp test/test_detector.cpp test/test_line_tracker.cpp test/test_robustness.cpp
+  test/test_image_line.cpp test/test_detector.cpp test/test_line_tracker.cpp test/test_robustness.cpp
   test/frames.cpp)
 target_include_directories(hibre_lines_test PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/test)
 target_link_libraries(hibre_lines_test PRIVATE hibre_lines_core hibre_render)

@@ -10,7 +10,7 @@
 #include <Eigen/Core>
 
 #include "lines/config.hpp"
-#include "lines/floor_line.hpp"
+#include "lines/image_line.hpp"
 #include "image_codec/gray_view.hpp"
 
 namespace hibre::lines {

@@ -5,7 +5,7 @@
 #include <optional>
 #include <string>
 
-#include "lines/floor_line.hpp"
+#include "lines/image_line.hpp"
 
 namespace hibre::lines {
 

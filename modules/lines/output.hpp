@@ -4,7 +4,7 @@
 
 #include <Eigen/Core>
 
-#include "lines/floor_line.hpp"
+#include "lines/image_line.hpp"
 
 namespace hibre::lines {
 

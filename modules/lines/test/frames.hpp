@@ -7,7 +7,7 @@
 #include <Eigen/Geometry>
 
 #include "lines/config.hpp"
-#include "lines/floor_line.hpp"
+#include "lines/image_line.hpp"
 #include "render/image8.hpp"
 #include "render/render.hpp"
 #include "render/scene.hpp"

@@ -4,6 +4,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <optional>
 #include <stdexcept>
 
 #include <gtest/gtest.h>
@@ -13,6 +14,14 @@
 
 namespace hibre::lines::test {
 namespace {
+
+// The floor point (X right, Z forward) seen at a pixel by the level camera
+// of these frames, kCameraHeight above the floor: Z = h / y, X = x Z.
+std::optional<Eigen::Vector2d> floor_point_at_pixel(const Eigen::Vector2d& px, const Intrinsics& k) {
+  const double x = (px.x() - k.u0) / k.px, y = (px.y() - k.v0) / k.py;
+  if (!(y > 0)) return std::nullopt;
+  return Eigen::Vector2d(x * kCameraHeight / y, kCameraHeight / y);
+}
 
 // The worst distance (px) between two lines over the rows where the boundary shows.
 double line_error_px(const ImageLine& a, const ImageLine& b, const LineOutput& out, const Intrinsics& k) {
@@ -84,11 +93,11 @@ TEST(LineTracker, TheWallsEndIsSeen) {
     worst = std::max(worst, (out.far - *f.end_px).norm());
     // On the floor: the end in the camera's horizontal frame, against the
     // wall's end (7, 1) seen from the camera at (0.05 i, 0), yaw 0.35.
-    const auto p = floor_point_of_pixel(out.far.x(), out.far.y(), tracker.config().camera, kCameraHeight);
+    const auto p = floor_point_at_pixel(out.far, tracker.config().camera);
     ASSERT_TRUE(p.has_value());
     const double dx = 7 - 0.05 * i, dy = 1;
-    worst_m = std::max({worst_m, std::abs(p->Z - (dx * std::cos(0.35) + dy * std::sin(0.35))),
-                        std::abs(p->X - (dx * std::sin(0.35) - dy * std::cos(0.35)))});
+    worst_m = std::max({worst_m, std::abs(p->y() - (dx * std::cos(0.35) + dy * std::sin(0.35))),
+                        std::abs(p->x() - (dx * std::sin(0.35) - dy * std::cos(0.35)))});
   }
   std::printf("wall end: worst distance to the true corner %.2f px, %.3f m on the floor\n", worst, worst_m);
   EXPECT_LT(worst_m, 0.1);  // 7 m ahead, 1 px is 8 cm

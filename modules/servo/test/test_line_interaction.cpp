@@ -1,15 +1,13 @@
 // The line feature of follow-wall (line_interaction.hpp) against ViSP: the
-// projection of floor lines (vpLine) and the interaction matrix
-// (vpFeatureLine::interaction) on several lines and pan angles, and the task
-// Jacobian L J against finite differences of the projection while the robot
-// moves (eq. 13-15 through world_T_camera).
+// interaction matrix (vpFeatureLine::interaction) on several lines and pan
+// angles, and the task Jacobian L J against finite differences of the
+// projection while the robot moves (eq. 13-15 through world_T_camera). The
+// projection itself is the robot's (libs/robot/test/floor_view_test.cpp).
 #include <cmath>
 #include <random>
 #include <stdexcept>
 
 #include <gtest/gtest.h>
-#include <visp3/core/vpHomogeneousMatrix.h>
-#include <visp3/core/vpLine.h>
 #include <visp3/visual_features/vpFeatureLine.h>
 
 #include "robot/geometry_yaml.hpp"
@@ -19,14 +17,6 @@
 
 namespace hibre::servo {
 namespace {
-
-vpHomogeneousMatrix camera_M_base(const robot::Geometry& g, double pan) {
-  const Eigen::Matrix4d m = robot::base_T_camera(g, pan).inverse().matrix();
-  vpHomogeneousMatrix h;
-  for (unsigned i = 0; i < 4; ++i)
-    for (unsigned j = 0; j < 4; ++j) h[i][j] = m(i, j);
-  return h;
-}
 
 struct Case {
   Eigen::Vector2d p, d;  // floor line in the base frame
@@ -48,27 +38,6 @@ std::vector<Case> cases() {
   return out;
 }
 
-TEST(LineInteraction, ProjectionMatchesVpLine) {
-  for (const robot::Geometry& g : {robot::load_preset("hibre2bis"), [] {
-         robot::Geometry o = robot::load_preset("hibre2bis");
-         o.camera_left = 0.07;
-         return o;
-       }()}) {
-    for (const Case& c : cases()) {
-      // vpLine: the floor and the vertical plane through the line, in the base frame.
-      const Eigen::Vector2d n(-c.d.y(), c.d.x());
-      vpLine line;
-      line.setWorldCoordinates(0, 0, 1, 0, n.x(), n.y(), 0, -n.dot(c.p));
-      line.changeFrame(camera_M_base(g, c.pan));
-      line.projection();
-      const ImageLine ours = project_floor_line(g, c.pan, c.p, c.d);
-      const ImageLine visp = same_line_nearest({line.getRho(), line.getTheta()}, ours);
-      EXPECT_NEAR(ours.rho, visp.rho, 1e-9);
-      EXPECT_NEAR(wrap_angle(ours.theta - visp.theta), 0, 1e-9);
-    }
-  }
-}
-
 TEST(LineInteraction, MatchesVpFeatureLine) {
   const robot::Geometry g = robot::load_preset("hibre2bis");
   for (const Case& c : cases()) {
@@ -84,18 +53,6 @@ TEST(LineInteraction, MatchesVpFeatureLine) {
     const Eigen::Matrix<double, 2, 6> other = line_interaction(flipped, P);
     EXPECT_LT((other.row(0) + ours.row(0)).cwiseAbs().maxCoeff(), 1e-9);
     EXPECT_LT((other.row(1) - ours.row(1)).cwiseAbs().maxCoeff(), 1e-9);
-  }
-}
-
-TEST(LineInteraction, FloorPlaneIsTheCameraHeightBelow) {
-  const robot::Geometry g = robot::load_preset("hibre2bis");
-  for (double pan : {-1.0, 0.0, 0.7}) {
-    const CameraPlane P = floor_plane(g, pan);
-    // The optical axis is level: the floor is y = height (y down), whatever the pan.
-    EXPECT_NEAR(P.A, 0, 1e-12);
-    EXPECT_NEAR(P.B, -1, 1e-12);
-    EXPECT_NEAR(P.C, 0, 1e-12);
-    EXPECT_NEAR(P.D, g.camera_height, 1e-12);
   }
 }
 
@@ -127,40 +84,9 @@ TEST(LineInteraction, TaskJacobianPredictsTheLineMotion) {
   }
 }
 
-TEST(LineInteraction, BackProjectionInvertsTheProjection) {
-  const robot::Geometry g = robot::load_preset("hibre2bis");
-  for (const Case& c : cases()) {
-    const ImageLine s = project_floor_line(g, c.pan, c.p, c.d);
-    const auto f = floor_line_of(g, c.pan, s);
-    ASSERT_TRUE(f.has_value());
-    const Eigen::Vector2d dir = c.d.normalized();
-    const double truth = std::abs(dir.x() * c.p.y() - dir.y() * c.p.x());  // |C to the line|
-    EXPECT_NEAR(f->distance, truth, 1e-9);
-    EXPECT_NEAR(std::abs(f->direction.dot(dir)), 1, 1e-9);
-    // A floor point ahead of the camera comes back from its image.
-    const Eigen::Isometry3d T = robot::base_T_camera(g, c.pan);
-    const Eigen::Vector3d P = T.inverse() * Eigen::Vector3d(c.p.x(), c.p.y(), 0);
-    if (P.z() < 0.3) continue;
-    const auto q = floor_point_of(g, c.pan, P.x() / P.z(), P.y() / P.z());
-    ASSERT_TRUE(q.has_value());
-    EXPECT_LT((*q - c.p).norm(), 1e-9);
-  }
-  EXPECT_FALSE(floor_point_of(g, 0.3, 0.1, -0.2).has_value());  // above the horizon
-}
-
 TEST(LineInteraction, RefusesUnusableInput) {
   EXPECT_THROW(line_interaction({0.1, 0.2}, {0, 1, 0, 0}), std::invalid_argument);
   EXPECT_THROW(line_interaction({NAN, 0.2}, {0, 1, 0, -1}), std::invalid_argument);
-  const robot::Geometry g = robot::load_preset("hibre2bis");
-  EXPECT_THROW(project_floor_line(g, 0, {1, 1}, {0, 0}), std::invalid_argument);
-}
-
-TEST(LineInteraction, NearestRepresentative) {
-  const ImageLine r = same_line_nearest({0.2, 3.0}, {-0.1, -0.2});
-  EXPECT_NEAR(r.rho, -0.2, 1e-15);
-  EXPECT_NEAR(r.theta, 3.0 - M_PI, 1e-15);
-  EXPECT_NEAR(wrap_angle(3 * M_PI), M_PI, 1e-12);
-  EXPECT_NEAR(wrap_angle(-M_PI), M_PI, 1e-12);
 }
 
 }  // namespace
