@@ -20,11 +20,6 @@ CameraPlane to_camera(const Eigen::Isometry3d& base_T_camera, const Eigen::Vecto
 
 }  // namespace
 
-double wrap_angle(double a) {
-  a = std::remainder(a, 2 * M_PI);  // [-pi, pi]
-  return a <= -M_PI ? a + 2 * M_PI : a;
-}
-
 ImageLine same_line_nearest(const ImageLine& line, const ImageLine& reference) {
   const ImageLine flipped{-line.rho, wrap_angle(line.theta + M_PI)};
   const ImageLine kept{line.rho, wrap_angle(line.theta)};

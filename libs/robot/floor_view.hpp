@@ -14,6 +14,7 @@
 
 #include <Eigen/Core>
 
+#include "robot/angle.hpp"
 #include "robot/geometry.hpp"
 
 namespace hibre::robot {
@@ -28,9 +29,6 @@ struct ImageLine {
 struct CameraPlane {
   double A = 0, B = 0, C = 0, D = 0;
 };
-
-// An angle wrapped into (-pi, pi].
-double wrap_angle(double a);
 
 // The representative of `line` ((rho, theta) or (-rho, theta + pi), theta
 // wrapped) whose theta is nearest reference.theta.

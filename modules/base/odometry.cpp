@@ -12,12 +12,6 @@ double sinc(double u) {
 }
 }  // namespace
 
-double wrap_angle(double theta) {
-  double t = std::remainder(theta, 2 * M_PI);  // in [-pi, pi]
-  if (t <= -M_PI) t += 2 * M_PI;
-  return t;
-}
-
 robot::BasePose integrate_arc(const robot::BasePose& from, double ds, double d_theta) {
   const double chord = ds * sinc(d_theta / 2);
   const double heading = from.theta + d_theta / 2;

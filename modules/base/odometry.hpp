@@ -5,6 +5,7 @@
 // the motion in between as one arc of constant curvature (what constant wheel
 // speeds give), the chord of that arc is exact:
 //   x += ds sinc(d_theta/2) cos(theta + d_theta/2), likewise y with sin.
+#include "robot/angle.hpp"
 #include "robot/geometry.hpp"
 #include "robot/kinematics.hpp"
 
@@ -14,8 +15,8 @@ namespace hibre::base {
 // `from`; theta wrapped to (-pi, pi].
 robot::BasePose integrate_arc(const robot::BasePose& from, double ds, double d_theta);
 
-// theta wrapped to (-pi, pi].
-double wrap_angle(double theta);
+// theta wrapped to (-pi, pi] (robot/angle.hpp).
+using robot::wrap_angle;
 
 class Odometry {
  public:

@@ -18,11 +18,6 @@ Slip SlipModel::draw() {
   return {std::clamp(right, 0.0, 2.0), std::clamp(left, 0.0, 2.0)};
 }
 
-double wrap_angle(double a) {
-  a = std::remainder(a, 2 * M_PI);  // [-pi, pi]
-  return a <= -M_PI ? a + 2 * M_PI : a;
-}
-
 State integrate(const robot::Geometry& g, const State& s, const robot::WheelCommand& q, double dt,
                 const Slip& slip) {
   if (!(dt >= 0) || !std::isfinite(dt)) throw std::invalid_argument("integrate: dt must be finite and >= 0");

@@ -4,6 +4,7 @@
 #include <cstdint>
 #include <random>
 
+#include "robot/angle.hpp"
 #include "robot/geometry.hpp"
 #include "robot/kinematics.hpp"
 
@@ -45,7 +46,7 @@ class SlipModel {
 State integrate(const robot::Geometry& g, const State& s, const robot::WheelCommand& q, double dt,
                 const Slip& slip = {});
 
-// Wraps an angle to (-pi, pi].
-double wrap_angle(double a);
+// Wraps an angle to (-pi, pi] (robot/angle.hpp).
+using robot::wrap_angle;
 
 }  // namespace hibre::world
