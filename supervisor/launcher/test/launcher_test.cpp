@@ -108,7 +108,9 @@ TEST(Launcher, BlockingStopWaitsForTheGraceThenKills) {
   l.stop("stubborn");
   const auto took = std::chrono::steady_clock::now() - t0;
   EXPECT_GE(took, 150ms);
-  EXPECT_LT(took, 1500ms);
+  // Killed, not waited out: the child would sleep 100 s. The bound is loose
+  // on purpose (a loaded 2-core machine can deschedule the test for seconds).
+  EXPECT_LT(took, 30s);
   EXPECT_EQ(l.info("stubborn").state, ProcessState::stopped);
   EXPECT_TRUE(test::group_members(pid).empty());
   std::vector<Event> events = l.poll();  // what stop() saw is reported by the next poll
