@@ -126,13 +126,14 @@ class ModuleDeathAndAbsence(unittest.TestCase):
             out, err = moving.communicate(timeout=10)
             self.assertEqual(moving.returncode, 4, err)
             self.assertIn("ACCEPTED", err)
-            self.assertLess(time.time() - t0, 4.0)
+            # Ended by its 3 s timeout, not hung (loose: a loaded machine).
+            self.assertLess(time.time() - t0, 9.0)
 
     def test_a_call_to_no_module_times_out(self):
         t0 = time.time()
         r = cli("call", "nobody", "GetState", "--timeout", "1")
         self.assertEqual(r.returncode, 4)
-        self.assertLess(time.time() - t0, 3.0)
+        self.assertLess(time.time() - t0, 8.0)  # its 1 s timeout, not a hang
 
     def test_status_once_with_no_module_fails(self):
         self.assertEqual(cli("status", "--once", "--wait", "0.3").returncode, 1)

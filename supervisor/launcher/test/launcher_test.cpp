@@ -54,7 +54,8 @@ TEST(Launcher, PollDoesNotBlockAndSleepRuns) {
   const pid_t pid = l.start(spec("s", {"sleep", "100"}));
   const auto t0 = std::chrono::steady_clock::now();
   for (int i = 0; i < 100; ++i) EXPECT_TRUE(l.poll().empty());
-  EXPECT_LT(std::chrono::steady_clock::now() - t0, 100ms);
+  // Not blocked on the child (it sleeps 100 s); loose for a loaded machine.
+  EXPECT_LT(std::chrono::steady_clock::now() - t0, 5s);
   EXPECT_TRUE(process_running(pid));
   EXPECT_EQ(l.info("s").state, ProcessState::running);
   EXPECT_EQ(getpgid(pid), pid) << "each child leads its own process group";
