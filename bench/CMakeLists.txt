@@ -65,8 +65,15 @@ target_compile_definitions(hibre-bench-barn-core PRIVATE
   HIBRE_BARN_DATA_DIR="${PROJECT_SOURCE_DIR}/sim/worlds/barn")
 hibre_warnings(hibre-bench-barn-core)
 
+# What the real-time pipeline benchmarks share: module processes on the wall
+# clock, raw LCM's one hop (bench/pipeline).
+add_library(hibre_bench_pipeline STATIC pipeline/pipeline.cpp)
+target_link_libraries(hibre_bench_pipeline PUBLIC hibre_bench_report hibre_launcher hibre_runtime)
+hibre_warnings(hibre_bench_pipeline)
 # `./hibre bench avoid` (bench/avoid): needs bench/barn's hibre_barn_bench.
 add_subdirectory(avoid)
+# `./hibre bench camera` (bench/camera): a frame to the motors.
+add_subdirectory(camera)
 
 # BARN on the whole stack (`./hibre bench barn`): every trial a real `hibre
 # run`, judged from its log's ground truth (bench/barn/campaign.hpp).

@@ -57,6 +57,7 @@ hibre_process_test(process.replay.log_cuts replay/test_log_cuts.py)
 hibre_process_test(process.replay.verify_loop replay/test_verify_loop.py)
 # Issue 13: frames as PNG in the log, the log filter, peak memory, lcm-logplayer into a tracker.
 hibre_process_test(process.perf.log_frames perf/test_log_frames.py)
+hibre_process_test(process.perf.bench_camera perf/test_bench_camera.py)
 hibre_process_test(process.perf.bench_all perf/test_bench_all.py)
 # Not passing yet: fig13 and nav-field time out wedged against the U's mouth
 # and between posts (AVOID finds no safe command and the servo's share of the

@@ -4,9 +4,6 @@
 //  - a laser sweep's publication to the base's motor command that used it,
 //    in real time, through hibre-sick, hibre-avoid and hibre-base as
 //    processes (p50, p99), beside raw LCM's one hop measured in the same run.
-#include <unistd.h>
-
-#include <climits>
 #include <cstdio>
 #include <string>
 
@@ -14,23 +11,14 @@
 
 #include "avoid/bench_latency.hpp"
 #include "barn/bench_avoid.hpp"
+#include "pipeline/pipeline.hpp"
 #include "report/report.hpp"
-
-namespace {
-std::string own_dir() {
-  char buf[PATH_MAX];
-  const ssize_t n = readlink("/proc/self/exe", buf, sizeof buf - 1);
-  if (n <= 0) return ".";
-  const std::string path(buf, static_cast<size_t>(n));
-  return path.substr(0, path.rfind('/'));
-}
-}  // namespace
 
 int main(int argc, char** argv) {
   CLI::App app{"hibre-bench-avoid: AVOID's step per scan; sweep to motor command latency in real time"};
   std::string json;
   hibre::bench::LatencyOptions o;
-  o.bin_dir = own_dir();
+  o.bin_dir = hibre::bench::own_bin_dir();
   app.add_option("--json", json, "write the figures as JSON to this file");
   app.add_option("--scans", o.scans, "sweeps timed through the processes (40 per second)")->capture_default_str();
   app.add_flag("--verbose", o.verbose, "the modules' output on stderr");

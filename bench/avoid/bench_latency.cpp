@@ -1,17 +1,12 @@
 #include "avoid/bench_latency.hpp"
 
-#include <atomic>
-#include <chrono>
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
-#include <cstring>
 #include <deque>
 #include <filesystem>
 #include <map>
-#include <mutex>
 #include <stdexcept>
-#include <thread>
 #include <vector>
 
 #include <hibre/avoid_goal_t.hpp>
@@ -20,23 +15,12 @@
 #include <hibre/hw_laser_t.hpp>
 #include <hibre/scan_t.hpp>
 
-#include "launcher/launcher.hpp"
-#include "runtime/bus.hpp"
+#include "pipeline/pipeline.hpp"
 #include "runtime/client.hpp"
 
 namespace hibre::bench {
 
 namespace {
-
-using Clock = std::chrono::steady_clock;
-double us_between(Clock::time_point a, Clock::time_point b) {
-  return std::chrono::duration<double, std::micro>(b - a).count();
-}
-int64_t wall_utime() {
-  return std::chrono::duration_cast<std::chrono::microseconds>(
-             std::chrono::system_clock::now().time_since_epoch())
-      .count();
-}
 
 // A room seen by the paper's SICK: 361 beams over 180 degrees, a wall 3 m
 // ahead and 2 m to each side, so that avoid has points to weigh.
@@ -56,48 +40,6 @@ hibre::hw_laser_t sweep(int64_t utime) {
   return l;
 }
 
-// Raw LCM, one hop: another LCM instance in a thread stamps each message's
-// arrival on the same steady clock as the sender's.
-class OneHop {
- public:
-  OneHop() : thread_([this] { run(); }) {
-    while (!ready_) std::this_thread::sleep_for(std::chrono::milliseconds(1));
-  }
-  ~OneHop() {
-    stop_ = true;
-    thread_.join();
-  }
-  void send(rt::Bus& bus, size_t size) {
-    std::vector<uint8_t> msg(std::max<size_t>(size, 8), 0);
-    const int64_t now = Clock::now().time_since_epoch().count();
-    std::memcpy(msg.data(), &now, sizeof now);
-    bus.publish("BENCH/hop", msg.data(), msg.size());
-  }
-  std::vector<double> take() {
-    std::lock_guard<std::mutex> lock(mutex_);
-    return std::move(us_);
-  }
-
- private:
-  void run() {
-    rt::Bus bus;
-    bus.subscribe("BENCH/hop", [this](const rt::Message& m) {
-      const int64_t arrived = Clock::now().time_since_epoch().count();
-      int64_t sent = 0;
-      std::memcpy(&sent, m.data, sizeof sent);
-      std::lock_guard<std::mutex> lock(mutex_);
-      us_.push_back(static_cast<double>(arrived - sent) * 1e6 *
-                    static_cast<double>(Clock::period::num) / static_cast<double>(Clock::period::den));
-    });
-    ready_ = true;
-    while (!stop_) bus.handle(5);
-  }
-  std::atomic<bool> ready_{false}, stop_{false};
-  std::mutex mutex_;
-  std::vector<double> us_;
-  std::thread thread_;
-};
-
 // What the benchmark sees on the bus, keyed by the sweep's utime.
 struct Chain {
   std::map<int64_t, Clock::time_point> published;  // sweep -> when the bench published it
@@ -110,16 +52,6 @@ struct Chain {
   int commands = 0;
 };
 
-launcher::ProcessSpec module(const LatencyOptions& o, const std::string& name, const std::string& dir,
-                             std::vector<std::string> extra) {
-  launcher::ProcessSpec p;
-  p.name = name;
-  p.argv = {o.bin_dir + "/hibre-" + name, "--clock", "wall", "--log-level", "warning"};
-  p.argv.insert(p.argv.end(), extra.begin(), extra.end());
-  if (!o.verbose) p.output_path = dir + "/" + name + ".log";
-  return p;
-}
-
 }  // namespace
 
 void bench_scan_to_motor(Report& report, const LatencyOptions& o) {
@@ -127,9 +59,9 @@ void bench_scan_to_motor(Report& report, const LatencyOptions& o) {
   const char* dir = mkdtemp(tmpl);
   if (dir == nullptr) throw std::runtime_error("bench avoid: cannot make a temporary folder");
   launcher::Launcher procs;
-  procs.start(module(o, "sick", dir, {}));
-  procs.start(module(o, "avoid", dir, {}));
-  procs.start(module(o, "base", dir, {}));
+  procs.start(wall_module(o.bin_dir, "sick", dir, o.verbose));
+  procs.start(wall_module(o.bin_dir, "avoid", dir, o.verbose));
+  procs.start(wall_module(o.bin_dir, "base", dir, o.verbose));
 
   rt::Bus bus;
   rt::Client client(bus, "bench-avoid");

@@ -202,6 +202,8 @@ rt::ModuleSpec make_spec() {
         return std::make_unique<rt::OneStep>("stopping", [](rt::Context& ctx) { shared(ctx).tracker.reset(); });
       }).interrupts({"TrackLine"});
   spec.every_period([io](rt::Context& ctx) { on_period(ctx, *io); });
+  // As the tracker: a frame is tracked when it arrives on the wall clock.
+  spec.trigger(io->image);
   return spec;
 }
 

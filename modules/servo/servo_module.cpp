@@ -363,11 +363,11 @@ rt::ModuleSpec make_spec() {
         return std::make_unique<rt::OneStep>("stopping", [io](rt::Context&) { publish_command(*io, 0, 0, 0); });
       })
       .interrupts(servo_tasks_but("Stop"));
-  // On the wall clock, a new q^rep (pancomp's answer to a scan) runs the
-  // task at once, so that the blend reaches the base within the scan's chain
-  // instead of at the next 50 ms period; the features keep the period's pace
-  // (the law needs no step length: a step refreshes the command).
-  spec.trigger(io->qrep);
+  // On the wall clock, new features (the tracker's answer to a frame) and a
+  // new q^rep (pancomp's to a scan) run the task at once, so that a frame or
+  // the blend reaches the base within its chain instead of at the next 50 ms
+  // period (the law needs no step length: a step refreshes the command).
+  spec.trigger(io->features).trigger(io->qrep);
   spec.every_period([io](rt::Context& ctx) {
     State& s = shared(ctx);
     if (s.owner == nullptr) io->servo.publish(s.poster);

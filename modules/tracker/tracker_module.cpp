@@ -226,6 +226,9 @@ rt::ModuleSpec make_spec() {
       .raises({kNotDetected});
   spec.activity<Stop>("Stop", "stop tracking (features then say idle)").interrupts({"Track"});
   spec.every_period([io](rt::Context& ctx) { on_period(ctx, *io); });
+  // On the wall clock a frame is tracked when it arrives, not at the next
+  // 20 ms period (lockstep is unchanged: the step runs on its period's ticks).
+  spec.trigger(io->image);
   return spec;
 }
 
