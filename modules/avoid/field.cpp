@@ -112,7 +112,17 @@ double time_to_contact(const std::vector<Vec2>& points, const Outline& outline, 
   step = std::max(step, horizon / 64);
   const double reject = outline.bounding_radius() + margin;
   const double reject2 = reject * reject;
-  for (double t = 0; t <= horizon + 1e-9; t += step) {
+  // Each point's signed distance at the previous step (far: beyond the
+  // grown footprint's circle, so one that comes within margin was closing in).
+  thread_local std::vector<double> last;
+  last.assign(near.size(), 1e18);
+  for (size_t k = 0; k < near.size(); ++k)
+    if (near[k].squaredNorm() <= reject2) last[k] = outline.signed_distance(near[k]);
+  // Tolerance on "closer": a flank sliding along a wall keeps its distance
+  // up to rounding.
+  constexpr double kCloser = 1e-9;
+  bool first = true;
+  for (double t = step; t <= horizon + 1e-9; t += step, first = false) {
     // The pose after t on the arc (exact for constant v, omega).
     const double th = omega * t;
     double x, y;
@@ -122,11 +132,17 @@ double time_to_contact(const std::vector<Vec2>& points, const Outline& outline, 
       x = v / omega * std::sin(th), y = v / omega * (1 - std::cos(th));
     }
     const double c = std::cos(th), s = std::sin(th);
-    for (const auto& p : near) {
+    for (size_t k = 0; k < near.size(); ++k) {
+      const Vec2& p = near[k];
       const double dx = p.x() - x, dy = p.y() - y;
-      if (dx * dx + dy * dy > reject2) continue;  // beyond the grown footprint's circle
-      const Vec2 q(c * dx + s * dy, -s * dx + c * dy);
-      if (outline.distance(q) < margin) return t;
+      if (dx * dx + dy * dy > reject2) {  // beyond the grown footprint's circle
+        last[k] = 1e18;
+        continue;
+      }
+      const double d = outline.signed_distance(Vec2(c * dx + s * dy, -s * dx + c * dy));
+      if (first && last[k] < margin && d <= last[k]) return 0;  // within margin, not moving away
+      if (d < margin && d < last[k] - kCloser) return t;
+      last[k] = d;
     }
   }
   return horizon + 1;

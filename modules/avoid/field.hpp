@@ -41,8 +41,13 @@ inline double direction_angle(int k, int directions) { return -M_PI + (2 * M_PI 
 int direction_index(double angle, int directions);
 
 // Time (s) until the footprint grown by `margin`, driven at (v, omega) from
-// the current pose, first comes within margin of a point, checked every `step`
-// seconds up to horizon; horizon + 1 when it never does. 0 when it already does.
+// the current pose, first comes within margin of a point while getting closer
+// to it, checked every `step` seconds up to horizon; horizon + 1 when it never
+// does. A point already within margin blocks at once (0) unless the motion
+// takes the footprint away from it: wedged closer than the margin (laser
+// noise, a turn that swept a corner in), the way out is a motion that gains
+// clearance, and a check that refuses every motion leaves none (fig13's U,
+// nav-field's posts). The base's safety layer judges the same way.
 double time_to_contact(const std::vector<Vec2>& points, const Outline& outline, double v, double omega,
                        double margin, double horizon, double step = 0.05);
 

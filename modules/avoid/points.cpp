@@ -77,6 +77,16 @@ double Outline::distance(const Vec2& p, Vec2* away) const {
   return inside ? 0.0 : best;
 }
 
+double Outline::signed_distance(const Vec2& p) const {
+  if (radius_ > 0) return p.norm() - radius_;
+  double best = 1e18;
+  for (size_t i = 0, j = polygon_.size() - 1; i < polygon_.size(); j = i++) {
+    Vec2 foot;
+    best = std::min(best, point_segment(p, polygon_[j], polygon_[i], &foot));
+  }
+  return contains(p) ? -best : best;
+}
+
 void scan_points(const ScanView& scan, const LaserMount& mount, std::vector<Vec2>& out) {
   BeamTable table;
   scan_points(scan, mount, table, out);

@@ -33,6 +33,9 @@ class Outline {
   // Distance from p to the outline's area (0 inside) and the unit vector from
   // the outline's nearest point toward p (the direction p repels along, reversed).
   double distance(const Vec2& p, Vec2* away = nullptr) const;
+  // The same, negative inside (minus the depth to the nearest edge): a
+  // point inside still has a distance that grows as the footprint leaves it.
+  double signed_distance(const Vec2& p) const;
   bool contains(const Vec2& p) const;
   double bounding_radius() const { return bounding_radius_; }
   double half_width() const { return half_width_; }

@@ -134,5 +134,34 @@ TEST(AvoidField, TimeToContactAlongTheArc) {
   EXPECT_EQ(time_to_contact({{0.2, 0.21}}, o, 0.0, 0.0, 0.02, 1.0), 0.0);  // already within margin
 }
 
+TEST(AvoidField, WithinTheMarginOnlyAMotionThatGainsClearanceIsSafe) {
+  robot::Footprint f;
+  f.polygon = {{-0.25, -0.2}, {0.25, -0.2}, {0.25, 0.2}, {-0.25, 0.2}};
+  const Outline o(f);
+  // A post 1 cm off the front edge, margin 5 cm: wedged. Ahead and still are
+  // refused at once; backing away and turning the front corner off it are
+  // safe (the way out); a turn that swings the corner into it is not.
+  const std::vector<Vec2> post = {{0.26, 0.15}};
+  EXPECT_EQ(time_to_contact(post, o, 0.2, 0.0, 0.05, 1.0), 0.0);
+  EXPECT_EQ(time_to_contact(post, o, 0.0, 0.0, 0.05, 1.0), 0.0);
+  EXPECT_GT(time_to_contact(post, o, -0.2, 0.0, 0.05, 1.0), 1.0);
+  // On the spot (margin 3 cm): turning right swings the front edge into it
+  // (refused at once); turning left takes the edge away from it at first,
+  // and is safe until the edge's other half comes round to within the margin
+  // (0.52 rad to the edge's middle, 0.39 rad on: about 0.9 s at 1 rad/s).
+  EXPECT_EQ(time_to_contact(post, o, 0.0, -1.0, 0.03, 1.0), 0.0);
+  EXPECT_GT(time_to_contact(post, o, 0.0, 1.0, 0.03, 0.5), 0.5);
+  const double later = time_to_contact(post, o, 0.0, 1.0, 0.03, 1.5);
+  EXPECT_GT(later, 0.8);
+  EXPECT_LT(later, 1.0);
+  // A point inside the footprint (a noisy beam) blocks what goes deeper.
+  const std::vector<Vec2> inside = {{0.2, 0.0}};
+  EXPECT_LT(time_to_contact(inside, o, 0.2, 0.0, 0.05, 1.0), 1.0);
+  EXPECT_GT(time_to_contact(inside, o, -0.2, 0.0, 0.05, 1.0), 1.0);
+  // signed_distance: negative inside, the depth to the nearest edge.
+  EXPECT_NEAR(o.signed_distance({0.2, 0.0}), -0.05, 1e-12);
+  EXPECT_NEAR(o.signed_distance({0.3, 0.0}), 0.05, 1e-12);
+}
+
 }  // namespace
 }  // namespace hibre::avoid
