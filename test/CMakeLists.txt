@@ -58,11 +58,12 @@ hibre_process_test(process.replay.verify_loop replay/test_verify_loop.py)
 # Issue 13: frames as PNG in the log, the log filter, peak memory, lcm-logplayer into a tracker.
 hibre_process_test(process.perf.log_frames perf/test_log_frames.py)
 hibre_process_test(process.perf.bench_all perf/test_bench_all.py)
-# Not passing yet: fig13 and nav-field time out wedged against the U's mouth
-# and between posts (AVOID finds no safe command and the servo's share of the
-# blend cannot free it; modules/servo/README.md, "Where the blend stands").
-# Disabled, so that ctest lists them as not run instead of hiding them.
-set_tests_properties(process.nav.fig13 process.nav.field PROPERTIES DISABLED TRUE)
+# Not passing yet: nav-field times out wedged with a post dead ahead, closer
+# than a 0.8 m body can turn in place, where no back-up keeps its rear
+# corners on the trail it came by (modules/avoid/README.md, "Where the
+# missions stand"). Disabled, so that ctest lists it as not run instead of
+# hiding it.
+set_tests_properties(process.nav.field PROPERTIES DISABLED TRUE)
 # Issue 10: the base's safety layer (a user's full-speed command at a wall).
 hibre_process_test(process.nav_barn.safety_wall nav_barn/test_safety_wall.py)
 # Issue 10: `hibre bench avoid` runs and writes its figures (nothing timed).

@@ -204,8 +204,11 @@ void Avoid::goal_mode(const Input& in, const std::vector<Vec2>& pts, const Repul
     mode = Mode::goal;
   if (mode == Mode::back_up && in.time - s.back_up_since > c.back_up_time) mode = s.before_back_up;
   if (mode == Mode::goal && in.time - s.best_time > c.progress_window) {
-    // A trap: follow the boundary, starting on alternate sides trap after trap.
-    mode = s.traps % 2 == 0 ? Mode::follow_right : Mode::follow_left;
+    // A trap: follow the boundary, with the wall on the side it is on now
+    // (no U-turn: a robot going round a U's corner goes on round it), the
+    // other side trap after trap.
+    const bool wall_left = rep.seen && rep.nearest < c.influence_distance ? rep.nearest_bearing > 0 : false;
+    mode = (wall_left != (s.traps % 2 == 1)) ? Mode::follow_left : Mode::follow_right;
     ++s.traps;
     s.hit_distance = dist;
     s.hit_point = here;

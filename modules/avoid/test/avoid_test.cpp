@@ -199,6 +199,28 @@ TEST(Avoid, WallAheadWithoutProgressStartsFollowingIt) {
   EXPECT_NEAR(a.state().hit_distance, 4, 1e-9);
 }
 
+TEST(Avoid, TheFirstFollowKeepsTheWallOnTheSideItIsOn) {
+  // Going along a wall on its left (0.1 m off the flank), the goal ahead and
+  // to the right beyond a wall across: held without progress, it follows
+  // with the wall on the left, on the way it was going, not turning back
+  // (fig13: down the U's open face, round its corner). Mirrored, the right.
+  for (const double side : {1.0, -1.0}) {
+    Config c;
+    Avoid a(c, jackal_like());
+    test::ScanBuilder s;
+    s.wall_along(side * 0.315).wall_across(1.6);
+    Input in = at(0, s);
+    in.goal = Vec2(4, -side * 1.0);
+    Mode mode = Mode::idle;
+    for (double t = 0; t <= c.progress_window + 0.5; t += 0.1) {
+      in.time = t;
+      mode = a.step(in).mode;
+    }
+    EXPECT_EQ(mode, side > 0 ? Mode::follow_left : Mode::follow_right) << side;
+    EXPECT_EQ(a.state().traps, 1);
+  }
+}
+
 // Posts hugging the front and both front corners: no turn and no forward move is safe.
 test::ScanBuilder boxed_in() {
   test::ScanBuilder s;
