@@ -104,6 +104,10 @@ void GridPlanner::add_scan(const robot::BasePose& odom, const ScanView& scan, co
     for (double t = 0; t < clear; t += c_.cell) {
       const int i = index(at + t * u);
       if (i < 0) break;
+      // A cell already at the floor stays there whatever other passes of
+      // this scan do (hits came first): skipping it leaves the grid as it
+      // was and spares the stamp (most cells of explored space are there).
+      if (odds_[static_cast<size_t>(i)] == kMinOdds) continue;
       change(i, kPass);
     }
   }
