@@ -21,7 +21,9 @@ LockstepClock::LockstepClock(Bus& bus, std::vector<std::string> modules, Lockste
       next_utime_.erase(ack.module);
       readmitted_.push_back(ack.module);
     }
-    if (ack.tick != tick_) return;
+    // Only the members named in the tick acknowledge it; the clock
+    // source keeps to what it published (a stray ack changes nothing).
+    if (ack.tick != tick_ || !due_.count(ack.module)) return;
     // An acknowledgement sent again for a resent tick may ask later (its
     // reply flag was spent on the first): the first of the tick holds.
     if (acked_.insert(ack.module).second) asked_[ack.module] = ack.next_utime;
@@ -41,12 +43,40 @@ bool LockstepClock::needed_at(int64_t utime) const {
   return !any_active;  // only passive members (or none): every step
 }
 
+std::vector<std::string> LockstepClock::due_at(int64_t utime) const {
+  // A member that asked for the very next step (it replied, or the
+  // supervisor sent requests, at the last tick) makes the tick one for all:
+  // a module that got a request meanwhile acknowledges it and can say it
+  // replied (tick_ack_t.next_utime), as when every member acknowledged
+  // every tick; so the ticks are the same as then.
+  bool all = false;
+  for (const auto& m : live_) {
+    auto it = next_utime_.find(m);
+    if (tick_ > 0 && it != next_utime_.end() && it->second == now_utime_ + 1) all = true;
+  }
+  std::vector<std::string> due;
+  for (const auto& m : members_) {
+    auto it = next_utime_.find(m);
+    // Dead members are named (not waited for), so that one that was only
+    // stalled can acknowledge and come back; one that has not acknowledged
+    // since it was (re)admitted is due at every tick; the passive (-1) and
+    // every-step (0) ones too.
+    if (all || !live_.count(m) || !acked_ever_.count(m) || it == next_utime_.end() || it->second <= 0 ||
+        it->second <= utime)
+      due.push_back(m);
+  }
+  return due;
+}
+
 std::vector<std::string> LockstepClock::step_to(int64_t utime) {
+  hibre::clock_tick_t t{};
+  t.due = due_at(utime);
+  t.n_due = static_cast<int16_t>(t.due.size());
+  due_ = std::set<std::string>(t.due.begin(), t.due.end());
   ++tick_;
   now_utime_ = utime;
   acked_.clear();
   asked_.clear();
-  hibre::clock_tick_t t{};
   t.tick = tick_;
   t.utime = now_utime_;
   const int64_t start = monotonic_utime();
@@ -59,7 +89,7 @@ std::vector<std::string> LockstepClock::step_to(int64_t utime) {
   for (;;) {
     bool all = true;
     for (const auto& m : live_)
-      if (!acked_.count(m)) all = false;
+      if (due_.count(m) && !acked_.count(m)) all = false;
     if (all) break;
     const int64_t now = monotonic_utime();
     if (now - last_send >= options_.resend_ms * 1000) {
@@ -69,7 +99,7 @@ std::vector<std::string> LockstepClock::step_to(int64_t utime) {
     for (auto it = live_.begin(); it != live_.end();) {
       const double limit = acked_ever_.count(*it) ? options_.ack_timeout_s
                                                   : options_.startup_timeout_s;
-      if (!acked_.count(*it) && static_cast<double>(now - start) * 1e-6 > limit) {
+      if (due_.count(*it) && !acked_.count(*it) && static_cast<double>(now - start) * 1e-6 > limit) {
         dead.push_back(*it);
         it = live_.erase(it);
       } else {

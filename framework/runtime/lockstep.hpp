@@ -1,9 +1,10 @@
 #pragma once
 // LockstepClock: the clock source of `sim` mode. Each step publishes a tick
-// (resending it until acknowledged: LCM is best-effort) and waits until every
-// expected module has acknowledged it; a module that does not within the
-// timeout is declared dead. Modules run their task on ticks, so a run goes as
-// fast as the slowest module allows and is repeatable.
+// naming the members due at it (resending it until acknowledged: LCM is
+// best-effort) and waits until every live one has acknowledged it; a module
+// that does not within the timeout is declared dead. Modules run their task
+// on ticks, so a run goes as fast as the slowest module allows and is
+// repeatable.
 #include <cstdint>
 #include <functional>
 #include <map>
@@ -39,6 +40,12 @@ class LockstepClock {
   // stepping in between without a barrier: same inputs at the same times,
   // far fewer round trips.
   bool needed_at(int64_t utime) const;
+  // The members due at a tick at utime, which step and acknowledge it: a
+  // member whose last acknowledgement asked for a later time neither steps
+  // nor acknowledges, and is not waited for. Computed from the
+  // acknowledgements alone (deterministic), and published in the tick, so
+  // that members, the supervisor and `replay --verify` read the same set.
+  std::vector<std::string> due_at(int64_t utime) const;
   // Called while waiting for acks (e.g. to let the simulator keep its own
   // subscriptions served); optional.
   void on_wait(std::function<void()> fn) { on_wait_ = std::move(fn); }
@@ -65,6 +72,7 @@ class LockstepClock {
   std::set<std::string> acked_;
   std::map<std::string, int64_t> next_utime_;  // asked by each member's last acknowledgement
   std::map<std::string, int64_t> asked_;       // asked by the acks of the tick in progress
+  std::set<std::string> due_;                  // the members due at the tick in progress
   int64_t tick_ = 0;
   int64_t now_utime_ = 0;
   std::function<void()> on_wait_;

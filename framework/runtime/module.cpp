@@ -184,10 +184,14 @@ void Module::on_tick(const Message& m) {
     ++status_.undecodable;
     return;
   }
+  // Every tick moves time and inputs on; only a member the tick names
+  // steps and acknowledges (its last acknowledgement asked for this time, or
+  // the clock source needs every member: LockstepClock::due_at).
+  const bool due = std::find(tick.due.begin(), tick.due.end(), name_) != tick.due.end();
   if (tick.tick > last_tick_) {
     last_tick_ = tick.tick;
     promote_inputs(tick.utime);
-    if (next_period_utime_ < 0 || tick.utime >= next_period_utime_) {
+    if (due && (next_period_utime_ < 0 || tick.utime >= next_period_utime_)) {
       run_period(tick.utime);
       const auto period_us = static_cast<int64_t>(spec_.period_s() * 1e6 + 0.5);
       if (next_period_utime_ < 0) next_period_utime_ = tick.utime;
@@ -196,6 +200,7 @@ void Module::on_tick(const Message& m) {
       ctx_.set_time(tick.utime);
     }
   }
+  if (!due) return;
   // A tick seen again (the source resends until all acknowledge): ack again,
   // without running the task twice.
   hibre::tick_ack_t ack{};

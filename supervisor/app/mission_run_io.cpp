@@ -84,7 +84,7 @@ void MissionRun::subscribe() {
     // The replies that came before the tick are those of the ticks before:
     // taken here, in the order the messages came, they are the same on
     // every run (see LockstepFollower).
-    if (follower_->on_tick({t.tick, t.utime}, wall_s())) {
+    if (follower_->on_tick({t.tick, t.utime, std::set<std::string>(t.due.begin(), t.due.end())}, wall_s())) {
       for (auto& e : link_.take_events()) tick_replies_.push_back(std::move(e));
     }
     // The clock source's ticks (resent every 20 ms while it waits) are its

@@ -55,8 +55,10 @@ std::vector<std::string> LockstepFollower::waiting_for() const {
   std::vector<std::string> out;
   if (!latest_) return out;
   auto it = acks_.find(latest_->tick);
+  const auto& due = latest_->due;
   for (const auto& m : members_)
-    if (left_.count(m) == 0 && (it == acks_.end() || it->second.count(m) == 0)) out.push_back(m);
+    if (left_.count(m) == 0 && (!due || due->count(m)) && (it == acks_.end() || it->second.count(m) == 0))
+      out.push_back(m);
   return out;
 }
 

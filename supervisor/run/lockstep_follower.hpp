@@ -16,7 +16,9 @@
 //
 // The follower also watches the members' acknowledgements, to name one that
 // holds the clock up (no acknowledgement within `ack_wait_s` of a tick):
-// reported once, and again only after it has acknowledged a tick since.
+// reported once, and again only after it has acknowledged a tick since. Only
+// the members a tick names as due acknowledge it (LockstepClock::due_at):
+// the others are not waited for.
 //
 // Pure: ticks, acknowledgements and time (monotonic seconds) are inputs.
 #include <cstdint>
@@ -24,13 +26,19 @@
 #include <optional>
 #include <set>
 #include <string>
+#include <utility>
 #include <vector>
 
 namespace hibre::supervisor {
 
 struct Tick {
+  Tick() = default;
+  Tick(int64_t t, int64_t u, std::optional<std::set<std::string>> d = std::nullopt)
+      : tick(t), utime(u), due(std::move(d)) {}
   int64_t tick = 0;
   int64_t utime = 0;  // simulated microseconds
+  // The members that acknowledge it (clock_tick_t.due); none: every member.
+  std::optional<std::set<std::string>> due;
 };
 
 class LockstepFollower {
@@ -55,7 +63,7 @@ class LockstepFollower {
   std::vector<std::string> take_late(double now);
 
   std::optional<Tick> latest() const { return latest_; }
-  // Who has not acknowledged the newest tick yet.
+  // Who is due at the newest tick and has not acknowledged it yet.
   std::vector<std::string> waiting_for() const;
 
  private:

@@ -92,7 +92,8 @@ def first_output_tick_from(log, channels, module, tick):
     current, in_tick = 0, False
     for e in events(log):
         if e.channel == "HIBRE/clock/tick":
-            current, in_tick = tick_t.decode(e.data).tick, True
+            t = tick_t.decode(e.data)  # only a module the tick names runs it
+            current, in_tick = t.tick, module in t.due
         elif e.channel == "HIBRE/clock/ack":
             a = ack_t.decode(e.data)
             if a.module == module and a.tick == current:

@@ -22,8 +22,9 @@ def msg(name, **fields):
     return m
 
 
-def tick(n):
-    return SimpleNamespace(channel=vc.TICK, data=msg("clock_tick_t", tick=n, utime=n * 5000).encode())
+def tick(n, due=("base", "sick")):
+    m = msg("clock_tick_t", tick=n, utime=n * 5000, due=list(due), n_due=len(due))
+    return SimpleNamespace(channel=vc.TICK, data=m.encode())
 
 
 def ack(n, module):
@@ -63,6 +64,18 @@ class MakePlan(unittest.TestCase):
         self.assertEqual([(o.tick, o.in_tick, o.channel) for o in p.expected],
                          [(1, True, "HIBRE/base/odometry"), (2, True, "HIBRE/base/status")])
         self.assertEqual(p.last_acked, 2)
+
+    def test_what_follows_a_tick_that_does_not_name_the_module_is_not_in_it(self):
+        # base is not due at tick 2 (its period has not come): it neither
+        # steps nor acknowledges, and its status of the wall clock is not
+        # of the tick; at tick 3 it is due again.
+        p = plan([tick(1), odometry(0, 5000, 1.0), ack(1, "base"), tick(2, due=("sick",)),
+                  status(10000), ack(2, "sick"), tick(3), odometry(1, 15000, 1.0), ack(3, "base")])
+        self.assertEqual([s.tick for s in p.steps], [1, 2, 3])
+        self.assertEqual([(o.tick, o.in_tick, o.channel) for o in p.expected],
+                         [(1, True, "HIBRE/base/odometry"), (2, False, "HIBRE/base/status"),
+                          (3, True, "HIBRE/base/odometry")])
+        self.assertEqual(p.last_acked, 3)
 
     def test_channels_follow_the_instance_name(self):
         inputs, outputs = vc.channels_of({"module": "base", "inputs": [{"channel": "HIBRE_HW/encoders"}],

@@ -4,7 +4,11 @@
 #include <hibre/empty_t.hpp>
 #include <hibre/example_move_t.hpp>
 #include <hibre/example_state_t.hpp>
+#include <hibre/clock_tick_t.hpp>
 #include <hibre/tick_ack_t.hpp>
+
+#include <map>
+#include <set>
 
 #include "runtime/client.hpp"
 #include "example/example.hpp"
@@ -26,6 +30,9 @@ TEST(Lockstep, ModulesRunTheirTaskOnTicksAtTheirPeriod) {
   lo.dt_us = 5000;  // half the modules' 10 ms period
   LockstepClock clock(bus, {"a", "b"}, lo);
   for (int i = 0; i < 20; ++i) EXPECT_TRUE(clock.step().empty());
+  // The last tick named nobody (no period due): the clock did not wait for
+  // it to be handled.
+  bus.handle(0);
   EXPECT_EQ(clock.now_utime(), 100000);
   EXPECT_EQ(ma.status().cycles, 10);  // every other tick
   EXPECT_EQ(mb.status().cycles, 10);
@@ -65,6 +72,59 @@ TEST(Lockstep, TicksOnlyWhenAMemberIsDueOrHasReplied) {
   EXPECT_TRUE(clock.step_to(110000).empty());
   EXPECT_FALSE(clock.needed_at(112500));
   EXPECT_TRUE(clock.needed_at(115000));
+}
+
+// Only the members due at a tick step and acknowledge it: a 20 ms member
+// under 10 ms ticks acknowledges every other one, and is not waited for in
+// between; the tick names who is due.
+TEST(Lockstep, OnlyTheMembersDueAtATickAcknowledgeIt) {
+  Bus bus("memq://");
+  auto spec_a = example::make_spec();
+  auto spec_b = example::make_spec();
+  spec_b.period(0.02);
+  Module ma(spec_a, bus, ModuleOptions{"a", ClockMode::Sim, {}});
+  Module mb(spec_b, bus, ModuleOptions{"b", ClockMode::Sim, {}});
+  std::map<int64_t, std::set<std::string>> acks, named;
+  bus.subscribe(kAckChannel, [&](const Message& m) {
+    hibre::tick_ack_t a{};
+    if (decode(m.data, m.size, a)) acks[a.tick].insert(a.module);
+  });
+  bus.subscribe(kTickChannel, [&](const Message& m) {
+    hibre::clock_tick_t t{};
+    if (decode(m.data, m.size, t)) named[t.tick] = std::set<std::string>(t.due.begin(), t.due.end());
+  });
+  LockstepOptions lo;
+  lo.dt_us = 10000;
+  LockstepClock clock(bus, {"a", "b"}, lo);
+  for (int i = 0; i < 20; ++i) EXPECT_TRUE(clock.step().empty());
+  bus.handle(0);
+  EXPECT_EQ(ma.status().cycles, 20);
+  EXPECT_EQ(mb.status().cycles, 10);
+  EXPECT_EQ(mb.context().now_utime(), 200000) << "time goes on at the ticks it is not due at";
+  using Names = std::set<std::string>;
+  EXPECT_EQ(named[1], (Names{"a", "b"})) << "no acknowledgement yet: every member";
+  EXPECT_EQ(named[2], Names{"a"});
+  EXPECT_EQ(acks[2], Names{"a"});
+  EXPECT_EQ(named[3], (Names{"a", "b"}));
+  EXPECT_EQ(acks[3], (Names{"a", "b"}));
+  EXPECT_EQ(acks[20], Names{"a"});
+  // A reply makes the next tick one for all: the member that got a request
+  // between two ticks can say so in its acknowledgement.
+  Client client(bus, "t");
+  const int64_t id = client.send("b", "GetState", hibre::empty_t{});
+  for (int i = 0; i < 10 && !client.latest(id); ++i) client.spin(0);
+  ASSERT_TRUE(client.latest(id));
+  EXPECT_TRUE(clock.step().empty());  // 210 ms: b is due (its period)
+  EXPECT_TRUE(clock.step().empty());  // 220 ms: b asked for the step after 210 ms: all
+  bus.handle(0);
+  EXPECT_EQ(named[22], (Names{"a", "b"}));
+  EXPECT_EQ(acks[22], (Names{"a", "b"}));
+  EXPECT_TRUE(clock.step().empty());
+  bus.handle(0);
+  EXPECT_EQ(named[23], (Names{"a", "b"})) << "b's period";
+  EXPECT_TRUE(clock.step().empty());
+  bus.handle(0);
+  EXPECT_EQ(named[24], Names{"a"});
 }
 
 TEST(Lockstep, AModuleThatStopsAcknowledgingIsDeclaredDead) {
@@ -163,6 +223,7 @@ TEST(Lockstep, AnInputStampedAtTheCurrentTickIsSeenOnlyAtTheNext) {
   bus.handle(0);
   EXPECT_EQ(upstream.latest(), nullptr);
   clock.step();  // t = 20 ms: now it is in the past
+  bus.handle(0);  // b is not due (its period is 50 ms): the clock did not wait for it
   const auto* seen = upstream.latest();
   ASSERT_NE(seen, nullptr);
   EXPECT_EQ(seen->position, 7);

@@ -137,6 +137,8 @@ TEST(Trigger, InLockstepTheStepRunsOnItsTicksOnly) {
   hibre::clock_tick_t tick{};
   tick.tick = 1;
   tick.utime = 0;
+  tick.due = {"trig"};  // the tick names the members that step
+  tick.n_due = 1;
   t.bus.publish(kTickChannel, tick);
   t.module->spin_once(0);
   ASSERT_EQ(t.cycles(), 1);

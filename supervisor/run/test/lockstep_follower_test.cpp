@@ -52,6 +52,20 @@ TEST(LockstepFollower, WaitingForTracksTheNewestTicksAcknowledgements) {
   EXPECT_EQ(f.waiting_for(), (Names{"base", "sick"}));
 }
 
+TEST(LockstepFollower, OnlyTheMembersATickNamesAreWaitedFor) {
+  LockstepFollower f({"base", "servo", "sick"}, 0.5);
+  f.on_tick({1, 10000, std::set<std::string>{"base", "sick"}}, 0);
+  EXPECT_EQ(f.waiting_for(), (Names{"base", "sick"}));
+  f.on_ack(1, "base");
+  f.on_ack(1, "sick");
+  EXPECT_EQ(f.waiting_for(), Names{});
+  EXPECT_TRUE(f.take_late(1.0).empty()) << "servo is not due: not late";
+  f.on_tick({2, 20000, std::set<std::string>{}}, 1.0);
+  EXPECT_EQ(f.waiting_for(), Names{}) << "nobody due";
+  f.on_tick({3, 30000, std::set<std::string>{"servo"}}, 2.0);
+  EXPECT_EQ(f.take_late(2.6), Names{"servo"});
+}
+
 TEST(LockstepFollower, AMemberThatHoldsTheClockUpIsReportedOnce) {
   LockstepFollower f({"base", "tracker"}, 0.5);
   f.on_tick({1, 5000}, 10.0);

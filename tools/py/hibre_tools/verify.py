@@ -130,8 +130,12 @@ class Rerun:
     def step(self, proc, step):
         for channel, data in step.feed:
             self.lc.publish(channel, data)
+        # Named due at every tick, as when every member acknowledged every
+        # tick: it steps only when its period has come, so it publishes what
+        # the run did, and waiting for its ack keeps each output in its tick.
         t = self.tick_t()
         t.tick, t.utime = step.tick, step.utime
+        t.due, t.n_due = [self.name], 1
         data = t.encode()
         self.tick, self.in_tick, self.utime = step.tick, True, step.utime
         deadline = time.monotonic() + ACK_TIMEOUT_S

@@ -48,7 +48,9 @@ def channels_of(interface, name):
 def make_plan(events, types, name, inputs, outputs):
     """events: the log's events in order. Everything the module received
     between two ticks is fed after its ack of the first and before the second:
-    in lockstep, a module handles tick T, acks, then what came after."""
+    in lockstep, a module handles tick T, acks, then what came after. An
+    output is in its tick when the tick names the module as due and the
+    module has not acknowledged it yet."""
     tick_t, ack_t = types["clock_tick_t"], types["tick_ack_t"]
     steps, expected, feed = [], [], []
     tick, in_tick, seen, last_acked, utime = 0, False, set(), 0, 0
@@ -59,7 +61,9 @@ def make_plan(events, types, name, inputs, outputs):
                 continue  # the source resends a tick until every module acks
             seen.add(t.tick)
             steps.append(Step(t.tick, t.utime, feed))
-            feed, tick, in_tick, utime = [], t.tick, True, t.utime
+            # Only a member the tick names steps and acknowledges it: what
+            # the others publish after it is not of a tick of theirs.
+            feed, tick, in_tick, utime = [], t.tick, name in t.due, t.utime
         elif e.channel == ACK:
             a = ack_t.decode(e.data)
             if a.module == name and a.tick == tick:
