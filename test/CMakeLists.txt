@@ -71,3 +71,22 @@ hibre_process_test(process.nav_barn.safety_wall nav_barn/test_safety_wall.py)
 hibre_process_test(process.nav_barn.bench_avoid nav_barn/test_bench_avoid.py)
 # Issue 10: `hibre bench barn` on a small grid file, shards and merge.
 hibre_process_test(process.nav_barn.bench_barn nav_barn/test_bench_barn.py)
+
+# Seconds each took (ctest -j2, a fresh CI build, Testing/Temporary/CTestCostData.txt):
+# ctest starts the costliest first, so that with -j2 the long missions do not
+# start last. A fresh build folder has no cost data of its own; once it has
+# run, ctest's measured costs replace these.
+set(hibre_process_costs
+  process.wall.fig14_worlds 120  process.wall.layouts 117  process.perf.bench_all 103
+  process.replay.verify_loop 68  process.replay.drive_square 53  process.replay.video 49
+  process.wall.fig14_replay 48  process.wall.fig14 38  process.nav_barn.bench_barn 34
+  process.replay.fig05 34  process.supervisor_hostile 23  process.supervisor_failures 18
+  process.nav.fig12 17  process.hostile_lengths 17  process.wall.tasks 16
+  process.supervisor_drive_square 14  process.nav.utrap 12  process.nav.gap 10
+  process.vs.fig03 9  process.nav_barn.safety_wall 8  process.runtime_cli 8
+  process.sim_drivers 7  process.perf.log_frames 6  process.sim_motor_limits 5
+  process.vs.fig05 5  process.vs.goto4 4  process.vs.fig04 4  process.nav_barn.bench_avoid 4)
+while(hibre_process_costs)
+  list(POP_FRONT hibre_process_costs test_name test_cost)
+  set_tests_properties(${test_name} PROPERTIES COST ${test_cost})
+endwhile()
