@@ -78,12 +78,14 @@ struct Chain {
   int commands = 0;
 };
 
-// The request `id`'s progress: throws when it ended otherwise than expected.
+// Whether the request `id` has reached the status `want`; throws when it
+// ended otherwise.
 bool reached(rt::Client& client, int64_t id, rt::Reply::Status want, const char* what) {
   const auto r = client.latest(id);
-  if (r && r->final() && !(want == rt::Reply::Status::Done && r->status == want))
-    throw std::runtime_error(std::string("bench camera: ") + what + " ended: " + r->message);
-  return r && (r->status == want || (want == rt::Reply::Status::Accepted && r->final()));
+  if (!r) return false;
+  if (r->status == want) return true;
+  if (r->final()) throw std::runtime_error(std::string("bench camera: ") + what + " ended: " + r->message);
+  return false;
 }
 
 }  // namespace

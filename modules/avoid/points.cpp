@@ -16,6 +16,17 @@ double point_segment(const Vec2& p, const Vec2& a, const Vec2& b, Vec2* foot) {
 }
 
 // c, s: cos and sin of odom.theta.
+// The distance from p to a polygon's boundary, and its nearest point there.
+double boundary_distance(const std::vector<Vec2>& polygon, const Vec2& p, Vec2* foot) {
+  double best = 1e18;
+  for (size_t i = 0, j = polygon.size() - 1; i < polygon.size(); j = i++) {
+    Vec2 f;
+    const double d = point_segment(p, polygon[j], polygon[i], &f);
+    if (d < best) best = d, *foot = f;
+  }
+  return best;
+}
+
 Vec2 to_base(const robot::BasePose& odom, double c, double s, const Vec2& w) {
   const Vec2 d = w - Vec2(odom.x, odom.y);
   return {c * d.x() + s * d.y(), -s * d.x() + c * d.y()};
@@ -61,13 +72,8 @@ double Outline::distance(const Vec2& p, Vec2* away) const {
     if (away) *away = n > 1e-12 ? Vec2(p / n) : Vec2(1, 0);
     return std::max(0.0, n - radius_);
   }
-  double best = 1e18;
   Vec2 best_foot(0, 0);
-  for (size_t i = 0, j = polygon_.size() - 1; i < polygon_.size(); j = i++) {
-    Vec2 foot;
-    const double d = point_segment(p, polygon_[j], polygon_[i], &foot);
-    if (d < best) best = d, best_foot = foot;
-  }
+  const double best = boundary_distance(polygon_, p, &best_foot);
   const bool inside = contains(p);
   if (away) {
     // Inside, the way out is toward the nearest edge, away from the point.
@@ -79,11 +85,8 @@ double Outline::distance(const Vec2& p, Vec2* away) const {
 
 double Outline::signed_distance(const Vec2& p) const {
   if (radius_ > 0) return p.norm() - radius_;
-  double best = 1e18;
-  for (size_t i = 0, j = polygon_.size() - 1; i < polygon_.size(); j = i++) {
-    Vec2 foot;
-    best = std::min(best, point_segment(p, polygon_[j], polygon_[i], &foot));
-  }
+  Vec2 foot;
+  const double best = boundary_distance(polygon_, p, &foot);
   return contains(p) ? -best : best;
 }
 
