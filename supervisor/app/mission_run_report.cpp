@@ -94,6 +94,8 @@ int MissionRun::write_summary() {
     r.last_exit = p.last_exit ? p.last_exit->describe() : "";
     r.log = fs::path(p.output_path).filename().string();
     r.peak_rss_kb = p.peak_rss_kb;
+    r.cpu_user_s = p.cpu_user_s;
+    r.cpu_sys_s = p.cpu_sys_s;
     in.modules.push_back(std::move(r));
   }
   in.log_file = "run.lcmlog";

@@ -206,6 +206,9 @@ void Launcher::reap(Child& c, Clock::time_point now) {
   while (wait4(c.pid, &wait_status, 0, &usage) < 0 && errno == EINTR) {
   }
   c.peak_rss_kb = std::max(c.peak_rss_kb, static_cast<long>(usage.ru_maxrss));
+  const auto seconds = [](const timeval& t) { return static_cast<double>(t.tv_sec) + 1e-6 * t.tv_usec; };
+  c.cpu_user_s += seconds(usage.ru_utime);
+  c.cpu_sys_s += seconds(usage.ru_stime);
   on_exit(c, ExitStatus::from_wait_status(wait_status), now);
 }
 
@@ -299,7 +302,8 @@ void Launcher::emit(Event e) { events_.push_back(std::move(e)); }
 ProcessInfo Launcher::info(const std::string& name) const {
   const Child& c = child(name);
   return {c.spec.name, c.state,      c.pid,          c.restarts,
-          c.last_exit, c.executable, c.spec.output_path, c.peak_rss_kb};
+          c.last_exit, c.executable, c.spec.output_path, c.peak_rss_kb,
+          c.cpu_user_s, c.cpu_sys_s};
 }
 
 std::vector<ProcessInfo> Launcher::processes() const {

@@ -74,6 +74,10 @@ struct ProcessInfo {
   // The largest peak resident size (VmHWM, kB) of its processes that have
   // ended, restarts included (wait4's ru_maxrss); 0 while none has.
   long peak_rss_kb = 0;
+  // CPU seconds its ended processes spent, restarts included (wait4's
+  // ru_utime and ru_stime): where a lockstep run's time goes, per module.
+  double cpu_user_s = 0;
+  double cpu_sys_s = 0;
 };
 
 class Launcher {
@@ -130,6 +134,8 @@ class Launcher {
     Clock::time_point restart_at{};
     std::optional<ExitStatus> last_exit;
     long peak_rss_kb = 0;
+    double cpu_user_s = 0;
+    double cpu_sys_s = 0;
   };
 
   pid_t launch(Child& child);  // spawns; updates pid and state; throws LaunchError

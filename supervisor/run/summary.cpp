@@ -117,7 +117,11 @@ json make_summary(const SummaryInput& in) {
     json entry = {{"name", mr.name},   {"pids", mr.pids},           {"restarts", mr.restarts},
                   {"state", mr.state}, {"last_exit", mr.last_exit}, {"log", mr.log}};
     // Peak resident size (VmHWM) over the run, known once the process ended.
-    if (mr.peak_rss_kb > 0) entry["peak_rss_mb"] = tidy(static_cast<double>(mr.peak_rss_kb) / 1024.0);
+    if (mr.peak_rss_kb > 0) {
+      entry["peak_rss_mb"] = tidy(static_cast<double>(mr.peak_rss_kb) / 1024.0);
+      entry["cpu_user_s"] = tidy(mr.cpu_user_s);
+      entry["cpu_sys_s"] = tidy(mr.cpu_sys_s);
+    }
     modules.push_back(std::move(entry));
   }
   s["modules"] = std::move(modules);

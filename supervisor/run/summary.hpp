@@ -40,6 +40,8 @@ struct ModuleReport {
   std::string last_exit;  // "exited with code 0", "killed by signal 9 (SIGKILL)", ""
   std::string log;        // its output file, relative to the run folder
   long peak_rss_kb = 0;   // largest peak resident size of its ended processes (0: none ended)
+  double cpu_user_s = 0;  // CPU seconds of its ended processes, user and kernel
+  double cpu_sys_s = 0;
 };
 
 struct SummaryInput {

@@ -246,6 +246,8 @@ TEST(Summary, LogBytesPerSimulatedSecondFilterAndPeakMemory) {
   f.in.log_bytes = 1499000;  // over 7.495 simulated seconds
   f.in.log_filter = {{"exclude", {"HIBRE/.*/status"}}, {"dropped", {{"HIBRE/base/status", 3}}}};
   f.in.modules[0].peak_rss_kb = 8192;
+  f.in.modules[0].cpu_user_s = 1.25;
+  f.in.modules[0].cpu_sys_s = 0.5;
   ModuleReport sim;
   sim.name = "sim";  // still running: no peak size yet
   f.in.modules.push_back(sim);
@@ -254,7 +256,10 @@ TEST(Summary, LogBytesPerSimulatedSecondFilterAndPeakMemory) {
   EXPECT_DOUBLE_EQ(s["log"]["bytes_per_sim_s"].get<double>(), 200000.0);
   EXPECT_EQ(s["log"]["filter"]["dropped"]["HIBRE/base/status"], 3);
   EXPECT_DOUBLE_EQ(s["modules"][0]["peak_rss_mb"].get<double>(), 8.0);
+  EXPECT_DOUBLE_EQ(s["modules"][0]["cpu_user_s"].get<double>(), 1.25);
+  EXPECT_DOUBLE_EQ(s["modules"][0]["cpu_sys_s"].get<double>(), 0.5);
   EXPECT_FALSE(s["modules"][1].contains("peak_rss_mb"));
+  EXPECT_FALSE(s["modules"][1].contains("cpu_user_s"));
   f.in.log_filter = nullptr;
   f.in.sim_time_s.reset();
   const nlohmann::json unfiltered = make_summary(f.in);
