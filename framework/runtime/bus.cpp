@@ -5,6 +5,7 @@
 #include <unistd.h>
 #include <sys/time.h>
 
+#include <algorithm>
 #include <chrono>
 #include <optional>
 #include <cstdlib>
@@ -24,13 +25,15 @@ const bool kLogOnStderr = (init_logging("hibre", "info"), true);
 
 std::string default_lcm_url() { return "udpm://239.255.76.67:7667?ttl=0&recv_buf_size=8388608"; }
 
-static std::string resolve_url(const std::string& url) {
+std::string resolve_lcm_url(const std::string& url) {
   if (!url.empty()) return url;
   if (const char* env = std::getenv("HIBRE_LCM_URL"); env && *env) return env;
   return default_lcm_url();
 }
 
 struct Bus::Subscription {
+  std::string pattern;  // as subscribed: an exact name or an LCM regular expression
+  int queue_capacity = 0;
   Handler handler;
   size_t max_size = kMaxMessageSize;
   int64_t* oversize_dropped = nullptr;
@@ -57,90 +60,117 @@ static std::runtime_error cannot_open(const std::string& url) {
                             "' (for udpm, is there a multicast route? see tools/netns-run)");
 }
 
-Bus::Bus(const std::string& url) : url_(resolve_url(url)), lcm_(url_) {
+Bus::Bus(const std::string& url, RouteRank rank)
+    : url_(resolve_lcm_url(url)), rank_(rank), lcm_(url_) {
   if (!lcm_.good()) throw cannot_open(url_);
-  if (lanes_enabled()) lanes_ = lanes_of(url_);
-  lane_ends_.resize(lanes_.size());
-  if (!lanes_.empty()) {
-    epoll_fd_ = ::epoll_create1(EPOLL_CLOEXEC);
-    if (epoll_fd_ < 0) throw std::runtime_error("cannot create an epoll descriptor for the bus");
+  epoll_fd_ = ::epoll_create1(EPOLL_CLOEXEC);
+  if (epoll_fd_ < 0) throw std::runtime_error("cannot create an epoll descriptor for the bus");
+  join_routes();
+}
+
+Bus::~Bus() { ::close(epoll_fd_); }
+
+void Bus::join_routes() {
+  auto table = RouteTable::join(url_, rank_);
+  if (!table) return;
+  auto inbox = std::make_unique<lcm::LCM>(table->inbox_url());
+  if (!inbox->good()) throw cannot_open(table->inbox_url());
+  std::lock_guard<std::mutex> lock(routes_mutex_);
+  if (inbox_) {
+    const int old = inbox_->getFileno();
+    ::epoll_ctl(epoll_fd_, EPOLL_CTL_DEL, old, nullptr);
+    polled_.erase(std::remove(polled_.begin(), polled_.end(), old), polled_.end());
+  }
+  inbox_publishers_.clear();
+  routes_ = std::move(table);
+  inbox_ = std::move(inbox);
+  for (auto& sub : subscriptions_) {
+    lcm_subscribe(*inbox_, *sub);
+    routes_->add_subscription(sub->pattern);
+  }
+}
+
+void Bus::check_routes() {
+  const int64_t now = monotonic_utime();
+  if (now < next_route_check_us_) return;
+  next_route_check_us_ = now + 250000;
+  // Made before the run's table, or left in an ended run's: join the
+  // table that is there now, if any.
+  if (!routes_ || !routes_->current()) join_routes();
+}
+
+int Bus::fileno() {
+  check_routes();
+  // Both sockets; the inbox's changes when a late table is joined.
+  for (lcm::LCM* l : {&lcm_, inbox_.get()}) {
+    if (l == nullptr) continue;
+    const int fd = l->getFileno();
+    if (std::find(polled_.begin(), polled_.end(), fd) != polled_.end()) continue;
     epoll_event ev{};
     ev.events = EPOLLIN;
-    ::epoll_ctl(epoll_fd_, EPOLL_CTL_ADD, lcm_.getFileno(), &ev);
+    ::epoll_ctl(epoll_fd_, EPOLL_CTL_ADD, fd, &ev);
+    polled_.push_back(fd);
   }
+  return epoll_fd_;
 }
 
-Bus::~Bus() {
-  if (epoll_fd_ >= 0) ::close(epoll_fd_);
-}
+std::string Bus::receiving_url() const { return routes_ ? routes_->inbox_url() : url_; }
 
-lcm::LCM& Bus::lane_lcm(size_t lane) {
-  auto& end = lane_ends_[lane];
-  if (!end.lcm) {
-    end.lcm = std::make_unique<lcm::LCM>(lanes_[lane].url);
-    if (!end.lcm->good()) {
-      end.lcm.reset();
-      throw cannot_open(lanes_[lane].url);
-    }
+lcm::LCM& Bus::inbox_publisher(int port) {
+  if (port == routes_->inbox_port()) return *inbox_;  // to itself: it subscribed to the channel
+  auto& slot = inbox_publishers_[port];
+  if (!slot) {
+    // Publishing only: LCM joins a group when one subscribes or asks for the
+    // descriptor, never for a publish, so this socket receives nothing.
+    auto lcm = std::make_unique<lcm::LCM>(routes_->url_of(port));
+    if (!lcm->good()) throw cannot_open(routes_->url_of(port));
+    slot = std::move(lcm);
   }
-  return *end.lcm;
-}
-
-void Bus::receive_on(size_t lane) {
-  auto& end = lane_ends_[lane];
-  if (end.receiving) return;
-  epoll_event ev{};
-  ev.events = EPOLLIN;
-  // getFileno() makes LCM join the lane's group.
-  ::epoll_ctl(epoll_fd_, EPOLL_CTL_ADD, lane_lcm(lane).getFileno(), &ev);
-  end.receiving = true;
-}
-
-int Bus::fileno() { return epoll_fd_ >= 0 ? epoll_fd_ : lcm_.getFileno(); }
-
-std::vector<std::string> Bus::receiving_urls() const {
-  std::vector<std::string> out{url_};
-  for (size_t i = 0; i < lanes_.size(); ++i)
-    if (lane_ends_[i].receiving) out.push_back(lanes_[i].url);
-  return out;
+  return *slot;
 }
 
 void Bus::publish(const std::string& channel, const void* data, size_t size) {
-  lcm::LCM& lcm = [&]() -> lcm::LCM& {
-    if (lanes_.empty()) return lcm_;
-    const auto lane = lane_of_channel(lanes_, channel);
-    return lane ? lane_lcm(*lane) : lcm_;
-  }();
-  lcm.publish(channel, data, static_cast<unsigned int>(size));
+  std::lock_guard<std::mutex> lock(routes_mutex_);
+  if (!routes_) {
+    lcm_.publish(channel, data, static_cast<unsigned int>(size));
+    return;
+  }
+  // Every reader, by rank, before returning: what the caller sends next is
+  // behind this message in every socket (bus_routes.hpp).
+  for (const int port : routes_->readers(channel))
+    inbox_publisher(port).publish(channel, data, static_cast<unsigned int>(size));
+}
+
+void Bus::lcm_subscribe(lcm::LCM& lcm, Subscription& sub) {
+  lcm::Subscription* s = lcm.subscribe(sub.pattern, &Subscription::on_message, &sub);
+  if (s && sub.queue_capacity > 0) s->setQueueCapacity(sub.queue_capacity);
 }
 
 void Bus::subscribe(const std::string& channel, Handler handler, int queue_capacity,
                     size_t max_size) {
   auto sub = std::make_unique<Subscription>();
+  sub->pattern = channel;
+  sub->queue_capacity = queue_capacity;
   sub->handler = std::move(handler);
   sub->max_size = max_size;
   sub->oversize_dropped = &oversize_dropped_;
-  const auto on = [&](lcm::LCM& lcm) {
-    lcm::Subscription* s = lcm.subscribe(channel, &Subscription::on_message, sub.get());
-    if (s && queue_capacity > 0) s->setQueueCapacity(queue_capacity);
-  };
-  // A lane's own channel is only on its lane; a pattern (`hibre watch .*`,
-  // a recorder) on the main URL and on every lane it may match.
-  const auto exact = lanes_.empty() ? std::nullopt : lane_of_channel(lanes_, channel);
-  if (!exact) on(lcm_);
-  for (const size_t lane : exact ? std::vector<size_t>{*exact} : lanes_of_pattern(lanes_, channel)) {
-    receive_on(lane);
-    on(lane_lcm(lane));
+  lcm_subscribe(lcm_, *sub);
+  std::lock_guard<std::mutex> lock(routes_mutex_);
+  if (routes_) {
+    // After LCM's subscribe, which joined the inbox's group: from here on
+    // every publisher sends this channel here.
+    lcm_subscribe(*inbox_, *sub);
+    routes_->add_subscription(channel);
   }
   subscriptions_.push_back(std::move(sub));
 }
 
 int Bus::handle(int timeout_ms) {
+  check_routes();
   // lcm::handleTimeout blocks for the whole timeout on some providers when no
-  // message comes; poll the file descriptors ourselves, then drain.
+  // message comes; poll the descriptors ourselves, then drain.
   std::vector<lcm::LCM*> sources{&lcm_};
-  for (auto& end : lane_ends_)
-    if (end.receiving) sources.push_back(end.lcm.get());
+  if (inbox_) sources.push_back(inbox_.get());
   std::vector<pollfd> pfds;
   for (auto* l : sources) pfds.push_back({l->getFileno(), POLLIN, 0});
   int handled = 0;

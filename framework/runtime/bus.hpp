@@ -11,7 +11,10 @@
 
 #include <lcm/lcm-cpp.hpp>
 
-#include "runtime/bus_lanes.hpp"
+#include <mutex>
+#include <unordered_map>
+
+#include "runtime/bus_routes.hpp"
 #include "runtime/message_guard.hpp"
 
 namespace hibre::rt {
@@ -28,16 +31,21 @@ using Handler = std::function<void(const Message&)>;
 // The LCM URL hibre uses when none is given: multicast on this host only
 // (ttl=0) with a receive buffer large enough for camera frames.
 std::string default_lcm_url();
+// `url`, else $HIBRE_LCM_URL, else default_lcm_url(): the URL a Bus("") uses.
+std::string resolve_lcm_url(const std::string& url);
 
 class Bus {
  public:
   // url: an LCM provider URL; "" means $HIBRE_LCM_URL or default_lcm_url().
-  // With $HIBRE_LCM_LANES=1 and a udpm URL, the channels of the lanes
-  // (bus_lanes.hpp) travel on URLs of their own, joined only by the
-  // processes that subscribe to them; publish, subscribe and handle route
-  // by channel, so callers see one bus.
+  // While a run owns a route table for this udpm URL (bus_routes.hpp: the
+  // supervisor makes one for its runs), the bus also receives on an inbox
+  // port of its own and sends each message to the inboxes subscribed to its
+  // channel only, served by `rank`; a bus made before the table joins it
+  // within a quarter of a second of handle(). It always receives on `url`
+  // itself too: what tools outside the run publish there (lcm-logplayer, a
+  // raw packet) still arrives. Callers see one bus either way.
   // Throws std::runtime_error when LCM cannot be initialised.
-  explicit Bus(const std::string& url = "");
+  explicit Bus(const std::string& url = "", RouteRank rank = RouteRank::normal);
   ~Bus();
   Bus(const Bus&) = delete;
   Bus& operator=(const Bus&) = delete;
@@ -70,25 +78,30 @@ class Bus {
   int handle(int timeout_ms);
 
   // A descriptor that is readable when a message is waiting (for poll()):
-  // LCM's own, or with lanes an epoll descriptor of every URL subscribed.
+  // an epoll descriptor of the URL's socket and the inbox's.
   int fileno();
 
-  // The URLs this bus receives from: the main one, then the lanes it joined.
-  std::vector<std::string> receiving_urls() const;
+  // The URL the run's messages reach this bus on: its inbox when routed,
+  // else url().
+  std::string receiving_url() const;
+  bool routed() const { return routes_ != nullptr; }
 
  private:
   struct Subscription;
-  struct LaneEndpoint {
-    std::unique_ptr<lcm::LCM> lcm;  // made on first use
-    bool receiving = false;         // subscribed: its socket has joined the lane
-  };
-  lcm::LCM& lane_lcm(size_t lane);
-  void receive_on(size_t lane);
+  void join_routes();  // when a (new) table is there: an inbox, every subscription on it
+  void check_routes();
+  void lcm_subscribe(lcm::LCM& lcm, Subscription& sub);
+  lcm::LCM& inbox_publisher(int port);
   std::string url_;
-  lcm::LCM lcm_;
-  std::vector<Lane> lanes_;  // empty when lanes are off
-  std::vector<LaneEndpoint> lane_ends_;
-  int epoll_fd_ = -1;        // with lanes: every receiving URL's descriptor
+  RouteRank rank_;
+  lcm::LCM lcm_;                        // url_ itself
+  std::unique_ptr<RouteTable> routes_;  // while routed
+  std::unique_ptr<lcm::LCM> inbox_;     // while routed: its receiving socket
+  int64_t next_route_check_us_ = 0;
+  std::mutex routes_mutex_;  // publish may come from several threads
+  std::unordered_map<int, std::unique_ptr<lcm::LCM>> inbox_publishers_;  // by port: publish only
+  int epoll_fd_ = -1;
+  std::vector<int> polled_;  // the descriptors in epoll_fd_
   std::vector<std::unique_ptr<Subscription>> subscriptions_;
   int64_t oversize_dropped_ = 0;
 };

@@ -5,6 +5,7 @@
 
 #include <signal.h>
 
+#include <cstdlib>
 #include <filesystem>
 #include <fstream>
 
@@ -14,6 +15,20 @@ namespace hibre::supervisor {
 namespace {
 
 namespace fs = std::filesystem;
+
+// Routes unless the environment says no (a comparison, a tool that must
+// see the run's traffic on the group itself: lcm-spy).
+std::unique_ptr<rt::RouteTableOwner> make_routes(Console& console) {
+  const char* env = std::getenv("HIBRE_LCM_ROUTES");
+  const std::string url = rt::resolve_lcm_url("");
+  if ((env && std::string(env) == "0") || !rt::parse_udpm(url)) return nullptr;
+  try {
+    return std::make_unique<rt::RouteTableOwner>(url);
+  } catch (const std::exception& e) {
+    console.line(std::string("LCM routes off: ") + e.what());
+    return nullptr;
+  }
+}
 
 std::vector<std::string> without(std::vector<std::string> names, const std::string& name) {
   std::vector<std::string> out;
@@ -28,9 +43,11 @@ MissionRun::MissionRun(RunConfig config)
     : config_(std::move(config)),
       mission_(*config_.mission),
       console_(config_.show_progress, config_.tty),
-      bus_(""),
+      routes_(make_routes(console_)),
+      bus_("", rt::RouteRank::last),
+      record_bus_("", rt::RouteRank::first),
       recorder_(std::make_unique<Recorder>((fs::path(config_.out_dir) / "run.lcmlog").string(),
-                                           bus_, config_.log_filter)),
+                                           record_bus_, config_.log_filter)),
       client_(bus_, kSupervisorName),
       link_(client_, *config_.book),
       seq_(mission_),

@@ -103,7 +103,15 @@ class MissionRun {
   RunConfig config_;
   const mission::Mission& mission_;
   Console console_;
+  // The run's LCM route table (runtime/bus_routes.hpp), made before the bus
+  // and the modules so that every process of the run routes; none with
+  // $HIBRE_LCM_ROUTES=0 or a URL that is not udpm.
+  std::unique_ptr<rt::RouteTableOwner> routes_;
+  // The sequencer's bus, served last by every publish: a request it sends
+  // on tick T is behind tick T in every module's socket. The recorder's,
+  // served first: every reaction to a message is after it in the log.
   rt::Bus bus_;
+  rt::Bus record_bus_;
   std::unique_ptr<Recorder> recorder_;
   rt::Client client_;
   int64_t acked_request_mark_ = -1;  // client_.next_request_id() at the last tick ack

@@ -40,7 +40,7 @@ class Recorder {
   static constexpr int kQueueCapacity = 100000;  // messages waiting for drain()
 
   // Creates (truncates) `path` and subscribes to every channel of `bus`
-  // (every lane included); throws std::runtime_error when the file cannot
+  // (with routes, every message of the run comes to its inbox); throws std::runtime_error when the file cannot
   // be created. `filter` leaves channels out or decimates them (hibre run
   // --log-exclude, --log-decimate).
   Recorder(const std::string& path, rt::Bus& bus, LogFilterSpec filter = {});
