@@ -70,6 +70,11 @@ std::string decode_png(const uint8_t* data, size_t size, int width, int height,
   Source src{data, size};
   png_set_read_fn(png, &src, read_bytes);
   png_set_user_limits(png, kMaxSide, kMaxSide);
+  // zlib's Adler-32 over the decoded pixels was 40% of a frame's decoding
+  // (0.21 -> 0.10 ms on fig14's frames). Damage is still refused: the CRC of
+  // every IDAT chunk covers every compressed byte (libpng errors on a
+  // mismatch in a critical chunk), and the pixels are sized by the message.
+  png_set_option(png, PNG_IGNORE_ADLER32, PNG_OPTION_ON);
   std::string wrong;
   if (info == nullptr || !read_header(png, info)) {
     wrong = "a damaged PNG header";

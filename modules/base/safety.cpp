@@ -17,7 +17,8 @@ double segment_distance(const Vec2& p, const Vec2& a, const Vec2& b) {
   return (p - (a + t * ab)).norm();
 }
 
-// Signed distance from p (in B) to the footprint: negative inside.
+}  // namespace
+
 double footprint_distance(const robot::Footprint& fp, const Vec2& p) {
   if (fp.is_circle()) return p.norm() - fp.radius;
   const auto& v = fp.polygon;
@@ -31,6 +32,18 @@ double footprint_distance(const robot::Footprint& fp, const Vec2& p) {
   }
   return inside ? -nearest : nearest;
 }
+
+Vec2 in_swept_frame(const Vec2& p, double curvature, double sigma) {
+  const double theta = curvature * sigma;
+  const Vec2 pos = std::abs(curvature) < 1e-9
+                       ? Vec2(sigma, 0)
+                       : Vec2(std::sin(theta) / curvature, (1 - std::cos(theta)) / curvature);
+  const double c = std::cos(theta), s = std::sin(theta);
+  const Vec2 d = p - pos;
+  return Vec2(c * d.x() + s * d.y(), -s * d.x() + c * d.y());
+}
+
+namespace {
 
 void require(bool ok, const char* what) {
   if (!ok) throw std::invalid_argument(std::string("base safety: ") + what);
@@ -89,19 +102,34 @@ double free_arc_length(const robot::Footprint& fp, const std::vector<Vec2>& poin
   // A point blocks where the footprint comes within the margin of it while
   // getting closer: one the motion leaves behind (backing away from the wall
   // that stopped the robot) never does, however near it is.
-  std::vector<double> last(near.size());
-  for (size_t k = 0; k < near.size(); ++k) last[k] = footprint_distance(fp, near[k]);
+  //
+  // The footprint lies within `reach` of C, so a point farther than reach +
+  // margin from C (in the pose's frame) is at least margin from the
+  // footprint and cannot block there: its distance to the polygon (most of
+  // the base's CPU when it was computed for every point at every step) is
+  // computed only when a point is that near, and the previous step's
+  // distance, which the test needs, is recomputed then if it was skipped.
+  // The verdict is the one of computing every distance, bit for bit (the
+  // slack covers rounding; safety_test checks it against that).
+  const double far = (reach + margin) * (1 + 1e-9) + 1e-9;
+  const auto distance_at = [&](const Vec2& p, int i) {
+    return footprint_distance(fp, i == 0 ? p : in_swept_frame(p, curvature, direction * i * ds));
+  };
+  const double unknown = std::numeric_limits<double>::quiet_NaN();
+  std::vector<double> last(near.size(), unknown);  // the previous step's distance, if computed
   for (int i = 1; i <= steps; ++i) {
     const double sigma = direction * i * ds;  // signed arc length
-    const double theta = curvature * sigma;
-    const Vec2 pos = std::abs(curvature) < 1e-9
-                         ? Vec2(sigma, 0)
-                         : Vec2(std::sin(theta) / curvature, (1 - std::cos(theta)) / curvature);
-    const double c = std::cos(theta), s = std::sin(theta);
     for (size_t k = 0; k < near.size(); ++k) {
-      const Vec2 d = near[k] - pos;
-      const double dist = footprint_distance(fp, Vec2(c * d.x() + s * d.y(), -s * d.x() + c * d.y()));
-      if (dist < margin && dist < last[k]) return (i - 1) * ds;  // the last pose that was free
+      const Vec2 q = in_swept_frame(near[k], curvature, sigma);
+      if (q.squaredNorm() > far * far) {
+        last[k] = unknown;
+        continue;
+      }
+      const double dist = footprint_distance(fp, q);
+      if (dist < margin) {
+        const double before = std::isnan(last[k]) ? distance_at(near[k], i - 1) : last[k];
+        if (dist < before) return (i - 1) * ds;  // the last pose that was free
+      }
       last[k] = dist;
     }
   }

@@ -65,6 +65,13 @@ struct SafetyVerdict {
   double free_distance = std::numeric_limits<double>::infinity();  // m along the arc (inf: nothing seen)
 };
 
+// Signed distance (m) from p (in B) to the footprint: negative inside.
+double footprint_distance(const robot::Footprint& fp, const Eigen::Vector2d& p);
+
+// p (in B) seen from the pose reached after the signed arc length sigma
+// along an arc of curvature `curvature` from B's origin: the sweep's frames.
+Eigen::Vector2d in_swept_frame(const Eigen::Vector2d& p, double curvature, double sigma);
+
 // The free arc length (m) for a motion of curvature `curvature` (1/m),
 // forward (direction +1) or backward (-1), up to horizon; infinity when the
 // footprint grown by margin meets no point within it.

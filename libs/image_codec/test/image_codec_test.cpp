@@ -6,6 +6,7 @@
 #include <opencv2/imgcodecs.hpp>
 
 #include <cstdint>
+#include <string>
 #include <vector>
 
 namespace ic = hibre::image_codec;
@@ -113,6 +114,34 @@ TEST(ImageCodec, EveryCutAndEveryFlippedByteIsAnErrorOrTheFrameNeverACrash) {
       EXPECT_EQ(g.pixels, back.data()) << "flip at " << i;
       EXPECT_EQ(back.size(), px.size()) << "flip at " << i;
     }
+  }
+}
+
+// The decoder does not check zlib's Adler-32 of the pixels (it cost 40% of a
+// frame's decoding): the CRC of the IDAT chunk is what refuses a damaged
+// compressed byte, every one of them.
+TEST(ImageCodec, EveryFlippedByteOfThePixelDataIsRefused) {
+  const auto px = test_frame(64, 48);
+  const auto png = ic::encode_png(px.data(), 64, 48);
+  size_t at = 8, idat = 0, length = 0;  // after the signature: chunks of length, type, data, CRC
+  while (at + 8 <= png.size()) {
+    size_t n = 0;
+    for (int k = 0; k < 4; ++k) n = n << 8 | png[at + k];  // big-endian
+    if (std::string(png.begin() + at + 4, png.begin() + at + 8) == "IDAT") {
+      idat = at + 8;
+      length = n;
+      break;
+    }
+    at += 12 + n;
+  }
+  ASSERT_GT(length, 0u);
+  std::vector<uint8_t> back;
+  for (size_t i = idat; i < idat + length + 4; ++i) {  // the data and its CRC
+    auto bad = png;
+    bad[i] ^= 0x01;
+    const ic::Gray g = ic::decode_gray(ic::kPng, bad.data(), bad.size(), 64, 48, back);
+    EXPECT_NE(g.problem, "") << "flip at " << i;
+    EXPECT_EQ(g.pixels, nullptr);
   }
 }
 

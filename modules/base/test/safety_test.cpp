@@ -8,6 +8,7 @@
 
 #include <cmath>
 #include <limits>
+#include <random>
 
 #include "base/driver.hpp"
 #include "robot/geometry_yaml.hpp"
@@ -92,6 +93,60 @@ TEST(Safety, BadConfigurationsAreRefusedByName) {
   EXPECT_THROW(validate(c), std::invalid_argument);
   Driver d(robot::load_preset("jackal"), 0.1);
   EXPECT_THROW(d.set_safety(c), std::invalid_argument);
+}
+
+// The sweep as first written: every point's distance at every step. The
+// sweep skips the distances of points too far to block; its verdict must be
+// this one, bit for bit (the base's posters and commands depend on it).
+double every_distance_sweep(const robot::Footprint& fp, const std::vector<Vec2>& points,
+                            double curvature, int direction, double horizon, double margin) {
+  const double reach = fp.bounding_radius();
+  const double ds = std::min(0.02, margin / (2 * (1 + std::abs(curvature) * reach)));
+  std::vector<Vec2> near;
+  std::vector<double> last;
+  for (const Vec2& p : points) {
+    if (p.norm() > horizon + reach + margin) continue;
+    near.push_back(p);
+    last.push_back(footprint_distance(fp, p));
+  }
+  if (near.empty()) return std::numeric_limits<double>::infinity();
+  for (int i = 1; i <= static_cast<int>(std::ceil(horizon / ds)); ++i)
+    for (size_t k = 0; k < near.size(); ++k) {
+      const double d = footprint_distance(fp, in_swept_frame(near[k], curvature, direction * i * ds));
+      if (d < margin && d < last[k]) return (i - 1) * ds;
+      last[k] = d;
+    }
+  return std::numeric_limits<double>::infinity();
+}
+
+TEST(Safety, TheSweepIsTheEveryDistanceSweepBitForBit) {
+  std::mt19937 rng(7);
+  std::uniform_real_distribution<double> u(-1, 1);
+  robot::Footprint circle;
+  circle.radius = 0.3;
+  std::vector<robot::Footprint> footprints{circle};
+  for (const char* preset : {"jackal", "hibre2bis", "pioneer_pan"})
+    footprints.push_back(robot::load_preset(preset).footprint);
+  int blocked = 0, free = 0;
+  for (const robot::Footprint& fp : footprints)
+    for (int trial = 0; trial < 150; ++trial) {
+      // Clutter at random around the robot, some of it within the margin
+      // or inside the footprint; arcs from straight to tight, both ways.
+      std::vector<Vec2> points;
+      const int n = 1 + trial % 40;
+      const double spread = 0.3 + 1.5 * std::abs(u(rng));
+      for (int k = 0; k < n; ++k) points.emplace_back(spread * u(rng), spread * u(rng));
+      const double curvature = trial % 5 == 0 ? 0.0 : 4 * u(rng);
+      const int direction = trial % 2 == 0 ? 1 : -1;
+      const double horizon = 0.1 + std::abs(u(rng)), margin = 0.02 + 0.1 * std::abs(u(rng));
+      const double want = every_distance_sweep(fp, points, curvature, direction, horizon, margin);
+      const double got = free_arc_length(fp, points, curvature, direction, horizon, margin);
+      EXPECT_TRUE(got == want || (std::isinf(got) && std::isinf(want)))
+          << "trial " << trial << ": " << got << " vs " << want;
+      (std::isinf(want) ? free : blocked)++;
+    }
+  EXPECT_GT(blocked, 100);  // both outcomes are exercised
+  EXPECT_GT(free, 100);
 }
 
 // Closed loop: the driver drives at full speed at a wall from `gap` metres;
