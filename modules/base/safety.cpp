@@ -33,14 +33,30 @@ double footprint_distance(const robot::Footprint& fp, const Vec2& p) {
   return inside ? -nearest : nearest;
 }
 
-Vec2 in_swept_frame(const Vec2& p, double curvature, double sigma) {
+namespace {
+
+// The pose reached after the signed arc length sigma, as the rotation that
+// takes B's points into its frame.
+struct SweptPose {
+  Vec2 pos;
+  double c, s;
+};
+SweptPose swept_pose(double curvature, double sigma) {
   const double theta = curvature * sigma;
   const Vec2 pos = std::abs(curvature) < 1e-9
                        ? Vec2(sigma, 0)
                        : Vec2(std::sin(theta) / curvature, (1 - std::cos(theta)) / curvature);
-  const double c = std::cos(theta), s = std::sin(theta);
-  const Vec2 d = p - pos;
-  return Vec2(c * d.x() + s * d.y(), -s * d.x() + c * d.y());
+  return {pos, std::cos(theta), std::sin(theta)};
+}
+Vec2 seen_from(const SweptPose& q, const Vec2& p) {
+  const Vec2 d = p - q.pos;
+  return Vec2(q.c * d.x() + q.s * d.y(), -q.s * d.x() + q.c * d.y());
+}
+
+}  // namespace
+
+Vec2 in_swept_frame(const Vec2& p, double curvature, double sigma) {
+  return seen_from(swept_pose(curvature, sigma), p);
 }
 
 namespace {
@@ -118,9 +134,9 @@ double free_arc_length(const robot::Footprint& fp, const std::vector<Vec2>& poin
   const double unknown = std::numeric_limits<double>::quiet_NaN();
   std::vector<double> last(near.size(), unknown);  // the previous step's distance, if computed
   for (int i = 1; i <= steps; ++i) {
-    const double sigma = direction * i * ds;  // signed arc length
+    const SweptPose pose = swept_pose(curvature, direction * i * ds);  // at this signed arc length
     for (size_t k = 0; k < near.size(); ++k) {
-      const Vec2 q = in_swept_frame(near[k], curvature, sigma);
+      const Vec2 q = seen_from(pose, near[k]);
       if (q.squaredNorm() > far * far) {
         last[k] = unknown;
         continue;
