@@ -70,7 +70,7 @@ rt::ModuleSpec make_sim_spec() {
       .parameter("camera_rate_hz", ParamType::Number, 10.0, "camera frames per second (0: none)",
                  v::in_range(0, 1000))
       // PNG by default: a frame of a few kB instead of 300 kB on the bus (every
-      // socket of the group copies it) and in the log, for ~2 ms of encoding
+      // socket of the group copies it) and in the log, for ~0.5 ms of encoding
       // (docs/performance.md measures both ways).
       .parameter("camera_format", ParamType::String, std::string(image_codec::kPng),
                  "how frames are sent: png (lossless, compressed) or gray8 (raw)",
