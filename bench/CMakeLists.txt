@@ -29,7 +29,8 @@ function(hibre_bench_visp_parts)
   hibre_bench_part(tracker SOURCES tracker/bench_tracker.cpp
                    LINKS hibre_tracker_core hibre_render ${VISP_LIBRARIES})
   target_include_directories(hibre_bench_tracker SYSTEM PRIVATE ${VISP_INCLUDE_DIRS})
-  hibre_bench_part(render SOURCES render/bench_render.cpp LINKS hibre_render hibre_render_visp)
+  hibre_bench_part(render SOURCES render/bench_render.cpp LINKS hibre_render hibre_render_visp
+                   hibre_image_codec)
   hibre_bench_part(lines SOURCES lines/bench_lines.cpp LINKS hibre_lines_core hibre_render ${VISP_LIBRARIES})
   target_include_directories(hibre_bench_lines SYSTEM PRIVATE ${VISP_INCLUDE_DIRS})
 endfunction()

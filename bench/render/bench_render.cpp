@@ -4,6 +4,7 @@
 #include <cmath>
 #include <vector>
 
+#include "image_codec/image_codec.hpp"
 #include "render/image_views.hpp"
 #include "render/render.hpp"
 #include "render/scene_builders.hpp"
@@ -67,10 +68,29 @@ void bench_render(hibre::bench::Report& report) {
   const double visp_s = bench::median(
       time_frames(visp_poses, [&](const Eigen::Isometry3d& T) { visp.render(T, k, I); }));
 
+  // The simulator's PNG of each frame (hibre-sim's camera_format png) and
+  // the trackers' decoding of it.
+  std::vector<double> encode_s, decode_s;
+  double bytes = 0;
+  std::vector<uint8_t> scratch;
+  for (const auto& T : poses) {
+    renderer.render(scene, T, k, plain, img);
+    const auto t0 = Clock::now();
+    const std::vector<uint8_t> png = image_codec::encode_png(img.data.data(), img.width, img.height);
+    const auto t1 = Clock::now();
+    image_codec::decode_gray(image_codec::kPng, png.data(), png.size(), img.width, img.height, scratch);
+    encode_s.push_back(std::chrono::duration<double>(t1 - t0).count());
+    decode_s.push_back(std::chrono::duration<double>(Clock::now() - t1).count());
+    bytes += static_cast<double>(png.size()) / static_cast<double>(poses.size());
+  }
+
   report.add({"camera frames/s 640x480 (typical room)", 1.0 / hibre_s, "frames/s", 1.0 / visp_s,
               "vpImageSimulator", "ratio > 1 (faster than ViSP); several hundred"});
   report.add({"camera frame time 640x480 (median)", hibre_s * 1e6, "us", visp_s * 1e6,
               "vpImageSimulator", "ratio < 1"});
+  report.add({"camera frame PNG encoding (median)", bench::median(encode_s) * 1e6, "us", std::nullopt, "", ""});
+  report.add({"camera frame PNG decoding (median)", bench::median(decode_s) * 1e6, "us", std::nullopt, "", ""});
+  report.add({"camera frame PNG size", bytes / 1e3, "kB", std::nullopt, "", "<< 300 kB (raw)"});
   report.add({"camera frames/s with blur 1 px + noise 3", 1.0 / degraded_s, "frames/s", std::nullopt,
               "", ""});
 }
