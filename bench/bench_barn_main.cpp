@@ -136,6 +136,9 @@ int main(int argc, char** argv) {
   std::vector<std::string> settings;
   app.add_option("--set", settings, "avoid parameter name=value (repeatable)");
   app.add_option("--trace", trace_world, "print every avoid step of world W's first trial (and nothing else)");
+  bool trace_exact = false;
+  app.add_flag("--trace-exact", trace_exact,
+               "--trace's numbers in hexadecimal floating point (every bit), to compare two builds' runs");
   app.add_option("--json", json, "write the figures as JSON to this file");
   CLI11_PARSE(app, argc, argv);
   try {
@@ -184,10 +187,13 @@ int main(int argc, char** argv) {
       const auto it = std::find_if(cases.begin(), cases.end(), [&](const auto& c) { return c.grid.index == trace_world; });
       if (it == cases.end()) throw std::invalid_argument("--trace: world " + std::to_string(trace_world) + " not in the set");
       std::printf("time x y theta v omega mode heading nearest\n");
+      // Exact: every bit, so that a change meant to keep the behaviour (a faster
+      // core) can be checked to give the same commands for the same scans.
+      const char* row = trace_exact ? "%a %a %a %a %a %a %s %a %a\n" : "%.3f %.3f %.3f %.3f %.3f %.3f %s %.3f %.3f\n";
       const barn::TrialResult r = barn::run_trial(it->grid, it->path_length, jackal, protocol, trial, seed,
-                                                  false, [](const barn::TraceRow& t) {
-        std::printf("%.3f %.3f %.3f %.3f %.3f %.3f %s %.3f %.3f\n", t.time, t.truth.x, t.truth.y, t.truth.theta, t.v,
-                    t.omega, avoid::mode_name(t.mode), t.heading, t.nearest);
+                                                  false, [row](const barn::TraceRow& t) {
+        std::printf(row, t.time, t.truth.x, t.truth.y, t.truth.theta, t.v, t.omega, avoid::mode_name(t.mode),
+                    t.heading, t.nearest);
       });
       std::printf("# %s at %.1f s %s\n", barn::outcome_name(r.outcome), r.time, r.collided_with.c_str());
       return 0;
