@@ -2,7 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
-#include <queue>
+#include <functional>
 
 namespace hibre::avoid {
 
@@ -23,6 +23,18 @@ void GridPlanner::start(const Vec2& centre) {
   parent_.assign(cells, -1);
   visit_.assign(cells, 0);
   touched_.assign(cells, 0);
+  flipped_.clear();
+  // The inflation's disc and its costs, once per grid.
+  disc_.clear();
+  const int reach = static_cast<int>(std::ceil(c_.near / c_.cell));
+  for (int dy = -reach; dy <= reach; ++dy)
+    for (int dx = -reach; dx <= reach; ++dx) {
+      const double d = std::hypot(dx, dy) * c_.cell;
+      if (d > c_.near || (dx == 0 && dy == 0)) continue;
+      const double cost = d <= c_.lethal ? c_.lethal_cost
+                                         : c_.near_cost * (c_.near - d) / std::max(1e-9, c_.near - c_.lethal);
+      disc_.push_back({dx, dy, static_cast<float>(cost)});
+    }
   stamp_ = 0;
   scan_id_ = 0;
   dirty_ = true;
@@ -66,13 +78,18 @@ void GridPlanner::add_scan(const robot::BasePose& odom, const ScanView& scan, co
     std::fill(touched_.begin(), touched_.end(), 0);
     scan_id_ = 1;
   }
+  const uint8_t scan_id = scan_id_;
+  // The arrays' data, once: odds_ is of a char type, which may alias anything,
+  // and the compiler reloaded every member after each write to it.
+  int8_t* const odds = odds_.data();
+  uint8_t* const touched = touched_.data();
   const auto change = [&](int i, int by) {
-    if (touched_[static_cast<size_t>(i)] == scan_id_) return;
-    touched_[static_cast<size_t>(i)] = scan_id_;
-    auto& o = odds_[static_cast<size_t>(i)];
+    if (touched[i] == scan_id) return;
+    touched[i] = scan_id;
+    int8_t& o = odds[i];
     const bool was = o > 0;
     o = static_cast<int8_t>(std::clamp<int>(o + by, kMinOdds, kMaxOdds));
-    if (was != (o > 0)) dirty_ = true;
+    if (was != (o > 0)) flipped_.push_back(i);
   };
   const auto beam = [&](int b, double* r) {
     if (scan.valid && !scan.valid[b]) return false;
@@ -95,54 +112,103 @@ void GridPlanner::add_scan(const robot::BasePose& odom, const ScanView& scan, co
   // still no more than a cell apart at ray_max, in steps of one cell.
   const double spread = std::abs(scan.angle_increment) * c_.ray_max;
   const int stride = std::max(1, static_cast<int>(c_.cell / std::max(spread, 1e-9)));
+  const double cell = c_.cell;
   for (int b = 0; b < n; b += stride) {
     if (!beam(b, &r)) continue;
     const Vec2 u = direction(b);
     // Free up to a cell short of the hit: the cell before the hit's keeps
     // what other beams say of it.
     const double clear = std::min(c_.ray_max, r < no_hit ? r - c_.cell : r);
-    for (double t = 0; t < clear; t += c_.cell) {
+    for (double t = 0; t < clear; t += cell) {
       const int i = index(at + t * u);
       if (i < 0) break;
       // A cell already at the floor stays there whatever other passes of
       // this scan do (hits came first): skipping it leaves the grid as it
       // was and spares the stamp (most cells of explored space are there).
-      if (odds_[static_cast<size_t>(i)] == kMinOdds) continue;
+      if (odds[i] == kMinOdds) continue;
       change(i, kPass);
     }
   }
+  // The costs are brought up to date when a plan needs them; a grid that is
+  // never planned on keeps no list longer than a whole inflation is worth.
+  if (flipped_.size() > static_cast<size_t>(n_) * static_cast<size_t>(n_) / 16) dirty_ = true;
+  if (dirty_) flipped_.clear();
 }
 
 void GridPlanner::inflate() {
   std::fill(extra_.begin(), extra_.end(), 0.0f);
-  const int reach = static_cast<int>(std::ceil(c_.near / c_.cell));
-  // The disc's offsets and their costs, once.
-  struct Offset {
-    int dx, dy;
-    float cost;
-  };
-  std::vector<Offset> disc;
-  for (int dy = -reach; dy <= reach; ++dy)
-    for (int dx = -reach; dx <= reach; ++dx) {
-      const double d = std::hypot(dx, dy) * c_.cell;
-      if (d > c_.near || (dx == 0 && dy == 0)) continue;
-      const double cost = d <= c_.lethal ? c_.lethal_cost
-                                         : c_.near_cost * (c_.near - d) / std::max(1e-9, c_.near - c_.lethal);
-      disc.push_back({dx, dy, static_cast<float>(cost)});
-    }
   for (int i = 0; i < n_ * n_; ++i) {
     if (odds_[static_cast<size_t>(i)] <= 0) continue;
     const int x = i % n_, y = i / n_;
-    for (const auto& o : disc) {
+    for (const auto& o : disc_) {
       const int xx = x + o.dx, yy = y + o.dy;
       if (xx < 0 || yy < 0 || xx >= n_ || yy >= n_) continue;
       float& e = extra_[static_cast<size_t>(yy * n_ + xx)];
-      if (e != kBlocked) e = std::max(e, o.cost);
+      e = std::max(e, o.cost);
     }
   }
   for (int i = 0; i < n_ * n_; ++i)
     if (odds_[static_cast<size_t>(i)] > 0) extra_[static_cast<size_t>(i)] = kBlocked;
+  flipped_.clear();
   dirty_ = false;
+}
+
+float GridPlanner::cost_at(int x, int y) const {
+  // The disc is symmetric: the occupied cells whose disc covers (x, y) are
+  // (x, y) minus its offsets.
+  float e = 0.0f;
+  for (const auto& o : disc_) {
+    const int xx = x - o.dx, yy = y - o.dy;
+    if (xx < 0 || yy < 0 || xx >= n_ || yy >= n_) continue;
+    if (odds_[static_cast<size_t>(yy * n_ + xx)] > 0) e = std::max(e, o.cost);
+  }
+  return e;
+}
+
+void GridPlanner::update_costs() {
+  // The cells flipped since the last update (a cell may be listed twice: each
+  // pass below goes by its occupancy now). Before the first inflate() (or
+  // after mark()), the next plan recomputes all.
+  if (dirty_) {
+    flipped_.clear();
+    return;
+  }
+  // A cell's cost is the largest of its occupied neighbours' disc costs. A new
+  // occupied cell can only raise its neighbours' costs: the max with its disc.
+  for (const int i : flipped_) {
+    if (odds_[static_cast<size_t>(i)] <= 0) continue;
+    extra_[static_cast<size_t>(i)] = kBlocked;
+    const int x = i % n_, y = i / n_;
+    for (const auto& o : disc_) {
+      const int xx = x + o.dx, yy = y + o.dy;
+      if (xx < 0 || yy < 0 || xx >= n_ || yy >= n_) continue;
+      const auto j = static_cast<size_t>(yy * n_ + xx);
+      if (odds_[j] <= 0) extra_[j] = std::max(extra_[j], o.cost);
+    }
+  }
+  // A cell freed can lower them: its own cost, and its neighbours' where it
+  // may have given the largest (a cost no larger than its disc's there),
+  // again from their neighbours, after the raises (they see the new cells).
+  // A neighbour whose cost is larger owes it to a cell still occupied, or to
+  // another freed one that recomputes it in turn.
+  for (const int i : flipped_) {
+    if (odds_[static_cast<size_t>(i)] > 0) continue;
+    const int x = i % n_, y = i / n_;
+    extra_[static_cast<size_t>(i)] = cost_at(x, y);
+    for (const auto& o : disc_) {
+      const int xx = x + o.dx, yy = y + o.dy;
+      if (xx < 0 || yy < 0 || xx >= n_ || yy >= n_) continue;
+      const auto j = static_cast<size_t>(yy * n_ + xx);
+      if (odds_[j] <= 0 && extra_[j] <= o.cost) extra_[j] = cost_at(xx, yy);
+    }
+  }
+  flipped_.clear();
+}
+
+const std::vector<float>& GridPlanner::costs() {
+  if (dirty_) inflate();
+  update_costs();
+  return extra_;
 }
 
 bool GridPlanner::plan(const Vec2& from, const Vec2& to) {
@@ -152,32 +218,38 @@ bool GridPlanner::plan(const Vec2& from, const Vec2& to) {
   const int s = index(from), t = index(to);
   if (s < 0 || t < 0) return false;
   if (dirty_) inflate();
+  update_costs();
   if (++stamp_ == 0) {  // the stamps wrapped: forget every visit
     std::fill(visit_.begin(), visit_.end(), 0);
     stamp_ = 1;
   }
-  const auto h = [&](int i) {
-    const double dx = std::abs(i % n_ - t % n_), dy = std::abs(i / n_ - t / n_);
+  const int tx = t % n_, ty = t / n_;
+  const auto h = [&](int x, int y) {
+    const double dx = std::abs(x - tx), dy = std::abs(y - ty);
     return static_cast<float>(c_.cell * (std::max(dx, dy) + (M_SQRT2 - 1) * std::min(dx, dy)));
   };
-  using Item = std::pair<float, int>;
-  std::priority_queue<Item, std::vector<Item>, std::greater<>> open;
+  // The open list: a binary heap in a vector kept between plans (no
+  // allocation per plan), popped in the same order as a priority_queue.
+  auto& open = open_;
+  open.clear();
+  const auto later = std::greater<>();
   g_[static_cast<size_t>(s)] = 0;
   parent_[static_cast<size_t>(s)] = -1;
   visit_[static_cast<size_t>(s)] = stamp_;
-  open.push({h(s), s});
+  open.push_back({h(s % n_, s / n_), s});
   const int dxs[] = {1, -1, 0, 0, 1, 1, -1, -1}, dys[] = {0, 0, 1, -1, 1, -1, 1, -1};
   bool found = false;
   while (!open.empty()) {
-    const auto [f, i] = open.top();
-    open.pop();
+    std::pop_heap(open.begin(), open.end(), later);
+    const auto [f, i] = open.back();
+    open.pop_back();
+    const int x = i % n_, y = i / n_;
     const float gi = g_[static_cast<size_t>(i)];
-    if (f > gi + h(i) + 1e-4f) continue;  // a stale entry
+    if (f > gi + h(x, y) + 1e-4f) continue;  // a stale entry
     if (i == t) {
       found = true;
       break;
     }
-    const int x = i % n_, y = i / n_;
     for (int k = 0; k < 8; ++k) {
       const int xx = x + dxs[k], yy = y + dys[k];
       if (xx < 0 || yy < 0 || xx >= n_ || yy >= n_) continue;
@@ -190,7 +262,8 @@ bool GridPlanner::plan(const Vec2& from, const Vec2& to) {
       visit_[static_cast<size_t>(j)] = stamp_;
       g_[static_cast<size_t>(j)] = gj;
       parent_[static_cast<size_t>(j)] = i;
-      open.push({gj + h(j), j});
+      open.push_back({gj + h(xx, yy), j});
+      std::push_heap(open.begin(), open.end(), later);
     }
   }
   if (!found) return false;

@@ -16,6 +16,7 @@
 // Pure: plain data in, plain data out, no clock; the caller says when to plan.
 #include <cstdint>
 #include <optional>
+#include <utility>
 #include <vector>
 
 #include "avoid/points.hpp"
@@ -61,11 +62,24 @@ class GridPlanner {
 
   bool occupied(const Vec2& p) const;
   int cells_side() const { return n_; }
+  // The extra costs (per metre) of entering each cell, as plan() prices them;
+  // brought up to date first. Tests compare them with a grid built otherwise.
+  const std::vector<float>& costs();
 
  private:
   int index(const Vec2& p) const;  // -1 outside
   Vec2 centre_of(int i) const;
   void inflate();                  // recomputes the extra costs from the occupied cells
+  // The extra costs brought up to date (once inflate() has run) only around
+  // the cells whose occupancy flipped since: the same costs as a whole
+  // inflate(), which took a third of a plan step.
+  void update_costs();
+  float cost_at(int x, int y) const;  // the largest disc cost of an occupied cell around (x, y)
+
+  struct Offset {  // a cell of the inflation's disc and its cost
+    int dx, dy;
+    float cost;
+  };
 
   PlannerConfig c_;
   int n_ = 0;
@@ -80,8 +94,13 @@ class GridPlanner {
   std::vector<int> parent_;
   std::vector<uint32_t> visit_;
   uint32_t stamp_ = 0;
-  std::vector<uint32_t> touched_;  // the scan that last changed a cell
-  uint32_t scan_id_ = 0;
+  std::vector<std::pair<float, int>> open_;  // A*'s open list (a heap)
+  // The scan that last changed a cell, modulo 256: a quarter of the memory
+  // of 32-bit stamps, so that the stamps and odds_ stay in cache.
+  std::vector<uint8_t> touched_;
+  uint8_t scan_id_ = 0;
+  std::vector<Offset> disc_;       // the offsets within `near`, set in start()
+  std::vector<int> flipped_;       // cells whose occupancy flipped since the costs' update
 };
 
 }  // namespace hibre::avoid

@@ -138,5 +138,47 @@ TEST(Planner, AGapNarrowerThanTheBodyIsPricedAboveAWayRound) {
   }
 }
 
+TEST(Planner, CostsKeptUpToDateScanByScanAreThoseOfAWholeInflation) {
+  // The grid's costs are updated around the cells that flip, scan by scan;
+  // they must be what inflating the whole grid gives. Scans of random ranges
+  // from a moving pose make cells flip both ways (hit, then passed).
+  PlannerConfig pc;
+  pc.size = 12;
+  pc.lethal = 0.215;
+  pc.near = 0.515;
+  GridPlanner kept(pc), whole(pc);
+  const LaserMount mount{0.12, 0, 0};
+  BeamTable beams;
+  std::vector<Vec2> pts;
+  uint32_t seed = 12345;
+  const auto uniform = [&seed] {
+    seed = seed * 1664525u + 1013904223u;
+    return (seed >> 8) / double(1u << 24);
+  };
+  int freed = 0;
+  std::vector<Vec2> was_occupied;
+  for (int k = 0; k < 80; ++k) {
+    test::ScanBuilder s;
+    for (size_t b = 0; b < s.ranges.size(); ++b) {
+      const double u = uniform();
+      s.ranges[b] = u < 0.15 ? 8.0f : static_cast<float>(0.4 + 5.0 * uniform());
+      s.valid[b] = u > 0.97 ? 0 : 1;
+    }
+    const robot::BasePose pose{0.04 * k, 0.5 * std::sin(0.1 * k), 0.07 * k};
+    scan_points(s.view(), mount, beams, pts);
+    kept.add_scan(pose, s.view(), mount, beams);
+    whole.add_scan(pose, s.view(), mount, beams);
+    kept.costs();  // inflated at the first scan, updated around the flips at each later one
+    for (const auto& p : was_occupied) freed += !kept.occupied(p);
+    was_occupied.clear();
+    for (double x = -6; x < 6; x += 0.1)
+      for (double y = -6; y < 6; y += 0.1)
+        if (kept.occupied({x + 0.05, y + 0.05})) was_occupied.emplace_back(x + 0.05, y + 0.05);
+  }
+  EXPECT_GT(freed, 0);  // cells were freed, not only raised
+  EXPECT_GT(was_occupied.size(), 100u);
+  EXPECT_EQ(kept.costs(), whole.costs());
+}
+
 }  // namespace
 }  // namespace hibre::avoid
