@@ -22,7 +22,10 @@ int main(int argc, char** argv) {
   app.add_option("--json", json, "write the figures as JSON to this file");
   app.add_option("--scans", o.scans, "sweeps timed through the processes (40 per second)")->capture_default_str();
   app.add_flag("--verbose", o.verbose, "the modules' output on stderr");
+  bool group = false;
+  app.add_flag("--no-routes", group, "every message on the LCM group, to every process (runtime/bus_routes.hpp)");
   CLI11_PARSE(app, argc, argv);
+  o.routes = !group;
   hibre::bench::Report report("avoid");
   try {
     std::fprintf(stderr, "avoid step in BARN trials (worlds 1, 100, 200, 299)...\n");

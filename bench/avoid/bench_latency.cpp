@@ -6,6 +6,7 @@
 #include <deque>
 #include <filesystem>
 #include <map>
+#include <memory>
 #include <stdexcept>
 #include <vector>
 
@@ -58,6 +59,10 @@ void bench_scan_to_motor(Report& report, const LatencyOptions& o) {
   char tmpl[] = "/tmp/hibre-bench-avoid-XXXXXX";
   const char* dir = mkdtemp(tmpl);
   if (dir == nullptr) throw std::runtime_error("bench avoid: cannot make a temporary folder");
+  // Made before the processes, as the supervisor does for its runs, so that
+  // each of them receives only what it reads (runtime/bus_routes.hpp).
+  std::unique_ptr<rt::RouteTableOwner> routes;
+  if (o.routes) routes = std::make_unique<rt::RouteTableOwner>(rt::resolve_lcm_url(""));
   launcher::Launcher procs;
   procs.start(wall_module(o.bin_dir, "sick", dir, o.verbose));
   procs.start(wall_module(o.bin_dir, "avoid", dir, o.verbose));

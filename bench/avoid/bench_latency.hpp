@@ -23,6 +23,7 @@ struct LatencyOptions {
   std::string bin_dir;   // where hibre-sick, hibre-avoid, hibre-base are
   int scans = 400;       // sweeps measured (40 per second), after a warm-up
   bool verbose = false;  // the modules' output on stderr instead of a temporary file
+  bool routes = true;    // the chain on a route table of its own, as a supervisor's run is
 };
 
 // Throws std::runtime_error when a module does not start or the chain gives no command.

@@ -105,7 +105,7 @@ void Client::forget(int64_t id) { pending_.erase(id); }
 
 void Client::spin(int timeout_ms) {
   bus_.handle(timeout_ms);
-  resend_due();
+  if (!hold_resends_) resend_due();
 }
 
 Reply Client::call(const std::string& module, const std::string& service,

@@ -60,6 +60,12 @@ class Client {
   // Pumps the bus for at most timeout_ms and resends what is due.
   void spin(int timeout_ms);
 
+  // While held, spin() sends nothing: a lockstep supervisor resends only
+  // while it holds the clock (between a tick and its acknowledgement), so
+  // that a resend, which a module counts, is between the same two ticks in
+  // every socket and in the log (bus_routes.hpp).
+  void hold_resends(bool hold) { hold_resends_ = hold; }
+
   // Sends and waits for the final reply; Timeout if none within timeout_s.
   Reply call(const std::string& module, const std::string& service, std::vector<uint8_t> payload,
              double timeout_s, const std::function<void(const Reply&)>& on_accepted = {});
@@ -77,6 +83,7 @@ class Client {
 
   Bus& bus_;
   std::string name_;
+  bool hold_resends_ = false;
   int64_t (*monotonic_clock_)();
   int64_t next_id_;
   std::map<int64_t, Pending> pending_;

@@ -54,9 +54,11 @@ MissionRun::MissionRun(RunConfig config)
       liveness_(config_.dead_after_s, config_.startup_s) {
   console_.log_to((fs::path(config_.out_dir) / "supervisor.log").string());
   if (auto desired = desired_points(mission_)) meter_.set_desired_points(*desired);
-  if (config_.plan.lockstep)
+  if (config_.plan.lockstep) {
     follower_.emplace(without(config_.plan.lockstep_members, kSupervisorName),
                       config_.dead_after_s);
+    client_.hold_resends(true);  // resent only while it holds the clock: deliver_and_ack()
+  }
   subscribe();
 }
 
@@ -138,9 +140,10 @@ void MissionRun::start_mission() {
   std::snprintf(buf, sizeof buf, "every module is up after %.2f s; the mission starts", wall_s());
   console_.line(buf);
   apply(seq_.start(now));
-  if (follower_) {
+  if (follower_ && state_.acted()) {
+    deliver_and_ack(state_.acted()->tick);
+  } else if (follower_) {
     wait_for_delivery();
-    if (state_.acted()) publish_ack(state_.acted()->tick);
   }
 }
 
@@ -168,8 +171,7 @@ void MissionRun::step_lockstep() {
     std::vector<mission::Event> replies;
     replies.swap(tick_replies_);
     act(replies, state_.act_on(*t));
-    wait_for_delivery();
-    publish_ack(t->tick);
+    deliver_and_ack(t->tick);
   }
   if (auto again = state_.reack(follower_->take_reack())) publish_ack(*again);
   for (const auto& m : follower_->take_late(wall_s())) {
@@ -197,6 +199,17 @@ void MissionRun::wait_for_delivery() {
   }
 }
 
+// While the clock waits for this acknowledgement no tick is on its way, so
+// what the client sends now (the new requests, resends and re-asks of
+// running ones) is between this tick and the next in every socket.
+void MissionRun::deliver_and_ack(int64_t tick) {
+  client_.hold_resends(false);
+  wait_for_delivery();
+  client_.spin(0);
+  client_.hold_resends(!stopping_);
+  publish_ack(tick);
+}
+
 void MissionRun::stop_robot(const std::string& outcome) {
   const auto requests = RunState::stop_requests(mission_, outcome,
                                                 config_.book->service("base", "Disable") != nullptr);
@@ -216,6 +229,8 @@ void MissionRun::stop_robot(const std::string& outcome) {
 }
 
 void MissionRun::finish_stop_requests() {
+  stopping_ = true;  // the stop must arrive: resent whatever the clock does
+  client_.hold_resends(false);
   const RunWaits::Answers answers = [this](int64_t id) { return answer(id); };
   while (waits_.await_stop_replies(answers, wall_s())) {
     pump(2);
