@@ -122,6 +122,7 @@ class GotoObject : public rt::Activity<hibre::goto_object_t, hibre::goto_result_
         case Acquisition::Servo:
           servoing_ = true;
           servo_start_utime_ = ctx.now_utime();
+          blended_once_ = false;
           break;
         case Acquisition::NoOdometry: return end(ctx, "failed", rt::Step::Fail(kNoOdometry, odometry_problem));
         case Acquisition::FeaturesLost: return end(ctx, "failed", rt::Step::Fail(kFeaturesLost, features_problem));
@@ -272,9 +273,17 @@ class GotoObject : public rt::Activity<hibre::goto_object_t, hibre::goto_result_
     Eigen::VectorXd q = b.q;
     // The pan for the wheel speeds the base really makes (measured), not
     // the blend's: its limits make the wheels lag or fall short of q while
-    // the pan follows at once (pancomp/pan_compensation.hpp).
+    // the pan follows at once (pancomp/pan_compensation.hpp). Also after a
+    // blend, while AVOID runs (a recent q^rep, inactive): where the blend
+    // ends, q_vs may ask the base, going straight, for a fast turn that its
+    // acceleration limit delays, and a pan that turned at once for it swept
+    // the target 55 px in a frame (fig13 on nav_fig13_moved: features lost).
+    // Before the first blend the pure servo is eq. 7's, as in fig02-05.
+    if (b.blending) blended_once_ = true;
+    const bool avoiding = blended_once_ && r != nullptr &&
+                          static_cast<double>(ctx.now_utime() - r->header.utime) * 1e-6 <= bs.max_age_s;
     if (const hibre::odometry_t* o = io_->odometry.latest();
-        b.blending && o != nullptr && bs.pan == pancomp::PanSource::compensation)
+        (b.blending || avoiding) && o != nullptr && bs.pan == pancomp::PanSource::compensation)
       q(2) = pancomp::pan_for_real_motion(points_interaction(in.s, in.depth), in.jacobian, q,
                                           Eigen::Vector2d(o->q_ri, o->q_le));
     return q;
@@ -299,6 +308,7 @@ class GotoObject : public rt::Activity<hibre::goto_object_t, hibre::goto_result_
   hibre::servo_state_t poster_{};
   int64_t start_utime_ = 0;
   int64_t servo_start_utime_ = 0;
+  bool blended_once_ = false;  // a q^rep was blended in this task: the pan follows the real wheels from then on
   bool servoing_ = false;
   int64_t periods_ = 0;
   int64_t frames_ = 0;

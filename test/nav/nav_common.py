@@ -12,11 +12,16 @@ from vs_common import Run, all_in_image, feature_error_px, read_log, report, run
 from vs_common import hibre  # noqa: E402
 
 
-def run_nav(test, name, out, min_in_view):
-    """Runs mission `name` into `out`; asserts no collision, a clearance of at
-    least 0.05 m and the target in view in at least `min_in_view` of the
-    frames, from the summary and from the log; returns (summary, run, figures)."""
-    summary = run_reached_safely(test, name, out, timeout=290)
+WORLDS = os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "..", "sim", "worlds")
+
+
+def run_nav(test, name, out, min_in_view, world=None):
+    """Runs mission `name` into `out` (on sim/worlds/WORLD.yaml if given);
+    asserts no collision, a clearance of at least 0.05 m and the target in
+    view in at least `min_in_view` of the frames, from the summary and from
+    the log; returns (summary, run, figures)."""
+    extra = ("--world", os.path.join(WORLDS, world + ".yaml")) if world else ()
+    summary = run_reached_safely(test, name, out, timeout=290, extra=extra)
 
     run = Run(out)
     test.assertTrue(run.truth, "no ground truth in the log")
@@ -48,5 +53,5 @@ def run_nav(test, name, out, min_in_view):
                "servo_periods": len(run.servoing()),
                "min_mu": round(min(s.mu for s in blended), 3),
                "path_length_m": summary["path_length_m"]}
-    report(name, figures)
+    report(f"{name} on {world}" if world else name, figures)
     return summary, run, figures

@@ -15,6 +15,14 @@ class Fig13(unittest.TestCase):
         with tempfile.TemporaryDirectory() as out:
             run_nav(self, "fig13", out, min_in_view=1.0)
 
+    def test_on_the_moved_layout(self):
+        # The U moved (0.4, 0.3) m, never tuned on: the blend ends near the
+        # goal with the base going straight and q_vs asking for a fast turn;
+        # a pan that turned for it at once, before the wheels did, swept the
+        # target 55 px in a frame and the tracker lost it (features_lost).
+        with tempfile.TemporaryDirectory() as out:
+            run_nav(self, "fig13", out, min_in_view=1.0, world="nav_fig13_moved")
+
 
 if __name__ == "__main__":
     unittest.main(verbosity=2)

@@ -127,6 +127,35 @@ TEST(ServoBlend, ThePanFollowsTheWheelsTheBaseReallyMakes) {
       << "eq. 11's pan " << eq11 << ", at rest " << rest.command[2];
 }
 
+TEST(ServoBlend, AfterABlendThePureServosPanFollowsTheWheelsTooBeforeItIsEq7s) {
+  // AVOID runs but is inactive, the base at rest while q_vs asks for a turn.
+  // Before any blend the pure servo is eq. 7's, pan included (fig02-05);
+  // once a blend has been, the pan follows the wheels the base really makes:
+  // where the blend ends, q_vs may ask a base going straight for a fast turn
+  // that its acceleration limit delays, and a pan that turned at once for it
+  // swept the target out of the tracker's windows (fig13, nav_fig13_moved).
+  Rig rig;
+  start(rig, diagonal_task());
+  send_qrep(rig, 3, -3, 1, false, rig.utime);
+  const hibre::servo_state_t before = step(rig, moved(0, 0, 0.7));
+  ASSERT_FALSE(before.blending);
+  for (int j = 0; j < 3; ++j) EXPECT_EQ(before.command[j], before.q_dot[j]);
+  send_qrep(rig, 3, -3, 1, true, rig.utime);
+  ASSERT_TRUE(step(rig, moved(0, 0, 0.7)).blending);
+  send_qrep(rig, 3, -3, 1, false, rig.utime);
+  const hibre::servo_state_t after = step(rig, moved(0, 0, 0.7));
+  ASSERT_FALSE(after.blending);
+  for (int j = 0; j < 2; ++j) EXPECT_EQ(after.command[j], after.q_dot[j]);
+  // The rotation the wheels did not make (eq. 13, hibre2bis: r = 0.1 m, DY = 0.25 m)
+  // is what the pan no longer turns for, give or take the pan axis' lever arm.
+  const double missing = 0.1 * (after.q_dot[0] - after.q_dot[1]) / (2 * 0.25);
+  ASSERT_GT(std::abs(missing), 0.1);
+  EXPECT_NEAR(after.command[2] - after.q_dot[2], missing, 0.2 * std::abs(missing));
+  // The wheels where the command put them: eq. 7's pan again.
+  const hibre::servo_state_t followed = step(rig, moved(0, 0, 0.7), after.command[0], after.command[1]);
+  EXPECT_NEAR(followed.command[2], followed.q_dot[2], 0.05 * std::abs(missing));
+}
+
 TEST(ServoBlend, NearAnObstacleMuIsBoundedByTheClearance) {
   Rig rig;
   start(rig, diagonal_task());
