@@ -61,9 +61,10 @@ hibre_process_test(process.perf.bench_camera perf/test_bench_camera.py)
 hibre_process_test(process.perf.bench_all perf/test_bench_all.py)
 # Not passing yet: nav-field times out wedged with a post dead ahead, closer
 # than a 0.8 m body can turn in place, where no back-up keeps its rear
-# corners on the trail it came by (modules/avoid/README.md, "Where the
-# missions stand"). Disabled, so that ctest lists it as not run instead of
-# hiding it.
+# corners on the trail it came by, the servo's share of the blend pressing it
+# on (modules/avoid/README.md, "Where the missions stand", with a back-up
+# experiment that was not kept). Disabled, so that ctest lists it as not run
+# instead of hiding it.
 set_tests_properties(process.nav.field PROPERTIES DISABLED TRUE)
 # Issue 10: the base's safety layer (a user's full-speed command at a wall).
 hibre_process_test(process.nav_barn.safety_wall nav_barn/test_safety_wall.py)
