@@ -13,6 +13,7 @@
 #include <fstream>
 
 #include "runtime/bus.hpp"
+#include "routes_dir.hpp"
 
 namespace hibre::rt {
 namespace {
@@ -21,20 +22,7 @@ namespace fs = std::filesystem;
 
 constexpr const char* kUrl = "udpm://239.255.76.67:7667?ttl=0&recv_buf_size=8388608";
 
-// Each test's tables in a folder of its own.
-class BusRoutes : public ::testing::Test {
- protected:
-  void SetUp() override {
-    dir_ = fs::temp_directory_path() / ("hibre-routes-test-" + std::to_string(::getpid()));
-    fs::create_directories(dir_);
-    ::setenv("HIBRE_LCM_ROUTES_DIR", dir_.c_str(), 1);
-  }
-  void TearDown() override {
-    ::unsetenv("HIBRE_LCM_ROUTES_DIR");
-    fs::remove_all(dir_);
-  }
-  fs::path dir_;
-};
+using BusRoutes = RoutesDirTest;
 
 TEST_F(BusRoutes, UdpmUrlsTakenApart) {
   const auto u = parse_udpm(kUrl);

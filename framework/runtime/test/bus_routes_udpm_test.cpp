@@ -13,11 +13,10 @@
 #include <vector>
 
 #include "runtime/bus.hpp"
+#include "routes_dir.hpp"
 
 namespace hibre::rt {
 namespace {
-
-namespace fs = std::filesystem;
 
 constexpr const char* kUrl = "udpm://239.255.76.67:7667?ttl=0";
 // LCM's udpm sends this on a group each time a socket of it joins.
@@ -51,19 +50,7 @@ void pump(std::vector<Bus*> buses, std::vector<RawListener*> raws, Done done) {
   }
 }
 
-class BusRoutesUdpm : public ::testing::Test {
- protected:
-  void SetUp() override {
-    dir_ = fs::temp_directory_path() / ("hibre-routes-udpm-" + std::to_string(::getpid()));
-    fs::create_directories(dir_);
-    ::setenv("HIBRE_LCM_ROUTES_DIR", dir_.c_str(), 1);
-  }
-  void TearDown() override {
-    ::unsetenv("HIBRE_LCM_ROUTES_DIR");
-    fs::remove_all(dir_);
-  }
-  fs::path dir_;
-};
+using BusRoutesUdpm = RoutesDirTest;
 
 TEST_F(BusRoutesUdpm, EachMessageReachesItsReadersOnly) {
   RouteTableOwner owner(kUrl);
