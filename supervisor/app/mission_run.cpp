@@ -140,11 +140,7 @@ void MissionRun::start_mission() {
   std::snprintf(buf, sizeof buf, "every module is up after %.2f s; the mission starts", wall_s());
   console_.line(buf);
   apply(seq_.start(now));
-  if (follower_ && state_.acted()) {
-    deliver_and_ack(state_.acted()->tick);
-  } else if (follower_) {
-    wait_for_delivery();
-  }
+  if (follower_) deliver_and_ack(state_.acted() ? std::optional<int64_t>(state_.acted()->tick) : std::nullopt);
 }
 
 void MissionRun::run_mission() {
@@ -202,12 +198,12 @@ void MissionRun::wait_for_delivery() {
 // While the clock waits for this acknowledgement no tick is on its way, so
 // what the client sends now (the new requests, resends and re-asks of
 // running ones) is between this tick and the next in every socket.
-void MissionRun::deliver_and_ack(int64_t tick) {
+void MissionRun::deliver_and_ack(std::optional<int64_t> tick) {
   client_.hold_resends(false);
   wait_for_delivery();
   client_.spin(0);
   client_.hold_resends(!stopping_);
-  publish_ack(tick);
+  if (tick) publish_ack(*tick);
 }
 
 void MissionRun::stop_robot(const std::string& outcome) {

@@ -77,7 +77,7 @@ class MissionRun {
   void step_lockstep();
   void act(const std::vector<mission::Event>& replies, double now);
   void wait_for_delivery();
-  void deliver_and_ack(int64_t tick);
+  void deliver_and_ack(std::optional<int64_t> tick);
   void stop_robot(const std::string& outcome);
   void finish_stop_requests();
   void stop_processes();
@@ -115,8 +115,8 @@ class MissionRun {
   rt::Bus record_bus_;
   std::unique_ptr<Recorder> recorder_;
   rt::Client client_;
-  int64_t acked_request_mark_ = -1;
-  bool stopping_ = false;  // the stop requests are out: resends at any time  // client_.next_request_id() at the last tick ack
+  int64_t acked_request_mark_ = -1;  // client_.next_request_id() at the last tick ack
+  bool stopping_ = false;            // the stop requests are out: resends at any time
   RequestLink link_;
   launcher::Launcher launcher_;
   mission::Sequencer seq_;

@@ -40,8 +40,8 @@ class Recorder {
   static constexpr int kQueueCapacity = 100000;  // messages waiting for drain()
 
   // Creates (truncates) `path` and subscribes to every channel of `bus`
-  // (with routes, every message of the run comes to its inbox); throws std::runtime_error when the file cannot
-  // be created. `filter` leaves channels out or decimates them (hibre run
+  // (with routes, every message of the run comes to its inbox); throws
+  // std::runtime_error when the file cannot be created. `filter` leaves channels out or decimates them (hibre run
   // --log-exclude, --log-decimate).
   Recorder(const std::string& path, rt::Bus& bus, LogFilterSpec filter = {});
   ~Recorder();
