@@ -1,7 +1,7 @@
 # The component runtime: module spec, module engine (requests, activities,
 # posters, status, wall and lockstep clocks), client library and bus.
 add_library(hibre_runtime STATIC
-  bus.cpp bus_routes.cpp message_guard.cpp parameters.cpp ports.cpp spec.cpp module.cpp module_builtins.cpp
+  bus.cpp bus_routes.cpp udpm_inbox.cpp message_guard.cpp parameters.cpp ports.cpp spec.cpp module.cpp module_builtins.cpp
   module_main.cpp client.cpp lockstep.cpp clock_source.cpp logging.cpp)
 # Included as "runtime/<name>.hpp".
 target_include_directories(hibre_runtime PUBLIC ${PROJECT_SOURCE_DIR}/framework)

@@ -38,17 +38,19 @@ struct Bus::Subscription {
   size_t max_size = kMaxMessageSize;
   int64_t* oversize_dropped = nullptr;
   void on_message(const lcm::ReceiveBuffer* rbuf, const std::string& channel) {
+    deliver(channel, static_cast<const uint8_t*>(rbuf->data), rbuf->data_size, rbuf->recv_utime);
+  }
+  void deliver(const std::string& channel, const uint8_t* data, size_t size, int64_t recv_utime) {
     // Before the handler, so that no handler decodes or copies it.
-    if (rbuf->data_size > max_size) {
+    if (size > max_size) {
       if ((*oversize_dropped)++ == 0)
         spdlog::warn("hibre: dropped a message of {} bytes on {} (at most {}); more are only counted",
-                     rbuf->data_size, channel, max_size);
+                     size, channel, max_size);
       return;
     }
     // An exception must not cross LCM's C callback: it would abort the process.
     try {
-      handler(Message{channel, static_cast<const uint8_t*>(rbuf->data), rbuf->data_size,
-                      rbuf->recv_utime});
+      handler(Message{channel, data, size, recv_utime});
     } catch (const std::exception& e) {
       spdlog::error("handler of {} threw: {}", channel, e.what());
     }
@@ -62,6 +64,9 @@ static std::runtime_error cannot_open(const std::string& url) {
 
 Bus::Bus(const std::string& url, RouteRank rank)
     : url_(resolve_lcm_url(url)), rank_(rank), lcm_(url_) {
+  inbox_handler_ = [this](const std::string& channel, const uint8_t* data, size_t size, int64_t recv_utime) {
+    on_inbox_message(channel, data, size, recv_utime);
+  };
   if (!lcm_.good()) throw cannot_open(url_);
   epoll_fd_ = ::epoll_create1(EPOLL_CLOEXEC);
   if (epoll_fd_ < 0) throw std::runtime_error("cannot create an epoll descriptor for the bus");
@@ -73,21 +78,35 @@ Bus::~Bus() { ::close(epoll_fd_); }
 void Bus::join_routes() {
   auto table = RouteTable::join(url_, rank_);
   if (!table) return;
-  auto inbox = std::make_unique<lcm::LCM>(table->inbox_url());
-  if (!inbox->good()) throw cannot_open(table->inbox_url());
+  auto inbox = std::make_unique<UdpmInbox>(table->udpm_url(), table->inbox_port());
   std::lock_guard<std::mutex> lock(routes_mutex_);
   if (inbox_) {
-    const int old = inbox_->getFileno();
+    const int old = inbox_->fd();
     ::epoll_ctl(epoll_fd_, EPOLL_CTL_DEL, old, nullptr);
     polled_.erase(std::remove(polled_.begin(), polled_.end(), old), polled_.end());
   }
   inbox_publishers_.clear();
   routes_ = std::move(table);
   inbox_ = std::move(inbox);
-  for (auto& sub : subscriptions_) {
-    lcm_subscribe(*inbox_, *sub);
-    routes_->add_subscription(sub->pattern);
-  }
+  // The socket is joined: from here on every publisher that reads the
+  // table sends this bus's channels here.
+  for (auto& sub : subscriptions_) routes_->add_subscription(sub->pattern);
+}
+
+const std::vector<Bus::Subscription*>& Bus::inbox_readers(const std::string& channel) {
+  const auto it = inbox_readers_.find(channel);
+  if (it != inbox_readers_.end()) return it->second;
+  std::vector<Subscription*> readers;
+  for (auto& sub : subscriptions_)
+    if (channel_matches(sub->pattern, channel)) readers.push_back(sub.get());
+  return inbox_readers_.emplace(channel, std::move(readers)).first->second;
+}
+
+void Bus::on_inbox_message(const std::string& channel, const uint8_t* data, size_t size, int64_t recv_utime) {
+  // Every subscription the channel matches, in the order they were made, as
+  // LCM dispatches. A copy: a handler may subscribe.
+  const std::vector<Subscription*> readers = inbox_readers(channel);
+  for (Subscription* sub : readers) sub->deliver(channel, data, size, recv_utime);
 }
 
 void Bus::check_routes() {
@@ -102,9 +121,8 @@ void Bus::check_routes() {
 int Bus::fileno() {
   check_routes();
   // Both sockets; the inbox's changes when a late table is joined.
-  for (lcm::LCM* l : {&lcm_, inbox_.get()}) {
-    if (l == nullptr) continue;
-    const int fd = l->getFileno();
+  for (const int fd : {lcm_.getFileno(), inbox_ ? inbox_->fd() : -1}) {
+    if (fd < 0) continue;
     if (std::find(polled_.begin(), polled_.end(), fd) != polled_.end()) continue;
     epoll_event ev{};
     ev.events = EPOLLIN;
@@ -117,7 +135,6 @@ int Bus::fileno() {
 std::string Bus::receiving_url() const { return routes_ ? routes_->inbox_url() : url_; }
 
 lcm::LCM& Bus::inbox_publisher(int port) {
-  if (port == routes_->inbox_port()) return *inbox_;  // to itself: it subscribed to the channel
   auto& slot = inbox_publishers_[port];
   if (!slot) {
     // Publishing only: LCM joins a group when one subscribes or asks for the
@@ -156,36 +173,35 @@ void Bus::subscribe(const std::string& channel, Handler handler, int queue_capac
   sub->oversize_dropped = &oversize_dropped_;
   lcm_subscribe(lcm_, *sub);
   std::lock_guard<std::mutex> lock(routes_mutex_);
-  if (routes_) {
-    // After LCM's subscribe, which joined the inbox's group: from here on
-    // every publisher sends this channel here.
-    lcm_subscribe(*inbox_, *sub);
-    routes_->add_subscription(channel);
-  }
   subscriptions_.push_back(std::move(sub));
+  inbox_readers_.clear();
+  // The inbox's socket is joined: from here on every publisher sends this
+  // channel here.
+  if (routes_) routes_->add_subscription(channel);
 }
 
 int Bus::handle(int timeout_ms) {
   check_routes();
   // lcm::handleTimeout blocks for the whole timeout on some providers when no
   // message comes; poll the descriptors ourselves, then drain.
-  std::vector<lcm::LCM*> sources{&lcm_};
-  if (inbox_) sources.push_back(inbox_.get());
-  std::vector<pollfd> pfds;
-  for (auto* l : sources) pfds.push_back({l->getFileno(), POLLIN, 0});
+  pollfd pfds[2] = {{lcm_.getFileno(), POLLIN, 0}, {inbox_ ? inbox_->fd() : -1, POLLIN, 0}};
+  const nfds_t n = inbox_ ? 2 : 1;
   int handled = 0;
-  int r = ::poll(pfds.data(), pfds.size(), timeout_ms < 0 ? -1 : timeout_ms);
+  int r = ::poll(pfds, n, timeout_ms < 0 ? -1 : timeout_ms);
   while (r > 0) {
     bool any = false;
-    for (size_t i = 0; i < pfds.size(); ++i) {
-      if (!(pfds[i].revents & POLLIN)) continue;
-      if (sources[i]->handle() != 0) continue;
+    if ((pfds[0].revents & POLLIN) && lcm_.handle() == 0) {
       ++handled;
       any = true;
     }
+    if (n > 1 && (pfds[1].revents & POLLIN)) {
+      const int got = inbox_->drain(inbox_handler_);
+      handled += got;
+      any = any || got > 0;
+    }
     if (!any) break;
     for (auto& p : pfds) p.revents = 0;
-    r = ::poll(pfds.data(), pfds.size(), 0);
+    r = ::poll(pfds, n, 0);
   }
   return handled;
 }

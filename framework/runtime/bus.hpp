@@ -16,6 +16,7 @@
 
 #include "runtime/bus_routes.hpp"
 #include "runtime/message_guard.hpp"
+#include "runtime/udpm_inbox.hpp"
 
 namespace hibre::rt {
 
@@ -63,7 +64,9 @@ class Bus {
   // channel is an exact channel name or an LCM regular expression.
   // queue_capacity: messages LCM keeps for this subscription between two
   // handle() calls before it drops (LCM's default is 30; a recorder or
-  // `hibre watch` of a burst needs more).
+  // `hibre watch` of a burst needs more). On the inbox (routed) the bus
+  // reads its socket itself and the socket's buffer (the URL's
+  // recv_buf_size) is the queue.
   // max_size: longer messages are dropped before the handler sees them (and
   // counted in oversize_dropped()); the default is the largest message any
   // hibre type may be. rt::decode applies each type's own, smaller limit.
@@ -92,11 +95,15 @@ class Bus {
   void check_routes();
   void lcm_subscribe(lcm::LCM& lcm, Subscription& sub);
   lcm::LCM& inbox_publisher(int port);
+  void on_inbox_message(const std::string& channel, const uint8_t* data, size_t size, int64_t recv_utime);
+  const std::vector<Subscription*>& inbox_readers(const std::string& channel);
   std::string url_;
   RouteRank rank_;
   lcm::LCM lcm_;                        // url_ itself
   std::unique_ptr<RouteTable> routes_;  // while routed
-  std::unique_ptr<lcm::LCM> inbox_;     // while routed: its receiving socket
+  std::unique_ptr<UdpmInbox> inbox_;    // while routed: its receiving socket, read here (udpm_inbox.hpp)
+  InboxHandler inbox_handler_;
+  std::unordered_map<std::string, std::vector<Subscription*>> inbox_readers_;  // by channel
   int64_t next_route_check_us_ = 0;
   std::mutex routes_mutex_;  // publish may come from several threads
   std::unordered_map<int, std::unique_ptr<lcm::LCM>> inbox_publishers_;  // by port: publish only

@@ -96,6 +96,7 @@ class RouteTable {
   int inbox_port() const { return inbox_port_; }
   std::string inbox_url() const { return url_.with_port(inbox_port_); }
   std::string url_of(int port) const { return url_.with_port(port); }
+  const UdpmUrl& udpm_url() const { return url_; }
   const std::string& path() const { return path_; }
   // Whether `path()` is still this table (not removed, nor replaced by the
   // table of a later run).

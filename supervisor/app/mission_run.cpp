@@ -272,7 +272,6 @@ void MissionRun::stop_processes() {
   // The modules' last status posters and replies, published as they ended.
   waits_.processes_ended(wall_s());
   while (waits_.await_last_posters(wall_s())) pump(5);
-  recorder_->drain();
   recorder_->close();
   if (recorder_->failed()) console_.line("WARNING: writing the log failed at least once (disk full?)");
 }

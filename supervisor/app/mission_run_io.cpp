@@ -99,12 +99,11 @@ void MissionRun::subscribe() {
   });
 }
 
-// Waits for a message on the bus or for the recorder, at most timeout_ms,
-// then serves both and resends what is due.
+// Waits for a message on the bus, at most timeout_ms, then serves it and
+// resends what is due (the recorder has a thread of its own).
 void MissionRun::pump(int timeout_ms) {
-  pollfd fds[2] = {{bus_.fileno(), POLLIN, 0}, {recorder_->fileno(), POLLIN, 0}};
-  ::poll(fds, 2, timeout_ms);
-  recorder_->drain();
+  pollfd fds[1] = {{bus_.fileno(), POLLIN, 0}};
+  ::poll(fds, 1, timeout_ms);
   client_.spin(0);
 }
 

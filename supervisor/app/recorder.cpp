@@ -4,9 +4,12 @@
 #include <unistd.h>
 
 #include <cerrno>
+#include <chrono>
 #include <cstdio>
 #include <cstring>
 #include <stdexcept>
+
+#include <spdlog/spdlog.h>
 
 
 namespace hibre::supervisor {
@@ -16,6 +19,19 @@ Recorder::Recorder(const std::string& path, rt::Bus& bus, LogFilterSpec filter)
   if (!log_->good()) throw std::runtime_error("cannot create the log file " + path);
   // Any size: the log keeps what came, even what no module would decode.
   bus_.subscribe(".*", [this](const rt::Message& m) { on_message(m); }, kQueueCapacity, SIZE_MAX);
+  thread_ = std::thread([this] { record_loop(); });
+}
+
+void Recorder::record_loop() {
+  while (!stop_.load(std::memory_order_relaxed)) {
+    try {
+      bus_.handle(20);
+    } catch (const std::exception& e) {
+      // A route table that cannot be read: the bus keeps its group socket.
+      spdlog::error("hibre-supervisor: the recorder's bus: {}", e.what());
+      std::this_thread::sleep_for(std::chrono::milliseconds(20));
+    }
+  }
 }
 
 Recorder::~Recorder() { close(); }
@@ -75,6 +91,13 @@ void Recorder::fail(int error) {
 }
 
 void Recorder::close() {
+  if (thread_.joinable()) {
+    stop_ = true;
+    thread_.join();
+    // What came before close() and is still in the socket.
+    while (bus_.handle(0) > 0) {
+    }
+  }
   if (!log_) return;
   flush();
   log_.reset();  // lcm_eventlog_destroy closes the file

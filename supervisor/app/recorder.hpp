@@ -12,6 +12,13 @@
 // loop is late. It records the supervisor's own requests and
 // acknowledgements too: LCM delivers multicast to the sender's socket.
 //
+// It runs in a thread of its own, on its own Bus (the supervisor's record
+// bus): every message of the run comes to it, and in lockstep the
+// supervisor acknowledges every tick, so recording on the supervisor's loop
+// put the log's writes and wake-ups on the barrier's path (the supervisor was
+// the last to acknowledge 45% of fig14's ticks). The log's order is its
+// socket's order either way.
+//
 // The file is flushed often (every kFlushEvery events and on flush()), so
 // that a crash loses at most the last few, and is closed by close() or the
 // destructor: after SIGINT/SIGTERM the supervisor closes it before exiting.
@@ -20,10 +27,12 @@
 // to the end of the last whole flushed message, so that it stays readable
 // to its end, and every message from there on is counted as lost. events()
 // and channels() then describe what the file holds.
+#include <atomic>
 #include <cstdint>
 #include <map>
 #include <memory>
 #include <string>
+#include <thread>
 #include <vector>
 
 #include <lcm/lcm-cpp.hpp>
@@ -48,12 +57,10 @@ class Recorder {
   Recorder(const Recorder&) = delete;
   Recorder& operator=(const Recorder&) = delete;
 
-  // Handles what has come on the bus (for every subscriber, the recorder
-  // included), without waiting; returns the number of messages.
-  int drain() { return bus_.handle(0); }
-  int fileno() { return bus_.fileno(); }
-  void flush();
-  void close();  // idempotent; nothing is recorded afterwards
+  // Stops the thread after what has come on the bus so far, then closes
+  // the file. Idempotent; nothing is recorded afterwards. The figures below
+  // are the thread's: read them after close().
+  void close();
 
   const std::string& path() const { return path_; }
   int64_t events() const { return events_; }
@@ -65,7 +72,9 @@ class Recorder {
   int64_t lost() const { return lost_; }  // messages not in the file because of it
 
  private:
+  void record_loop();  // the thread: the bus's messages until stop_
   void on_message(const rt::Message& m);
+  void flush();
   void fail(int error);  // a write failed: cut back to the last whole message, stop
 
   std::string path_;
@@ -78,6 +87,8 @@ class Recorder {
   bool failed_ = false;
   std::string error_;
   int64_t lost_ = 0;
+  std::atomic<bool> stop_{false};
+  std::thread thread_;
   std::map<std::string, int64_t> channels_;
   // What the file held at the last successful flush.
   long good_offset_ = 0;

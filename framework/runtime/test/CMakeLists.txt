@@ -1,5 +1,6 @@
 hibre_gtest(runtime_test runtime_test.cpp lockstep_test.cpp parameters_test.cpp ports_test.cpp
-  module_main_test.cpp wall_clock_test.cpp client_test.cpp bus_routes_test.cpp trigger_test.cpp)
+  module_main_test.cpp wall_clock_test.cpp client_test.cpp bus_routes_test.cpp trigger_test.cpp
+  udpm_inbox_test.cpp)
 target_link_libraries(runtime_test PRIVATE hibre_runtime_testing hibre_example)
 
 # The decode guard on the runtime's path (message_guard.hpp), with lcm-gen's

@@ -4,9 +4,13 @@
 // the order it was caused. Needs multicast on loopback: ctest runs it in a
 // network namespace of its own (process.runtime.routes, tools/netns-run).
 #include <gtest/gtest.h>
+#include <arpa/inet.h>
+#include <netinet/in.h>
+#include <sys/socket.h>
 #include <unistd.h>
 
 #include <chrono>
+#include <cstdio>
 #include <cstdlib>
 #include <filesystem>
 #include <string>
@@ -105,6 +109,66 @@ TEST_F(BusRoutesUdpm, ABusMadeBeforeTheRunJoinsItAndOutsidersStillReachTheRun) {
   pump({&early, &a}, {}, [&] { return !at_early.empty() && !at_a.empty(); });
   EXPECT_EQ(at_early, std::vector<std::string>{"X"});
   EXPECT_EQ(at_a, std::vector<std::string>{"FROM_OUTSIDE"});
+}
+
+// The bus reads its inbox itself (udpm_inbox.hpp): what LCM's own publisher
+// sends there, fragmented or not, arrives whole and in order, and a datagram
+// that is not LCM's is dropped without harm to what follows.
+TEST_F(BusRoutesUdpm, TheInboxReadsWhatLcmSendsWholeAndInOrder) {
+  // The URL hibre runs on asks for an 8 MB receive buffer: a message
+  // bigger than the socket's buffer cannot be received (no thread empties
+  // it while the sender sends), and the system caps the buffer at rmem_max.
+  const std::string url = "udpm://239.255.76.67:7667?ttl=0&recv_buf_size=8388608";
+  long rmem_max = 0;
+  if (FILE* f = std::fopen("/proc/sys/net/core/rmem_max", "r")) {
+    if (std::fscanf(f, "%ld", &rmem_max) != 1) rmem_max = 0;
+    std::fclose(f);
+  }
+  if (rmem_max < 1000000 && ::geteuid() != 0)
+    GTEST_SKIP() << "net.core.rmem_max is " << rmem_max << ": a 300 kB message cannot fit a socket";
+  RouteTableOwner owner(url);
+  Bus bus(url);
+  ASSERT_TRUE(bus.routed());
+  std::vector<std::vector<uint8_t>> got;
+  std::vector<int64_t> stamps;
+  bus.subscribe("DATA", [&](const Message& m) {
+    got.emplace_back(m.data, m.data + m.size);
+    stamps.push_back(m.recv_utime);
+  });
+  std::vector<std::vector<uint8_t>> sent;
+  for (size_t size : {size_t{1}, size_t{65000}, size_t{300000}, size_t{3}}) {
+    std::vector<uint8_t> b(size);
+    for (size_t i = 0; i < size; ++i) b[i] = static_cast<uint8_t>(i * 13 + size);
+    sent.push_back(std::move(b));
+  }
+  lcm::LCM sender(bus.receiving_url());  // LCM's publisher, straight to the inbox
+  const int64_t before = wall_utime();
+  // Read as they come, as a module's loop does (the socket's buffer is the
+  // queue: the URL's recv_buf_size, within the system's rmem_max).
+  const auto send = [&](size_t i) {
+    sender.publish("DATA", sent[i].data(), static_cast<unsigned>(sent[i].size()));
+    pump({&bus}, {}, [&] { return got.size() > i; });
+  };
+  send(0);
+  send(1);
+  // Not LCM's: someone else's datagram on the inbox's group and port.
+  const auto inbox = parse_udpm(bus.receiving_url());
+  ASSERT_TRUE(inbox);
+  const int raw = ::socket(AF_INET, SOCK_DGRAM, 0);
+  ASSERT_GE(raw, 0);
+  sockaddr_in to{};
+  to.sin_family = AF_INET;
+  to.sin_port = htons(static_cast<uint16_t>(inbox->port));
+  ASSERT_EQ(::inet_aton(inbox->group.c_str(), &to.sin_addr), 1);
+  const std::string junk = "not an LCM packet";
+  EXPECT_EQ(::sendto(raw, junk.data(), junk.size(), 0, reinterpret_cast<const sockaddr*>(&to), sizeof to),
+            static_cast<ssize_t>(junk.size()));
+  ::close(raw);
+  send(2);
+  send(3);
+  ASSERT_EQ(got.size(), sent.size());
+  for (size_t i = 0; i < sent.size(); ++i) EXPECT_EQ(got[i], sent[i]) << "message " << i;
+  for (const int64_t t : stamps) EXPECT_GE(t, before - 1000000);  // the kernel's receive time (wall clock)
 }
 
 TEST_F(BusRoutesUdpm, WithoutATableTheGroupAsLcmHasIt) {

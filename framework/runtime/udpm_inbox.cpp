@@ -1,0 +1,226 @@
+#include "runtime/udpm_inbox.hpp"
+
+#include <arpa/inet.h>
+#include <fcntl.h>
+#include <sys/socket.h>
+#include <sys/time.h>
+#include <unistd.h>
+
+#include <cerrno>
+#include <cstdlib>
+#include <cstring>
+#include <stdexcept>
+
+#include <spdlog/spdlog.h>
+
+namespace hibre::rt {
+
+namespace {
+
+constexpr uint32_t kMagicShort = 0x4c433032;  // "LC02"
+constexpr uint32_t kMagicLong = 0x4c433033;   // "LC03"
+constexpr size_t kShortHeader = 8;
+constexpr size_t kLongHeader = 20;
+constexpr size_t kMaxDatagram = 65536;
+
+uint32_t be32(const uint8_t* p) {
+  return (uint32_t{p[0]} << 24) | (uint32_t{p[1]} << 16) | (uint32_t{p[2]} << 8) | uint32_t{p[3]};
+}
+uint16_t be16(const uint8_t* p) { return static_cast<uint16_t>((p[0] << 8) | p[1]); }
+
+// The channel at p (at most `room` bytes, NUL-terminated), or its length
+// beyond LCM's limit when it is not one.
+size_t channel_length(const uint8_t* p, size_t room) {
+  const size_t limit = std::min(room, UdpmReassembler::kMaxChannel + 1);
+  const void* nul = std::memchr(p, 0, limit);
+  return nul ? static_cast<size_t>(static_cast<const uint8_t*>(nul) - p) : UdpmReassembler::kMaxChannel + 1;
+}
+
+std::runtime_error inbox_error(const std::string& what, int port) {
+  return std::runtime_error("LCM inbox on port " + std::to_string(port) + ": " + what + " (" +
+                            std::strerror(errno) + ")");
+}
+
+// recv_buf_size=N from a udpm URL's options, 0 when absent.
+int recv_buf_size(const std::string& options) {
+  const std::string key = "recv_buf_size=";
+  const size_t at = options.find(key);
+  if (at == std::string::npos) return 0;
+  return std::atoi(options.c_str() + at + key.size());
+}
+
+}  // namespace
+
+void UdpmReassembler::drop(std::map<uint64_t, Partial>::iterator it) {
+  pending_bytes_ -= it->second.data.size();
+  partial_.erase(it);
+}
+
+bool UdpmReassembler::feed(uint64_t sender, const uint8_t* p, size_t size, int64_t recv_utime,
+                           const InboxHandler& on_message) {
+  if (size < kShortHeader) {
+    ++discarded_;
+    return false;
+  }
+  const uint32_t magic = be32(p);
+  if (magic == kMagicShort) {
+    const size_t n = channel_length(p + kShortHeader, size - kShortHeader);
+    if (n > kMaxChannel) {
+      ++discarded_;
+      return false;
+    }
+    const std::string channel(reinterpret_cast<const char*>(p + kShortHeader), n);
+    const size_t offset = kShortHeader + n + 1;
+    on_message(channel, p + offset, size - offset, recv_utime);
+    return true;
+  }
+  if (magic != kMagicLong || size < kLongHeader) {
+    ++discarded_;
+    return false;
+  }
+  const uint32_t seqno = be32(p + 4);
+  const uint32_t total = be32(p + 8);
+  const uint32_t offset = be32(p + 12);
+  const uint16_t number = be16(p + 16);
+  const uint16_t count = be16(p + 18);
+  if (total > kMaxMessage || count == 0 || number >= count) {
+    ++discarded_;
+    return false;
+  }
+  const uint8_t* bytes = p + kLongHeader;
+  size_t length = size - kLongHeader;
+  std::string channel;
+  if (number == 0) {
+    const size_t n = channel_length(bytes, length);
+    if (n > kMaxChannel) {
+      ++discarded_;
+      return false;
+    }
+    channel.assign(reinterpret_cast<const char*>(bytes), n);
+    bytes += n + 1;
+    length -= n + 1;
+  }
+  auto it = partial_.find(sender);
+  // A fragment of another message from the same sender: the one in the
+  // making lost a fragment (LCM drops it the same way).
+  if (it != partial_.end() &&
+      (it->second.seqno != seqno || it->second.data.size() != total || it->second.seen.size() != count)) {
+    drop(it);
+    ++discarded_;
+    it = partial_.end();
+  }
+  if (it == partial_.end()) {
+    if (pending_bytes_ + total > kMaxPending) {
+      ++discarded_;
+      return false;
+    }
+    Partial fresh;
+    fresh.seqno = seqno;
+    fresh.data.resize(total);
+    fresh.fragments_left = count;
+    fresh.seen.assign(count, false);
+    pending_bytes_ += total;
+    it = partial_.emplace(sender, std::move(fresh)).first;
+  }
+  Partial& m = it->second;
+  if (static_cast<uint64_t>(offset) + length > m.data.size() || m.seen[number]) {
+    drop(it);
+    ++discarded_;
+    return false;
+  }
+  if (number == 0) m.channel = std::move(channel);
+  std::memcpy(m.data.data() + offset, bytes, length);
+  m.seen[number] = true;
+  if (--m.fragments_left > 0) return false;
+  on_message(m.channel, m.data.data(), m.data.size(), recv_utime);
+  drop(it);
+  return true;
+}
+
+UdpmInbox::UdpmInbox(const UdpmUrl& url, int port) : packet_(kMaxDatagram + 1) {
+  in_addr group{};
+  if (::inet_aton(url.group.c_str(), &group) == 0) {
+    errno = EINVAL;
+    throw inbox_error("bad multicast group '" + url.group + "'", port);
+  }
+  fd_ = ::socket(AF_INET, SOCK_DGRAM | SOCK_NONBLOCK | SOCK_CLOEXEC, 0);
+  if (fd_ < 0) throw inbox_error("cannot make a socket", port);
+  const auto fail = [&](const std::string& what) {
+    const auto error = inbox_error(what, port);
+    ::close(fd_);
+    fd_ = -1;
+    return error;
+  };
+  const int one = 1;
+  if (::setsockopt(fd_, SOL_SOCKET, SO_REUSEADDR, &one, sizeof one) != 0) throw fail("SO_REUSEADDR");
+  if (const int want = recv_buf_size(url.options); want > 0) {
+    // No receive thread empties this socket while the process works: its
+    // buffer is the queue. SO_RCVBUFFORCE (with CAP_NET_ADMIN) passes the
+    // system's net.core.rmem_max, SO_RCVBUF is capped by it, as LCM's is.
+    if (::setsockopt(fd_, SOL_SOCKET, SO_RCVBUFFORCE, &want, sizeof want) != 0)
+      ::setsockopt(fd_, SOL_SOCKET, SO_RCVBUF, &want, sizeof want);
+    int got = 0;
+    socklen_t len = sizeof got;
+    static bool warned = false;
+    if (::getsockopt(fd_, SOL_SOCKET, SO_RCVBUF, &got, &len) == 0 && got / 2 < want && !warned) {
+      warned = true;  // Linux reports twice the size it was given
+      spdlog::warn("hibre: the LCM inbox's receive buffer is {} bytes where its URL asks for {}: "
+                   "a burst beyond it is lost; raise net.core.rmem_max (sysctl) to at least that",
+                   got / 2, want);
+    }
+  }
+  ::setsockopt(fd_, SOL_SOCKET, SO_TIMESTAMP, &one, sizeof one);
+  sockaddr_in addr{};
+  addr.sin_family = AF_INET;
+  addr.sin_addr.s_addr = htonl(INADDR_ANY);
+  addr.sin_port = htons(static_cast<uint16_t>(port));
+  if (::bind(fd_, reinterpret_cast<const sockaddr*>(&addr), sizeof addr) != 0) throw fail("cannot bind");
+  ip_mreq mreq{};
+  mreq.imr_multiaddr = group;
+  mreq.imr_interface.s_addr = htonl(INADDR_ANY);
+  if (::setsockopt(fd_, IPPROTO_IP, IP_ADD_MEMBERSHIP, &mreq, sizeof mreq) != 0)
+    throw fail("cannot join " + url.group);
+}
+
+UdpmInbox::~UdpmInbox() {
+  if (fd_ >= 0) ::close(fd_);
+}
+
+int UdpmInbox::drain(const InboxHandler& on_message, int max_messages) {
+  int messages = 0;
+  while (messages < max_messages) {
+    sockaddr_in from{};
+    iovec vec{packet_.data(), kMaxDatagram};
+    alignas(cmsghdr) char control[64];
+    msghdr msg{};
+    msg.msg_name = &from;
+    msg.msg_namelen = sizeof from;
+    msg.msg_iov = &vec;
+    msg.msg_iovlen = 1;
+    msg.msg_control = control;
+    msg.msg_controllen = sizeof control;
+    const ssize_t n = ::recvmsg(fd_, &msg, 0);
+    if (n < 0) {
+      if (errno == EINTR) continue;
+      break;  // EAGAIN: nothing left
+    }
+    int64_t recv_utime = 0;
+    for (cmsghdr* c = CMSG_FIRSTHDR(&msg); c != nullptr; c = CMSG_NXTHDR(&msg, c)) {
+      if (c->cmsg_level == SOL_SOCKET && c->cmsg_type == SCM_TIMESTAMP) {
+        timeval tv{};
+        std::memcpy(&tv, CMSG_DATA(c), sizeof tv);
+        recv_utime = static_cast<int64_t>(tv.tv_sec) * 1000000 + tv.tv_usec;
+      }
+    }
+    if (recv_utime == 0) {
+      timeval tv{};
+      ::gettimeofday(&tv, nullptr);
+      recv_utime = static_cast<int64_t>(tv.tv_sec) * 1000000 + tv.tv_usec;
+    }
+    const uint64_t sender = (uint64_t{from.sin_addr.s_addr} << 16) | from.sin_port;
+    if (reassembler_.feed(sender, packet_.data(), static_cast<size_t>(n), recv_utime, on_message)) ++messages;
+  }
+  return messages;
+}
+
+}  // namespace hibre::rt
