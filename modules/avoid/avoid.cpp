@@ -207,9 +207,14 @@ void Avoid::goal_mode(const Input& in, const std::vector<Vec2>& pts, const Repul
     // A trap: follow the boundary, with the wall on the side it is on now
     // (no U-turn: a robot going round a U's corner goes on round it), the
     // other side trap after trap.
-    const bool wall_left = rep.seen && rep.nearest < c.influence_distance ? rep.nearest_bearing > 0 : false;
+    const bool wall = rep.seen && rep.nearest < c.influence_distance;
+    const bool wall_left = wall && rep.nearest_bearing > 0;
     mode = (wall_left != (s.traps % 2 == 1)) ? Mode::follow_left : Mode::follow_right;
-    ++s.traps;
+    // Only a trap at a wall counts for the alternation. A robot slow in the
+    // open (the servo driving while AVOID is inactive) is in no trap;
+    // counted, it made the first follow at a real wall take the other side:
+    // a U-turn at a U's arm that it was going round (nav_fig13_check).
+    if (wall) ++s.traps;
     s.hit_distance = dist;
     s.hit_point = here;
     s.left_hit = false;

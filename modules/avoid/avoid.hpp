@@ -65,7 +65,7 @@ struct AvoidState {
   bool left_hit = false;         // and whether it has been left since
   double follow_since = 0;
   double retreat_allowed = 0;    // how much farther from the goal than the hit a follow may go
-  int traps = 0;                 // how many times a follow started (alternates the side)
+  int traps = 0;                 // how many follows started at a wall (alternates the side)
   double back_up_since = 0;
   double back_up_nearest = 0;    // clearance when the back-up began: it must not shrink
   Mode before_back_up = Mode::goal;

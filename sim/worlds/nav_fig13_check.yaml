@@ -1,6 +1,9 @@
 # nav_fig13_check: nav_fig13 with its obstacles moved (the U lower, 0.9 m deep) and the robot starting at (-2.7, -1.6); made at the end of
-# the 2026-12-15 session to check fig13 on a layout nobody tuned on. Today it FAILS (issue 10):
-# timeout at 170 s, trapped at the U (path 3.7 m, clearance 0.057 m, no collision).
+# the 2026-12-15 session to check fig13 on a layout nobody tuned on. It failed (issue 10): timeout
+# at 170 s, wedged at the U's upper arm (path 3.7 m, clearance 0.057 m): a trap AVOID declared in
+# the open had been counted, so its first follow at the arm turned back into the U's mouth. Since
+# only traps at a wall count (modules/avoid/README.md): reached in 50 s, clearance 0.12 m
+# (test/nav/test_fig13.py).
 name: nav_fig13_check
 robot:
   preset: hibre2bis

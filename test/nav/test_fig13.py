@@ -23,6 +23,19 @@ class Fig13(unittest.TestCase):
         with tempfile.TemporaryDirectory() as out:
             run_nav(self, "fig13", out, min_in_view=1.0, world="nav_fig13_moved")
 
+    def test_on_the_check_layout(self):
+        # The U lower and deeper, the start elsewhere, never tuned on: a trap
+        # declared in the open (the servo driving slowly, AVOID inactive) was
+        # counted, so the first follow at the U's arm took the other side, a
+        # U-turn into the U's mouth, and the robot wedged there (timeout).
+        with tempfile.TemporaryDirectory() as out:
+            run_nav(self, "fig13", out, min_in_view=1.0, world="nav_fig13_check")
+
+    def test_on_a_second_check_layout(self):
+        # The U moved and reshaped again, made after the fix above, never tuned on.
+        with tempfile.TemporaryDirectory() as out:
+            run_nav(self, "fig13", out, min_in_view=1.0, world="nav_fig13_check2")
+
 
 if __name__ == "__main__":
     unittest.main(verbosity=2)

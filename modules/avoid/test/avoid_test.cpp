@@ -221,6 +221,33 @@ TEST(Avoid, TheFirstFollowKeepsTheWallOnTheSideItIsOn) {
   }
 }
 
+TEST(Avoid, ATrapInTheOpenDoesNotTurnTheFirstFollowAtAWallAround) {
+  // Held without progress where nothing is near (a servo driving slowly
+  // while AVOID is inactive), then, once it has progressed, along a wall on
+  // its left with the goal beyond a wall across: the follow at the wall
+  // keeps the wall on the left, as a first follow does. Counted as a trap,
+  // the open one made it take the other side: a U-turn (nav_fig13_check).
+  Config c;
+  Avoid a(c, jackal_like());
+  test::ScanBuilder open, walls;
+  open.point(3.5, 2.5);
+  walls.wall_along(0.315).wall_across(1.6);
+  Input in = at(0, open);
+  in.goal = Vec2(4, -1);
+  double t = 0;
+  for (; t <= c.progress_window + 0.5; t += 0.1) in.time = t, a.step(in);
+  EXPECT_TRUE(a.state().mode == Mode::follow_left || a.state().mode == Mode::follow_right);
+  EXPECT_EQ(a.state().traps, 0);
+  in.odom = {0.5, -0.1, 0};  // 0.5 m closer to the goal, its heading open: back to goal mode
+  in.time = t += 0.1;
+  EXPECT_EQ(a.step(in).mode, Mode::goal);
+  in.scan = walls.view();
+  Mode mode = Mode::idle;
+  for (const double t0 = t; t <= t0 + c.progress_window + 0.5; t += 0.1) in.time = t, mode = a.step(in).mode;
+  EXPECT_EQ(mode, Mode::follow_left);
+  EXPECT_EQ(a.state().traps, 1);
+}
+
 // Posts hugging the front and both front corners: no turn and no forward move is safe.
 test::ScanBuilder boxed_in() {
   test::ScanBuilder s;
