@@ -1,6 +1,9 @@
 # nav_fig12_check: nav_fig12 with its obstacles moved and resized; made at the end of
-# the 2026-12-15 session to check fig12 on a layout nobody tuned on. Today it FAILS (issue 10):
-# features_lost at 26 s (dot 0 out of the image; clearance 0.142 m, no collision).
+# the 2026-12-15 session to check fig12 on a layout nobody tuned on. It failed (issue 10):
+# features_lost at 26 s (dot 0 out of the image; clearance 0.142 m, no collision): pancomp's
+# e = 0 law left only the servo's share mu Lambda e to recentre the target, which drifted out
+# in 15 s, the pan far from its limit. With the decoupled law and its own pan gain (fig12.yaml):
+# reached in 67 s, clearance 0.12 m, the target in every frame (test/nav/test_fig12.py).
 name: nav_fig12_check
 robot:
   preset: hibre2bis

@@ -23,8 +23,12 @@ modules:
   - name: avoid             # AVOID's repulsive field (repulse mode: no goal): q_r^rep
     binary: hibre-avoid
     parameters: {v_max: 0.4, omega_max: 0.8, influence_distance: 0.6}
-  - name: pancomp           # q^rep = (q_r^rep, the pan of eq. 10 with e = 0)
+  - name: pancomp           # q^rep = (q_r^rep, the pan of eq. 10 with Lambda e)
     binary: hibre-pancomp
+    # decoupled, the pan's own Lambda, as in every nav mission: with e = 0 (cancel) only
+    # mu Lambda e recentres a target the motion lets drift, and the servo's eq. 5 gains are
+    # small at a large error (nav_fig12_check: the target drifted out of the image in 15 s)
+    parameters: {pan_law: decoupled, pan_gain: 1.0}
   - name: servo             # eq. 4-7 and the blend (eq. 11-12), commands on HIBRE/servo/command
     binary: hibre-servo
     parameters: {mu_scale: 0.3}
