@@ -14,7 +14,8 @@ hibre_gtest(hibre_avoid_test
   test/points_test.cpp
   test/field_test.cpp
   test/avoid_test.cpp
-  test/planner_test.cpp)
+  test/planner_test.cpp
+  test/fast_paths_test.cpp)
 target_link_libraries(hibre_avoid_test PRIVATE hibre_avoid_core)
 
 # The module process (avoid_module.hpp): the core behind the runtime.

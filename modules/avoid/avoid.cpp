@@ -92,9 +92,9 @@ Output Avoid::step(const Input& in) {
 
   // Extended field: weigh points by the direction of motion (backward while backing up).
   const double motion = state_.mode == Mode::back_up ? M_PI : 0.0;
-  bearings_.resize(all_pts_.size());
-  for (size_t i = 0; i < all_pts_.size(); ++i) bearings_[i] = std::atan2(all_pts_[i].y(), all_pts_[i].x());
-  const Repulsion rep = repulsion(all_pts_, outline_, config_, motion, &bearings_);
+  // The points' bearings are computed where needed, not per point: the field
+  // needs those within the influence distance, the open distances none.
+  const Repulsion rep = repulsion(all_pts_, outline_, config_, motion);
   Output out;
   out.active = rep.any;
   out.force = rep.force;
@@ -176,7 +176,7 @@ void Avoid::goal_mode(const Input& in, const std::vector<Vec2>& pts, const Repul
     s.best_time = in.time;
     s.monitoring = true;
   }
-  open_distances(pts, pass_radius_, c.directions, c.lookahead, open_, &bearings_);
+  open_distances(pts, pass_radius_, c.directions, c.lookahead, open_);
   // Where the laser does not see the whole swept disc, only the short memory
   // speaks: no farther than it. Near the edge of a 180-degree view the disc's
   // flank is unseen, and a heading there looks open until the robot turns to

@@ -121,7 +121,6 @@ class Avoid {
   double last_time_ = 0;
   bool started_ = false;
   std::vector<Vec2> scan_pts_, all_pts_;
-  std::vector<double> bearings_;  // atan2 of all_pts_, shared by the field and the histogram
   BeamTable beams_;
   std::vector<double> open_;
   std::vector<uint8_t> shut_;  // headings goal_heading_limit excludes from the choice

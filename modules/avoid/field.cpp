@@ -1,5 +1,7 @@
 #include "avoid/field.hpp"
 
+#include "avoid/coarse_angle.hpp"
+
 #include <algorithm>
 #include <cmath>
 
@@ -21,18 +23,26 @@ Repulsion repulsion(const std::vector<Vec2>& points, const Outline& outline, con
   Vec2 away[kMaxSectors];
   double bearing[kMaxSectors];
   std::fill(best, best + s, 1e18);
+  const auto bearing_of = [&](size_t i) {
+    return bearings ? (*bearings)[i] : std::atan2(points[i].y(), points[i].x());
+  };
   double nearest = 1e18;
+  size_t nearest_i = points.size();
+  // The outline lies within its bounding radius of C, so a point farther
+  // from C than that plus both the influence distance and the nearest
+  // distance so far is neither nearer nor within the influence: it changes
+  // nothing, and its distance to the outline is spared. The slack is far
+  // above rounding and far below any distance that matters.
+  const double bound = outline.bounding_radius() + 1e-6;
   for (size_t i = 0; i < points.size(); ++i) {
     const Vec2& p = points[i];
+    const double skip = std::max(nearest, c.influence_distance) + bound;
+    if (p.squaredNorm() > skip * skip) continue;
     Vec2 a;
     const double d = outline.distance(p, &a);
-    const double b = bearings ? (*bearings)[i] : std::atan2(p.y(), p.x());
-    if (d < nearest) {
-      nearest = d;
-      r.nearest_bearing = b;
-      r.nearest_point = p;
-    }
+    if (d < nearest) nearest = d, nearest_i = i;
     if (d >= c.influence_distance) continue;
+    const double b = bearing_of(i);
     // Sectors centred on the heading, and rounding half away from zero, so
     // that a scene symmetric about the heading gives a symmetric force.
     const int id = static_cast<int>(std::lround(b / (2 * M_PI) * s));
@@ -41,6 +51,10 @@ Repulsion repulsion(const std::vector<Vec2>& points, const Outline& outline, con
   }
   r.seen = nearest < 1e18;
   r.nearest = r.seen ? nearest : 0;
+  if (nearest_i < points.size()) {
+    r.nearest_bearing = bearing_of(nearest_i);
+    r.nearest_point = points[nearest_i];
+  }
   const double inv0 = 1 / c.influence_distance;
   for (int k = 0; k < s; ++k) {
     if (best[k] >= c.influence_distance) continue;
@@ -73,24 +87,41 @@ void open_distances(const std::vector<Vec2>& points, double radius, int directio
       unit[static_cast<size_t>(k)] = {std::cos(direction_angle(k, directions)), std::sin(direction_angle(k, directions))};
   }
   const double reach = max_distance + radius;
+  // The headings tried per point are a candidate range only: the test below
+  // decides for each. Headings whose swept disc can meet p lie within
+  // asin(R/d) of its bearing (all of the half-plane toward it once p is
+  // inside the disc); half a step more so that no bin centre in between is
+  // skipped. Any wider range gives the same distances, since a heading
+  // beyond that fails the test by a margin far above rounding (|across|
+  // exceeds R by R (1 - cos(step / 2)) or more, or along < 0 by as much). So
+  // the range comes from bounds that cost no asin and no atan2 (a tenth of
+  // the avoid step): asin(x) <= x + (pi/2 - 1) x^3 on [0, 1], and a bearing
+  // within kCoarseAtan2Error.
+  constexpr double kWiden = 1e-3;  // rad, well above the coarse bearing's error and rounding
+  static_assert(kWiden > 10 * kCoarseAtan2Error, "the widening covers the coarse bearing");
+  const double r2 = radius * radius;
   for (size_t i = 0; i < points.size(); ++i) {
     const Vec2& p = points[i];
     const double d = p.norm();
     if (d > reach) continue;
-    const double b = bearings ? (*bearings)[i] : std::atan2(p.y(), p.x());
-    // Headings whose swept disc can meet p lie within asin(R/d) of its bearing
-    // (all of the half-plane toward it once p is inside the disc); half a step
-    // more so that no bin centre in between is skipped.
-    const double half = (d > radius ? std::asin(radius / d) : M_PI / 2) + step / 2;
+    const double b = bearings ? (*bearings)[i] : coarse_atan2(p.y(), p.x());
+    const double x = radius / d;
+    const double half = (d > radius ? std::min(M_PI / 2, x + (M_PI / 2 - 1) * x * x * x) : M_PI / 2) + step / 2 + kWiden;
     const int k0 = static_cast<int>(std::floor((b - half + M_PI) / step));
     const int k1 = static_cast<int>(std::ceil((b + half + M_PI) / step));
-    for (int kk = k0; kk <= k1; ++kk) {
-      const int k = ((kk % directions) + directions) % directions;
+    // k0 .. k1 modulo the headings, without a division per heading.
+    const int count = std::min(k1 - k0 + 1, directions);
+    int k = ((k0 % directions) + directions) % directions;
+    for (int j = 0; j < count; ++j, k = k + 1 == directions ? 0 : k + 1) {
       const Vec2& u = unit[static_cast<size_t>(k)];
       const double along = u.dot(p), across = u.x() * p.y() - u.y() * p.x();
       if (along <= 0 || std::abs(across) >= radius) continue;
-      const double t = std::max(0.0, along - std::sqrt(radius * radius - across * across));
-      if (t < out[k]) out[k] = t;
+      double& o = out[static_cast<size_t>(k)];
+      // t >= along - R (the root is at most R, rounding included): a point
+      // that far cannot shorten this heading; spare the root.
+      if (along - radius >= o) continue;
+      const double t = std::max(0.0, along - std::sqrt(r2 - across * across));
+      if (t < o) o = t;
     }
   }
 }
