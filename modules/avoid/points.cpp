@@ -1,5 +1,7 @@
 #include "avoid/points.hpp"
 
+#include "avoid/coarse_angle.hpp"
+
 #include <algorithm>
 #include <cmath>
 #include <stdexcept>
@@ -34,6 +36,30 @@ Vec2 to_base(const robot::BasePose& odom, double c, double s, const Vec2& w) {
 
 Vec2 to_odom(const robot::BasePose& odom, double c, double s, const Vec2& b) {
   return {odom.x + c * b.x() - s * b.y(), odom.y + s * b.x() + c * b.y()};
+}
+
+// Whether l (laser frame, before the yaw) lies in [fov_min, fov_max]: the
+// bearing remainder(atan2(l) - yaw, 2 pi) compared with the bounds. Most
+// points are far from the bounds (and from the bearing's wrap at +-pi), and
+// there the coarse bearing gives the same answer without an atan2 and a
+// remainder (a twentieth of the avoid step); near them the exact one decides.
+bool in_view(const Vec2& l, double yaw, double fov_min, double fov_max) {
+  constexpr double kNear = 1e-3;  // rad, well above the coarse bearing's error and rounding
+  static_assert(kNear > 10 * kCoarseAtan2Error, "the margin covers the coarse bearing");
+  double a = coarse_atan2(l.y(), l.x()) - yaw;
+  if (std::abs(a) > 3 * M_PI) {
+    a = std::remainder(a, 2 * M_PI);
+  } else if (a > M_PI) {
+    a -= 2 * M_PI;
+  } else if (a < -M_PI) {
+    a += 2 * M_PI;
+  }
+  if (std::abs(a) < M_PI - kNear) {
+    if (a > fov_min + kNear && a < fov_max - kNear) return true;
+    if (a < fov_min - kNear || a > fov_max + kNear) return false;
+  }
+  const double bearing = std::remainder(std::atan2(l.y(), l.x()) - yaw, 2 * M_PI);
+  return bearing >= fov_min && bearing <= fov_max;
 }
 }  // namespace
 
@@ -151,9 +177,7 @@ void PointMemory::update(const robot::BasePose& odom, const std::vector<Vec2>& s
     const Vec2 b = to_base(odom, c, s, w);
     if (b.squaredNorm() > r2) continue;
     // Bearing in the laser frame: inside the field of view, the new scan decides.
-    const Vec2 l = b - Vec2(mount.x, mount.y);
-    const double bearing = std::remainder(std::atan2(l.y(), l.x()) - mount.yaw, 2 * M_PI);
-    if (bearing >= fov_min && bearing <= fov_max) continue;
+    if (in_view(b - Vec2(mount.x, mount.y), mount.yaw, fov_min, fov_max)) continue;
     if (!first_in_cell(w)) continue;
     kept.push_back(w);
     recent.push_back(0);

@@ -97,5 +97,35 @@ TEST(AvoidFastPaths, TheFieldSkipsOnlyPointsThatChangeNothing) {
   }
 }
 
+TEST(AvoidFastPaths, TheMemoryDropsExactlyThePointsInTheFieldOfView) {
+  // Remembered points at bearings around the field of view's edges and the
+  // wrap at +-pi, down to a hair from them: kept exactly where the bearing
+  // (remainder(atan2 - yaw, 2 pi)) lies outside [fov_min, fov_max].
+  for (double yaw : {0.0, 0.3, -2.9}) {
+    const LaserMount mount{0.1, -0.05, yaw};
+    const double fov_min = -M_PI / 2, fov_max = M_PI / 2;
+    std::vector<Vec2> pts;
+    size_t outside = 0;
+    int i = 0;
+    for (double edge : {fov_min, fov_max, M_PI, -M_PI, 0.0}) {
+      for (double off : {-0.3, -2e-3, -1e-3, -2e-5, -1e-9, 0.0, 1e-9, 2e-5, 1e-3, 2e-3, 0.3}) {
+        // One point per 4 cm cell of the memory: a radius per point.
+        const double r = 0.2 + 0.07 * i++, a = edge + off + yaw;
+        const Vec2 p(mount.x + r * std::cos(a), mount.y + r * std::sin(a));
+        const Vec2 l = p - Vec2(mount.x, mount.y);
+        const double bearing = std::remainder(std::atan2(l.y(), l.x()) - yaw, 2 * M_PI);
+        outside += !(bearing >= fov_min && bearing <= fov_max);
+        pts.push_back(p);
+      }
+    }
+    PointMemory memory;
+    const robot::BasePose odom{0, 0, 0};
+    memory.update(odom, pts, mount, fov_min, fov_max, 10.0, 1000);
+    ASSERT_EQ(memory.size(), pts.size());
+    memory.update(odom, {}, mount, fov_min, fov_max, 10.0, 1000);
+    EXPECT_EQ(memory.size(), outside) << "yaw " << yaw;
+  }
+}
+
 }  // namespace
 }  // namespace hibre::avoid
