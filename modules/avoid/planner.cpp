@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstring>
 #include <functional>
 
 namespace hibre::avoid {
@@ -229,20 +230,33 @@ bool GridPlanner::plan(const Vec2& from, const Vec2& to) {
     return static_cast<float>(c_.cell * (std::max(dx, dy) + (M_SQRT2 - 1) * std::min(dx, dy)));
   };
   // The open list: a binary heap in a vector kept between plans (no
-  // allocation per plan), popped in the same order as a priority_queue.
+  // allocation per plan). An entry (f, cell) is one 64-bit key, f's bits
+  // above the cell's: f >= 0, and the bits of non-negative floats order as
+  // the floats do, so the keys order as the pairs (f, cell) did, and the
+  // cells come out in the same order, ties included, for a compare of one
+  // instruction.
   auto& open = open_;
   open.clear();
   const auto later = std::greater<>();
+  const auto key = [](float f, int i) {
+    uint32_t bits;
+    std::memcpy(&bits, &f, sizeof bits);
+    return (static_cast<uint64_t>(bits) << 32) | static_cast<uint32_t>(i);
+  };
   g_[static_cast<size_t>(s)] = 0;
   parent_[static_cast<size_t>(s)] = -1;
   visit_[static_cast<size_t>(s)] = stamp_;
-  open.push_back({h(s % n_, s / n_), s});
+  open.push_back(key(h(s % n_, s / n_), s));
   const int dxs[] = {1, -1, 0, 0, 1, 1, -1, -1}, dys[] = {0, 0, 1, -1, 1, -1, 1, -1};
   bool found = false;
   while (!open.empty()) {
     std::pop_heap(open.begin(), open.end(), later);
-    const auto [f, i] = open.back();
+    const uint64_t top = open.back();
     open.pop_back();
+    const int i = static_cast<int>(static_cast<uint32_t>(top));
+    float f;
+    const auto f_bits = static_cast<uint32_t>(top >> 32);
+    std::memcpy(&f, &f_bits, sizeof f);
     const int x = i % n_, y = i / n_;
     const float gi = g_[static_cast<size_t>(i)];
     if (f > gi + h(x, y) + 1e-4f) continue;  // a stale entry
@@ -262,7 +276,7 @@ bool GridPlanner::plan(const Vec2& from, const Vec2& to) {
       visit_[static_cast<size_t>(j)] = stamp_;
       g_[static_cast<size_t>(j)] = gj;
       parent_[static_cast<size_t>(j)] = i;
-      open.push_back({gj + h(xx, yy), j});
+      open.push_back(key(gj + h(xx, yy), j));
       std::push_heap(open.begin(), open.end(), later);
     }
   }

@@ -16,7 +16,6 @@
 // Pure: plain data in, plain data out, no clock; the caller says when to plan.
 #include <cstdint>
 #include <optional>
-#include <utility>
 #include <vector>
 
 #include "avoid/points.hpp"
@@ -94,7 +93,7 @@ class GridPlanner {
   std::vector<int> parent_;
   std::vector<uint32_t> visit_;
   uint32_t stamp_ = 0;
-  std::vector<std::pair<float, int>> open_;  // A*'s open list (a heap)
+  std::vector<uint64_t> open_;     // A*'s open list (a heap of (f, cell) keys)
   // The scan that last changed a cell, modulo 256: a quarter of the memory
   // of 32-bit stamps, so that the stamps and odds_ stay in cache.
   std::vector<uint8_t> touched_;
