@@ -114,13 +114,14 @@ void GridPlanner::add_scan(const robot::BasePose& odom, const ScanView& scan, co
   const double spread = std::abs(scan.angle_increment) * c_.ray_max;
   const int stride = std::max(1, static_cast<int>(c_.cell / std::max(spread, 1e-9)));
   const double cell = c_.cell;
+  const double first = first_step(at, scan_id);
   for (int b = 0; b < n; b += stride) {
     if (!beam(b, &r)) continue;
     const Vec2 u = direction(b);
     // Free up to a cell short of the hit: the cell before the hit's keeps
     // what other beams say of it.
     const double clear = std::min(c_.ray_max, r < no_hit ? r - c_.cell : r);
-    for (double t = 0; t < clear; t += cell) {
+    for (double t = first; t < clear; t += cell) {
       const int i = index(at + t * u);
       if (i < 0) break;
       // A cell already at the floor stays there whatever other passes of
@@ -134,6 +135,40 @@ void GridPlanner::add_scan(const robot::BasePose& odom, const ScanView& scan, co
   // never planned on keeps no list longer than a whole inflation is worth.
   if (flipped_.size() > static_cast<size_t>(n_) * static_cast<size_t>(n_) / 16) dirty_ = true;
   if (dirty_) flipped_.clear();
+}
+
+double GridPlanner::first_step(const Vec2& at, uint8_t scan_id) const {
+  // Near the laser every ray crosses the same few cells: within 1 m, a
+  // third of a scan's steps fall on a few hundred cells, and in explored
+  // space those are at the floor (or were hit by this scan), where a pass
+  // does nothing. The square of cells around the laser's cell, ring by
+  // ring, while every cell is so (and inside the grid): a step t < (rings -
+  // 1) cells from the laser lands in it (its cell index is within t / cell
+  // of the laser's, rounding aside), so the rays may start past there. They
+  // start at the same sum of steps the loop `t += cell` reaches, so every
+  // later step is the one it was.
+  const int a = index(at);
+  int rings = 0;
+  if (a >= 0) {
+    const int ax = a % n_, ay = a / n_;
+    const auto idle = [&](int x, int y) {
+      const auto i = static_cast<size_t>(y * n_ + x);
+      return odds_[i] == kMinOdds || touched_[i] == scan_id;
+    };
+    constexpr int kMaxRings = 15;  // 1.4 m: ~900 cells looked at, ~2500 steps spared
+    for (; rings < kMaxRings; ++rings) {
+      const int h = rings;
+      if (ax - h < 0 || ay - h < 0 || ax + h >= n_ || ay + h >= n_) break;
+      bool all = true;
+      for (int x = ax - h; x <= ax + h && all; ++x) all = idle(x, ay - h) && idle(x, ay + h);
+      for (int y = ay - h + 1; y < ay + h && all; ++y) all = idle(ax - h, y) && idle(ax + h, y);
+      if (!all) break;
+    }
+  }
+  const double skip = (rings - 1) * c_.cell - 1e-6;
+  double t = 0;
+  while (t < skip) t += c_.cell;
+  return t;
 }
 
 void GridPlanner::inflate() {

@@ -69,6 +69,9 @@ class GridPlanner {
   int index(const Vec2& p) const;  // -1 outside
   Vec2 centre_of(int i) const;
   void inflate();                  // recomputes the extra costs from the occupied cells
+  // Where the clearing's rays may start: every step nearer the laser falls on
+  // a cell a pass leaves as it is (add_scan's cost, spared).
+  double first_step(const Vec2& at, uint8_t scan_id) const;
   // The extra costs brought up to date (once inflate() has run) only around
   // the cells whose occupancy flipped since: the same costs as a whole
   // inflate(), which took a third of a plan step.
