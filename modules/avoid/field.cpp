@@ -112,11 +112,16 @@ void open_distances(const std::vector<Vec2>& points, double radius, int directio
     // k0 .. k1 modulo the headings, without a division per heading.
     const int count = std::min(k1 - k0 + 1, directions);
     int k = ((k0 % directions) + directions) % directions;
+    // The disc's centre is within R of p when it touches it, so t >= d - R
+    // (less a slack far above rounding): a heading already that short is
+    // left as it is, before its products.
+    const double at_least = d - radius - 1e-9;
     for (int j = 0; j < count; ++j, k = k + 1 == directions ? 0 : k + 1) {
+      double& o = out[static_cast<size_t>(k)];
+      if (at_least >= o) continue;
       const Vec2& u = unit[static_cast<size_t>(k)];
       const double along = u.dot(p), across = u.x() * p.y() - u.y() * p.x();
       if (along <= 0 || std::abs(across) >= radius) continue;
-      double& o = out[static_cast<size_t>(k)];
       // t >= along - R (the root is at most R, rounding included): a point
       // that far cannot shorten this heading; spare the root.
       if (along - radius >= o) continue;
