@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstring>
 #include <functional>
 
 namespace hibre::avoid {
@@ -113,13 +114,14 @@ void GridPlanner::add_scan(const robot::BasePose& odom, const ScanView& scan, co
   const double spread = std::abs(scan.angle_increment) * c_.ray_max;
   const int stride = std::max(1, static_cast<int>(c_.cell / std::max(spread, 1e-9)));
   const double cell = c_.cell;
+  const double first = first_step(at, scan_id);
   for (int b = 0; b < n; b += stride) {
     if (!beam(b, &r)) continue;
     const Vec2 u = direction(b);
     // Free up to a cell short of the hit: the cell before the hit's keeps
     // what other beams say of it.
     const double clear = std::min(c_.ray_max, r < no_hit ? r - c_.cell : r);
-    for (double t = 0; t < clear; t += cell) {
+    for (double t = first; t < clear; t += cell) {
       const int i = index(at + t * u);
       if (i < 0) break;
       // A cell already at the floor stays there whatever other passes of
@@ -133,6 +135,40 @@ void GridPlanner::add_scan(const robot::BasePose& odom, const ScanView& scan, co
   // never planned on keeps no list longer than a whole inflation is worth.
   if (flipped_.size() > static_cast<size_t>(n_) * static_cast<size_t>(n_) / 16) dirty_ = true;
   if (dirty_) flipped_.clear();
+}
+
+double GridPlanner::first_step(const Vec2& at, uint8_t scan_id) const {
+  // Near the laser every ray crosses the same few cells: within 1 m, a
+  // third of a scan's steps fall on a few hundred cells, and in explored
+  // space those are at the floor (or were hit by this scan), where a pass
+  // does nothing. The square of cells around the laser's cell, ring by
+  // ring, while every cell is so (and inside the grid): a step t < (rings -
+  // 1) cells from the laser lands in it (its cell index is within t / cell
+  // of the laser's, rounding aside), so the rays may start past there. They
+  // start at the same sum of steps the loop `t += cell` reaches, so every
+  // later step is the one it was.
+  const int a = index(at);
+  int rings = 0;
+  if (a >= 0) {
+    const int ax = a % n_, ay = a / n_;
+    const auto idle = [&](int x, int y) {
+      const auto i = static_cast<size_t>(y * n_ + x);
+      return odds_[i] == kMinOdds || touched_[i] == scan_id;
+    };
+    constexpr int kMaxRings = 15;  // 1.4 m: ~900 cells looked at, ~2500 steps spared
+    for (; rings < kMaxRings; ++rings) {
+      const int h = rings;
+      if (ax - h < 0 || ay - h < 0 || ax + h >= n_ || ay + h >= n_) break;
+      bool all = true;
+      for (int x = ax - h; x <= ax + h && all; ++x) all = idle(x, ay - h) && idle(x, ay + h);
+      for (int y = ay - h + 1; y < ay + h && all; ++y) all = idle(ax - h, y) && idle(ax + h, y);
+      if (!all) break;
+    }
+  }
+  const double skip = (rings - 1) * c_.cell - 1e-6;
+  double t = 0;
+  while (t < skip) t += c_.cell;
+  return t;
 }
 
 void GridPlanner::inflate() {
@@ -229,20 +265,33 @@ bool GridPlanner::plan(const Vec2& from, const Vec2& to) {
     return static_cast<float>(c_.cell * (std::max(dx, dy) + (M_SQRT2 - 1) * std::min(dx, dy)));
   };
   // The open list: a binary heap in a vector kept between plans (no
-  // allocation per plan), popped in the same order as a priority_queue.
+  // allocation per plan). An entry (f, cell) is one 64-bit key, f's bits
+  // above the cell's: f >= 0, and the bits of non-negative floats order as
+  // the floats do, so the keys order as the pairs (f, cell) did, and the
+  // cells come out in the same order, ties included, for a compare of one
+  // instruction.
   auto& open = open_;
   open.clear();
   const auto later = std::greater<>();
+  const auto key = [](float f, int i) {
+    uint32_t bits;
+    std::memcpy(&bits, &f, sizeof bits);
+    return (static_cast<uint64_t>(bits) << 32) | static_cast<uint32_t>(i);
+  };
   g_[static_cast<size_t>(s)] = 0;
   parent_[static_cast<size_t>(s)] = -1;
   visit_[static_cast<size_t>(s)] = stamp_;
-  open.push_back({h(s % n_, s / n_), s});
+  open.push_back(key(h(s % n_, s / n_), s));
   const int dxs[] = {1, -1, 0, 0, 1, 1, -1, -1}, dys[] = {0, 0, 1, -1, 1, -1, 1, -1};
   bool found = false;
   while (!open.empty()) {
     std::pop_heap(open.begin(), open.end(), later);
-    const auto [f, i] = open.back();
+    const uint64_t top = open.back();
     open.pop_back();
+    const int i = static_cast<int>(static_cast<uint32_t>(top));
+    float f;
+    const auto f_bits = static_cast<uint32_t>(top >> 32);
+    std::memcpy(&f, &f_bits, sizeof f);
     const int x = i % n_, y = i / n_;
     const float gi = g_[static_cast<size_t>(i)];
     if (f > gi + h(x, y) + 1e-4f) continue;  // a stale entry
@@ -262,7 +311,7 @@ bool GridPlanner::plan(const Vec2& from, const Vec2& to) {
       visit_[static_cast<size_t>(j)] = stamp_;
       g_[static_cast<size_t>(j)] = gj;
       parent_[static_cast<size_t>(j)] = i;
-      open.push_back({gj + h(xx, yy), j});
+      open.push_back(key(gj + h(xx, yy), j));
       std::push_heap(open.begin(), open.end(), later);
     }
   }

@@ -16,7 +16,6 @@
 // Pure: plain data in, plain data out, no clock; the caller says when to plan.
 #include <cstdint>
 #include <optional>
-#include <utility>
 #include <vector>
 
 #include "avoid/points.hpp"
@@ -70,6 +69,9 @@ class GridPlanner {
   int index(const Vec2& p) const;  // -1 outside
   Vec2 centre_of(int i) const;
   void inflate();                  // recomputes the extra costs from the occupied cells
+  // Where the clearing's rays may start: every step nearer the laser falls on
+  // a cell a pass leaves as it is (add_scan's cost, spared).
+  double first_step(const Vec2& at, uint8_t scan_id) const;
   // The extra costs brought up to date (once inflate() has run) only around
   // the cells whose occupancy flipped since: the same costs as a whole
   // inflate(), which took a third of a plan step.
@@ -94,7 +96,7 @@ class GridPlanner {
   std::vector<int> parent_;
   std::vector<uint32_t> visit_;
   uint32_t stamp_ = 0;
-  std::vector<std::pair<float, int>> open_;  // A*'s open list (a heap)
+  std::vector<uint64_t> open_;     // A*'s open list (a heap of (f, cell) keys)
   // The scan that last changed a cell, modulo 256: a quarter of the memory
   // of 32-bit stamps, so that the stamps and odds_ stay in cache.
   std::vector<uint8_t> touched_;
