@@ -4,6 +4,8 @@
 #include <cmath>
 #include <limits>
 
+#include "render/depth_span.hpp"
+
 namespace hibre::render::detail {
 
 Camera::Camera(const Eigen::Isometry3d& world_T_camera, const Intrinsics& k, double near_plane)
@@ -92,11 +94,18 @@ void fill_floor(const Target& t, const Camera& cam, uint8_t floor_gray, uint8_t 
   for (int i = 0; i < t.height; ++i) {
     uint8_t* g = t.gray + static_cast<size_t>(i) * w;
     float* z = t.inverse_depth + static_cast<size_t>(i) * w;
-    std::fill(g, g + w, background_gray);
-    std::fill(z, z + w, 0.0f);
     std::fill(t.plate_id + static_cast<size_t>(i) * w, t.plate_id + (static_cast<size_t>(i) + 1) * w,
               uint16_t{0});
-    if (!has_floor) continue;
+    // Each buffer is written once: background, floor span, background.
+    auto background = [&](int from, int to) {  // [from, to)
+      if (from >= to) return;
+      std::fill(g + from, g + to, background_gray);
+      std::fill(z + from, z + to, 0.0f);
+    };
+    if (!has_floor) {
+      background(0, t.width);
+      continue;
+    }
     const double row = B * i + C;
     auto on_floor = [&](int j) {
       const double iz = A * j + row;
@@ -106,7 +115,10 @@ void fill_floor(const Target& t, const Camera& cam, uint8_t floor_gray, uint8_t 
     // find it analytically, then settle its ends with the exact predicate.
     int j0 = 0, j1 = t.width - 1;
     if (A == 0) {
-      if (!on_floor(0)) continue;
+      if (!on_floor(0)) {
+        background(0, t.width);
+        continue;
+      }
     } else {
       const double a = -row / A, b = (inv_near - row) / A;  // where 1/z = 0 and 1/z = 1/near
       const double lo = std::min(a, b), hi = std::max(a, b);
@@ -117,10 +129,11 @@ void fill_floor(const Target& t, const Camera& cam, uint8_t floor_gray, uint8_t 
       while (j1 < t.width - 1 && on_floor(j1 + 1)) ++j1;
       while (j1 >= j0 && !on_floor(j1)) --j1;
     }
-    for (int j = j0; j <= j1; ++j) {
-      g[j] = floor_gray;
-      z[j] = static_cast<float>(A * j + row);
-    }
+    j1 = std::max(j1, j0 - 1);  // an empty span: all background
+    background(0, j0);
+    background(j1 + 1, t.width);
+    std::fill(g + j0, g + j1 + 1, floor_gray);
+    for (int j = j0; j <= j1; ++j) z[j] = static_cast<float>(A * j + row);  // vectorized by the compiler
   }
 }
 
@@ -175,18 +188,8 @@ void fill_polygon(const Target& t, const Camera& cam, const Polygon& p, uint8_t 
     }
     const int j0 = clamp_to_int(std::ceil(umin), 0, t.width);
     const int j1 = clamp_to_int(std::floor(umax), -1, t.width - 1);
-    const double row = B * v + C;
-    uint8_t* g = t.gray + static_cast<size_t>(i) * w;
-    float* z = t.inverse_depth + static_cast<size_t>(i) * w;
-    uint16_t* id = t.plate_id + static_cast<size_t>(i) * w;
-    for (int j = j0; j <= j1; ++j) {
-      const float iz = static_cast<float>(A * j + row);
-      if (iz > z[j]) {
-        z[j] = iz;
-        g[j] = gray;
-        id[j] = plate_id;
-      }
-    }
+    const size_t at = static_cast<size_t>(i) * w;
+    depth_span(t.inverse_depth + at, t.gray + at, t.plate_id + at, j0, j1, A, B * v + C, gray, plate_id);
   }
 }
 
