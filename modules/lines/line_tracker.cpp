@@ -1,6 +1,7 @@
 #include "lines/line_tracker.hpp"
 
 #include <cmath>
+#include <cstring>
 #include <stdexcept>
 #include <string>
 
@@ -44,6 +45,7 @@ LineTracker::~LineTracker() = default;
 void LineTracker::reset() {
   state_ = LineState::detecting;
   me_line_.reset();
+  not_found_.clear();
 }
 
 bool LineTracker::start_moving_edges(const image_codec::GrayView& frame, const Eigen::Vector2d& far,
@@ -151,7 +153,39 @@ std::string LineTracker::track(const image_codec::GrayView& frame, LineOutput& o
   return "";
 }
 
+namespace {
+
+bool same_pixels(const image_codec::GrayView& f, const std::vector<uint8_t>& pixels, int width) {
+  if (f.width != width || pixels.size() != static_cast<size_t>(f.width) * static_cast<size_t>(f.height))
+    return false;
+  const size_t w = static_cast<size_t>(f.width);
+  for (int v = 0; v < f.height; ++v)
+    if (std::memcmp(f.row(v), pixels.data() + static_cast<size_t>(v) * w, w) != 0) return false;
+  return true;
+}
+
+}  // namespace
+
 LineOutput LineTracker::detect(const image_codec::GrayView& frame) {
+  if (!not_found_.empty() && same_pixels(frame, not_found_, not_found_width_)) {
+    LineOutput out;  // what the search would say again
+    out.state = state_;
+    return out;
+  }
+  ++searches_;
+  LineOutput out = search(frame);
+  if (out.state == LineState::tracking) {
+    not_found_.clear();
+    return out;
+  }
+  const size_t w = static_cast<size_t>(frame.width);
+  not_found_.resize(w * static_cast<size_t>(frame.height));
+  for (int v = 0; v < frame.height; ++v) std::memcpy(not_found_.data() + static_cast<size_t>(v) * w, frame.row(v), w);
+  not_found_width_ = frame.width;
+  return out;
+}
+
+LineOutput LineTracker::search(const image_codec::GrayView& frame) {
   LineOutput out;
   out.state = state_;
   const std::optional<Detection> det = detect_boundary(frame, config_);

@@ -7,6 +7,7 @@
 // reason); then the whole frame is searched, that same frame first (a fast
 // pan may outrun the moving edges), then every frame until it is found.
 #include <memory>
+#include <vector>
 
 #include "lines/config.hpp"
 #include "lines/output.hpp"
@@ -32,6 +33,8 @@ class LineTracker {
   // Back to detecting (the counters are the caller's).
   void reset();
   LineState state() const { return state_; }
+  // Whole-frame searches run since construction (the tests and the bench read it).
+  int searches() const { return searches_; }
   const LineConfig& config() const { return config_; }
 
  private:
@@ -39,6 +42,7 @@ class LineTracker {
   std::string track(const image_codec::GrayView& frame, LineOutput& out);
   // A search of the whole frame (detecting or lost); tracking when found.
   LineOutput detect(const image_codec::GrayView& frame);
+  LineOutput search(const image_codec::GrayView& frame);
   bool start_moving_edges(const image_codec::GrayView& frame, const Eigen::Vector2d& far, const Eigen::Vector2d& near);
   // Measures the boundary near `line` (from the detector or the moving
   // edges); "" on success, else why not.
@@ -54,6 +58,12 @@ class LineTracker {
   double floor_gray_ = 0;
   double last_stamp_ = 0;
   bool have_stamp_ = false;
+  // The pixels of the last frame whose search found nothing (empty: none).
+  // A search is a function of the frame and the config alone, so the same
+  // pixels again (a robot standing still) are answered without searching.
+  std::vector<uint8_t> not_found_;
+  int not_found_width_ = 0;
+  int searches_ = 0;
 };
 
 }  // namespace hibre::lines

@@ -131,6 +131,34 @@ TEST(LineTracker, LostWhenTheWallLeavesTheViewThenRedetected) {
   std::printf("loss reason: %s\n", reason.c_str());
 }
 
+// A search that found nothing is not run again on the same pixels (a robot
+// standing still): the same answer, without the search; new pixels are
+// searched, and the wall is found when it comes back.
+TEST(LineTracker, TheSameFrameIsNotSearchedTwice) {
+  const render::Scene scene = wall_scene({-5, 1}, {1000, 1});
+  LineTracker tracker(config(Side::left));
+  const WallFrame away = render_wall(scene, camera_at(0, 0, -0.6));
+  const LineOutput first = tracker.process(view(away.image), 0.1);
+  ASSERT_EQ(first.state, LineState::detecting);
+  EXPECT_EQ(tracker.searches(), 1);
+  render::Image8 copy = away.image;  // the same pixels, elsewhere in memory
+  const LineOutput again = tracker.process(view(copy), 0.2);
+  EXPECT_EQ(tracker.searches(), 1);
+  EXPECT_EQ(again.state, LineState::detecting);
+  EXPECT_FALSE(again.valid);
+  EXPECT_FALSE(again.detected_this_frame);
+  copy.data[copy.data.size() / 2] ^= 1;  // one pixel differs: searched
+  tracker.process(view(copy), 0.3);
+  EXPECT_EQ(tracker.searches(), 2);
+  const WallFrame back = render_wall(scene, camera_at(0, 0, 0.35));
+  EXPECT_EQ(tracker.process(view(back.image), 0.4).state, LineState::tracking);
+  EXPECT_EQ(tracker.searches(), 3);
+  tracker.reset();  // forgets the frame: searched again
+  tracker.process(view(away.image), 0.5);
+  tracker.process(view(away.image), 0.6);
+  EXPECT_EQ(tracker.searches(), 4);
+}
+
 // The pan swings by 0.1 rad a frame (1 rad/s at 10 frames/s: the line jumps
 // 60 px, beyond the moving edges' range): a frame where they lose it is
 // searched again at once, so the line is measured in every frame.
