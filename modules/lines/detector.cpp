@@ -8,6 +8,12 @@
 
 namespace hibre::lines {
 
+namespace {
+// Rows above the horizon that the edge search sees (and keeps no edge in):
+// the gradients at the horizon's row need its neighbours.
+constexpr int kRowsAboveHorizon = 4;
+}  // namespace
+
 bool line_of_side(const ImageLine& l, Side side, double min_slope_deg) {
   const double m = std::sin(min_slope_deg * M_PI / 180);
   const double c = std::cos(l.theta), s = std::sin(l.theta);
@@ -27,16 +33,28 @@ double share_below(const GrayView& img, const Eigen::Vector2d& p, double from_px
 std::optional<Detection> detect_boundary(const GrayView& img, const LineConfig& c) {
   img.validate("detect_boundary");
   const DetectorConfig& d = c.detector;
-  const cv::Mat view(img.height, img.width, CV_8UC1, const_cast<uint8_t*>(img.data),
-                     static_cast<size_t>(img.stride));  // read only
+  const cv::Mat frame(img.height, img.width, CV_8UC1, const_cast<uint8_t*>(img.data),
+                      static_cast<size_t>(img.stride));  // read only
+  // The floor, hence the boundary, lies below the horizon row v0 (the camera
+  // has no tilt): the edges are searched from there down only, half a frame
+  // (the blur still reads the rows above: the view is a part of the frame).
+  // The rows just above stay in for Canny's gradients at the first kept row.
+  const int keep_from = std::clamp(static_cast<int>(std::ceil(c.camera.v0)), 0, img.height - 1);
+  const int top = std::max(0, keep_from - kRowsAboveHorizon);
+  const cv::Mat view = frame.rowRange(top, img.height);
   cv::Mat smooth, edges;
   if (d.blur_sigma > 0)
     cv::GaussianBlur(view, smooth, cv::Size(0, 0), d.blur_sigma);
   else
     smooth = view;
   cv::Canny(smooth, edges, d.canny_low, d.canny_high);
+  edges.rowRange(0, keep_from - top).setTo(0);  // above the horizon: no floor there
   std::vector<cv::Vec4i> segments;
   cv::HoughLinesP(edges, segments, 1, M_PI / 180, d.hough_votes, d.hough_min_length, d.hough_max_gap);
+  for (cv::Vec4i& sg : segments) {  // back to the frame's rows
+    sg[1] += top;
+    sg[3] += top;
+  }
 
   std::optional<Detection> best;
   for (const cv::Vec4i& sg : segments) {
