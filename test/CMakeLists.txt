@@ -53,6 +53,7 @@ hibre_process_test(process.replay.fig05 replay/test_replay_fig05.py)
 hibre_process_test(process.replay.drive_square replay/test_replay_drive_square.py)
 hibre_process_test(process.replay.video replay/test_video.py)
 hibre_process_test(process.replay.verify_core replay/test_verify_core.py)
+hibre_process_test(process.replay.logdiff replay/test_logdiff.py)
 hibre_process_test(process.replay.log_cuts replay/test_log_cuts.py)
 hibre_process_test(process.replay.verify_loop replay/test_verify_loop.py)
 # Issue 13: frames as PNG in the log, the log filter, peak memory, lcm-logplayer into a tracker.

@@ -53,7 +53,7 @@ TEST(LineTracker, DetectsThenTracksAlongAnApproach) {
   // Hard-edged frames (sampled at pixel centres, no blur): where the line's
   // slope is a simple ratio the staircase has one phase all along, and at 45
   // degrees (frame 3) every offset of the line within 1/sqrt(2) px along its
-  // normal renders the same pixels: 0.72 px at worst, 0.1-0.3 px elsewhere.
+  // normal renders the same pixels: 0.74 px at worst, 0.1-0.3 px elsewhere.
   // Blurred frames (NoisyFrames) carry that information and do better.
   EXPECT_LT(worst_px, 0.8);
   EXPECT_LT(worst_theta, 0.003);

@@ -2,7 +2,7 @@
 change meant to save CPU (a faster renderer, encoder or decoder) changed
 nothing a module or the evaluation sees.
 
-    python -m hibre_tools.logdiff A.lcmlog B.lcmlog [--ignore REGEX]... [--frames-only]
+    python -m hibre_tools.logdiff A.lcmlog B.lcmlog [--ignore REGEX]... [--frames-only] [--tail N]
 
 Per channel, the sequences of messages are compared in order (the order
 across channels within a tick depends on the network, not on the run).
@@ -42,14 +42,20 @@ def channel_payloads(path, types, ignored):
     return out
 
 
-def compare(a, b):
-    """Lines of the report and whether both logs agree."""
+def compare(a, b, tail=2):
+    """Lines of the report and whether both logs agree. A run stops at a
+    moment of the wall clock, so a channel may have up to `tail` messages
+    more at its end in one log (two runs of one build do): the same up to
+    the shorter's end agrees, if both have some."""
     lines, same = [], True
     for ch in sorted(set(a) | set(b)):
         ma, mb = a.get(ch, []), b.get(ch, [])
         first = next((i for i, (x, y) in enumerate(zip(ma, mb)) if x != y), None)
         if first is None and len(ma) == len(mb):
             lines.append(f"same      {ch}: {len(ma)} messages")
+            continue
+        if first is None and ma and mb and abs(len(ma) - len(mb)) <= tail:
+            lines.append(f"same      {ch}: {len(ma)} vs {len(mb)} messages, the same up to the shorter's end")
             continue
         same = False
         where = f"first difference at message {first}" if first is not None else "one is longer"
@@ -63,6 +69,8 @@ def main(argv=None):
     p.add_argument("b")
     p.add_argument("--ignore", action="append", default=[], help="a channel regex to leave out (repeatable)")
     p.add_argument("--frames-only", action="store_true", help="compare the camera frames only")
+    p.add_argument("--tail", type=int, default=2,
+                   help="messages a channel may have more at its end in one log (default 2; the runs' ends)")
     args = p.parse_args(argv)
     types = Types()
     ignored = [re.compile(r) for r in DEFAULT_IGNORED + args.ignore]
@@ -74,7 +82,7 @@ def main(argv=None):
         if not a:
             print(f"hibre: {args.a}: no camera frames", file=sys.stderr)
             return 2
-    lines, same = compare(a, b)
+    lines, same = compare(a, b, args.tail)
     print("\n".join(lines))
     print("the logs agree" if same else "the logs DIFFER")
     return 0 if same else 1
