@@ -96,34 +96,38 @@ void span_sse2(float* z, uint8_t* g, uint16_t* id, int j0, int j1, double A, dou
 }  // namespace
 #endif
 
-bool has_kernel(SpanKernel k) {
+bool has_kernel(Kernel k) {
 #ifdef HIBRE_RENDER_X86
   // Asked once; a function-local static, so never before libgcc has looked at the CPU.
   static const bool avx2 = [] {
     __builtin_cpu_init();
     return __builtin_cpu_supports("avx2") != 0;
   }();
-  return k != SpanKernel::avx2 || avx2;
+  return k != Kernel::avx2 || avx2;
 #else
-  return k == SpanKernel::scalar;
+  return k == Kernel::scalar;
 #endif
 }
 
-void depth_span_with(SpanKernel k, float* z, uint8_t* g, uint16_t* id, int j0, int j1, double A, double row,
+void depth_span_with(Kernel k, float* z, uint8_t* g, uint16_t* id, int j0, int j1, double A, double row,
                      uint8_t gray, uint16_t plate_id) {
 #ifdef HIBRE_RENDER_X86
-  if (k == SpanKernel::avx2) return span_avx2(z, g, id, j0, j1, A, row, gray, plate_id);
-  if (k == SpanKernel::sse2) return span_sse2(z, g, id, j0, j1, A, row, gray, plate_id);
+  if (k == Kernel::avx2) return span_avx2(z, g, id, j0, j1, A, row, gray, plate_id);
+  if (k == Kernel::sse2) return span_sse2(z, g, id, j0, j1, A, row, gray, plate_id);
 #endif
   depth_span_scalar(z, g, id, j0, j1, A, row, gray, plate_id);
 }
 
+Kernel best_kernel() {
+  static const Kernel best = has_kernel(Kernel::avx2)   ? Kernel::avx2
+                             : has_kernel(Kernel::sse2) ? Kernel::sse2
+                                                        : Kernel::scalar;
+  return best;
+}
+
 void depth_span(float* z, uint8_t* g, uint16_t* id, int j0, int j1, double A, double row, uint8_t gray,
                 uint16_t plate_id) {
-  static const SpanKernel best = has_kernel(SpanKernel::avx2)   ? SpanKernel::avx2
-                                 : has_kernel(SpanKernel::sse2) ? SpanKernel::sse2
-                                                                : SpanKernel::scalar;
-  depth_span_with(best, z, g, id, j0, j1, A, row, gray, plate_id);
+  depth_span_with(best_kernel(), z, g, id, j0, j1, A, row, gray, plate_id);
 }
 
 }  // namespace hibre::render::detail

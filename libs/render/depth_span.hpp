@@ -15,10 +15,12 @@ namespace hibre::render::detail {
 void depth_span(float* z, uint8_t* g, uint16_t* id, int j0, int j1, double A, double row, uint8_t gray,
                 uint16_t plate_id);
 
-// The kernels, for the tests (each against the scalar loop, the reference).
-enum class SpanKernel { scalar, sse2, avx2 };
-bool has_kernel(SpanKernel k);  // whether this build and CPU can run it
-void depth_span_with(SpanKernel k, float* z, uint8_t* g, uint16_t* id, int j0, int j1, double A, double row,
+// The renderer's vector kernels (here and the dots' samples, dots.hpp),
+// for the tests (each against the scalar loop, the reference).
+enum class Kernel { scalar, sse2, avx2 };
+bool has_kernel(Kernel k);  // whether this build and CPU can run it
+Kernel best_kernel();       // the fastest this build and CPU can run
+void depth_span_with(Kernel k, float* z, uint8_t* g, uint16_t* id, int j0, int j1, double A, double row,
                      uint8_t gray, uint16_t plate_id);
 void depth_span_scalar(float* z, uint8_t* g, uint16_t* id, int j0, int j1, double A, double row, uint8_t gray,
                        uint16_t plate_id);

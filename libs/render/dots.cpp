@@ -1,11 +1,16 @@
 #include "render/dots.hpp"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
+
+#include "render/dot_samples.hpp"
 
 namespace hibre::render::detail {
 
 namespace {
+
+constexpr int kMaxSupersampling = 64;  // RenderOptions::dot_supersampling's bound (validate.cpp)
 
 // Image -> plate homography: h = G (u, v, 1), plate point (h0 / h2, h1 / h2).
 struct PlateMap {
@@ -42,19 +47,22 @@ double coverage(const PlateMap& m, const Dot& dot, int j, int i, int n) {
     }
   }
   // Straddles the edge: n x n samples at sub-pixel centres. Before the
-  // division h is affine in (u, v), so it is stepped, not recomputed.
+  // division h is affine in (u, v), so it is stepped, not recomputed; a
+  // row's samples are stepped first, then counted n at a time.
   const Eigen::Vector3d step_u = m.G.col(0) / n, step_v = m.G.col(1) / n;
   const Eigen::Vector3d first =
       m.G * Eigen::Vector3d(j - 0.5 + 0.5 / n, i - 0.5 + 0.5 / n, 1.0);
   const double r2 = r * r;
+  std::array<double, kMaxSupersampling> hx, hy, hz;
   int inside = 0;
   for (int sv = 0; sv < n; ++sv) {
     Eigen::Vector3d h = first + step_v * sv;
-    for (int su = 0; su < n; ++su, h += step_u) {
-      if (!(h.z() > 0)) continue;
-      const double a = h.x() / h.z() - dot.centre.x(), b = h.y() / h.z() - dot.centre.y();
-      inside += (a * a + b * b <= r2);
+    for (size_t su = 0; su < static_cast<size_t>(n); ++su, h += step_u) {
+      hx[su] = h.x();
+      hy[su] = h.y();
+      hz[su] = h.z();
     }
+    inside += samples_inside(hx.data(), hy.data(), hz.data(), n, dot.centre.x(), dot.centre.y(), r2);
   }
   return static_cast<double>(inside) / (n * n);
 }

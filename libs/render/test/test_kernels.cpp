@@ -1,7 +1,7 @@
-// The renderer's vectorized depth test against the plain loop: the same
-// buffers bit for bit, on random spans, planes and buffers (ties, NaN, both
-// signs, spans of every length and alignment), and nothing written outside
-// the span.
+// The renderer's vector kernels against the plain loops: the depth test of
+// a span (the same buffers bit for bit, on random spans, planes and buffers:
+// ties, NaN, both signs, spans of every length and alignment, nothing
+// written outside the span) and the dots' sample counts.
 #include <cmath>
 #include <cstring>
 #include <limits>
@@ -11,6 +11,7 @@
 #include <gtest/gtest.h>
 
 #include "render/depth_span.hpp"
+#include "render/dot_samples.hpp"
 
 namespace hibre::render::detail {
 namespace {
@@ -30,7 +31,7 @@ TEST(DepthSpan, EveryKernelWritesWhatThePlainLoopWrites) {
   std::uniform_real_distribution<double> unit(-1, 1);
   std::uniform_int_distribution<int> pos(0, kWidth - 1);
   int kernels = 0;
-  for (const SpanKernel k : {SpanKernel::scalar, SpanKernel::sse2, SpanKernel::avx2}) {
+  for (const Kernel k : {Kernel::scalar, Kernel::sse2, Kernel::avx2}) {
     if (!has_kernel(k)) continue;
     ++kernels;
     for (int trial = 0; trial < 20000; ++trial) {
@@ -67,6 +68,34 @@ TEST(DepthSpan, EveryKernelWritesWhatThePlainLoopWrites) {
   EXPECT_TRUE(a == b);
   EXPECT_EQ(a.g[0], 1);   // 0.45 < 0.5: behind
   EXPECT_EQ(a.g[15], 9);  // 0.6 > 0.5: in front
+}
+
+// Samples on and near a dot's edge (counts that a rounding would change),
+// behind the camera (hz <= 0), NaN, every count 1..64.
+TEST(DotSamples, EveryKernelCountsWhatThePlainLoopCounts) {
+  std::mt19937_64 rng(11);
+  std::uniform_real_distribution<double> unit(-1, 1);
+  for (const Kernel k : {Kernel::sse2, Kernel::avx2}) {
+    if (!has_kernel(k)) continue;
+    for (int trial = 0; trial < 20000; ++trial) {
+      const int n = 1 + static_cast<int>(rng() % 64);
+      const double cx = unit(rng) * 0.1, cy = unit(rng) * 0.1, r = 0.02 + 0.01 * unit(rng);
+      std::vector<double> hx(static_cast<size_t>(n)), hy(hx), hz(hx);
+      for (size_t s = 0; s < hx.size(); ++s) {
+        const double angle = M_PI * unit(rng), rho = r * (1 + 1e-15 * unit(rng) * (trial % 3));
+        hz[s] = rng() % 10 == 0 ? -unit(rng) * unit(rng) : 0.5 + std::abs(unit(rng));
+        hx[s] = (cx + rho * std::cos(angle)) * hz[s];
+        hy[s] = (cy + rho * std::sin(angle)) * hz[s];
+        if (rng() % 50 == 0) hz[s] = std::numeric_limits<double>::quiet_NaN();
+        if (rng() % 50 == 0) hz[s] = 0;
+      }
+      const int want = samples_inside_with(Kernel::scalar, hx.data(), hy.data(), hz.data(), n, cx, cy, r * r);
+      ASSERT_EQ(samples_inside_with(k, hx.data(), hy.data(), hz.data(), n, cx, cy, r * r), want)
+          << "kernel " << static_cast<int>(k) << ", trial " << trial;
+    }
+  }
+  const double x[3] = {0, 0.5, 2}, y[3] = {0, 0, 0}, z[3] = {1, 1, 1};
+  EXPECT_EQ(samples_inside(x, y, z, 3, 0, 0, 1), 2);  // 0 and 0.5 within 1 of the centre, not 2
 }
 
 }  // namespace
