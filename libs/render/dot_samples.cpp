@@ -21,7 +21,8 @@ int inside_scalar(const double* hx, const double* hy, const double* hz, int k, i
 }
 
 #ifdef HIBRE_RENDER_X86
-// Ordered comparisons: a NaN is outside, as in the scalar loop.
+// AVX2 only (SSE2's 2 lanes gain little here: without AVX2, the scalar
+// loop). Ordered comparisons: a NaN is outside, as in the scalar loop.
 __attribute__((target("avx2"))) int inside_avx2(const double* hx, const double* hy, const double* hz, int n,
                                                 double cx, double cy, double r2) {
   const __m256d vcx = _mm256_set1_pd(cx), vcy = _mm256_set1_pd(cy), vr2 = _mm256_set1_pd(r2);
@@ -37,21 +38,6 @@ __attribute__((target("avx2"))) int inside_avx2(const double* hx, const double* 
   }
   return inside + inside_scalar(hx, hy, hz, k, n, cx, cy, r2);
 }
-
-int inside_sse2(const double* hx, const double* hy, const double* hz, int n, double cx, double cy, double r2) {
-  const __m128d vcx = _mm_set1_pd(cx), vcy = _mm_set1_pd(cy), vr2 = _mm_set1_pd(r2);
-  const __m128d zero = _mm_setzero_pd();
-  int inside = 0, k = 0;
-  for (; k + 1 < n; k += 2) {
-    const __m128d z = _mm_loadu_pd(hz + k);
-    const __m128d a = _mm_sub_pd(_mm_div_pd(_mm_loadu_pd(hx + k), z), vcx);
-    const __m128d b = _mm_sub_pd(_mm_div_pd(_mm_loadu_pd(hy + k), z), vcy);
-    const __m128d d = _mm_add_pd(_mm_mul_pd(a, a), _mm_mul_pd(b, b));
-    const int in = _mm_movemask_pd(_mm_and_pd(_mm_cmpgt_pd(z, zero), _mm_cmple_pd(d, vr2)));
-    inside += (in & 1) + (in >> 1);
-  }
-  return inside + inside_scalar(hx, hy, hz, k, n, cx, cy, r2);
-}
 #endif
 
 }  // namespace
@@ -60,7 +46,6 @@ int samples_inside_with(Kernel k, const double* hx, const double* hy, const doub
                         double cy, double r2) {
 #ifdef HIBRE_RENDER_X86
   if (k == Kernel::avx2) return inside_avx2(hx, hy, hz, n, cx, cy, r2);
-  if (k == Kernel::sse2) return inside_sse2(hx, hy, hz, n, cx, cy, r2);
 #endif
   (void)k;
   return inside_scalar(hx, hy, hz, 0, n, cx, cy, r2);
