@@ -34,7 +34,9 @@ class BenchAvoid(unittest.TestCase):
         # A sweep's motor command comes after the sweep and after raw LCM's one hop.
         p50 = figures["sweep to motor command, p50"]
         self.assertGreater(p50["value"], p50["anchor"]["value"])
-        self.assertGreaterEqual(figures["sweeps measured (chained to a motor command)"]["value"], 30)
+        # Most sweeps are chained; on a loaded machine a module that wakes late
+        # steps once for two sweeps (one step for a burst), so not all are.
+        self.assertGreaterEqual(figures["sweeps measured (chained to a motor command)"]["value"], 20)
 
 
 if __name__ == "__main__":
