@@ -86,6 +86,7 @@ void Bus::join_routes() {
     polled_.erase(std::remove(polled_.begin(), polled_.end(), old), polled_.end());
   }
   inbox_publishers_.clear();
+  sender_ = std::make_unique<UdpmSender>(table->udpm_url());
   routes_ = std::move(table);
   inbox_ = std::move(inbox);
   // The socket is joined: from here on every publisher that reads the
@@ -153,9 +154,14 @@ void Bus::publish(const std::string& channel, const void* data, size_t size) {
     return;
   }
   // Every reader, by rank, before returning: what the caller sends next is
-  // behind this message in every socket (bus_routes.hpp).
-  for (const int port : routes_->readers(channel))
-    inbox_publisher(port).publish(channel, data, static_cast<unsigned int>(size));
+  // behind this message in every socket (bus_routes.hpp). One datagram's
+  // worth in one system call for all of them; bigger ones fragmented by LCM.
+  const std::vector<int>& readers = routes_->readers(channel);
+  if (UdpmSender::fits(channel, size) && channel.size() <= UdpmReassembler::kMaxChannel) {
+    sender_->send(readers, channel, data, size);
+    return;
+  }
+  for (const int port : readers) inbox_publisher(port).publish(channel, data, static_cast<unsigned int>(size));
 }
 
 void Bus::lcm_subscribe(lcm::LCM& lcm, Subscription& sub) {

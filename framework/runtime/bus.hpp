@@ -107,6 +107,7 @@ class Bus {
   int64_t next_route_check_us_ = 0;
   std::mutex routes_mutex_;  // publish may come from several threads
   std::unordered_map<int, std::unique_ptr<lcm::LCM>> inbox_publishers_;  // by port: publish only
+  std::unique_ptr<UdpmSender> sender_;  // while routed: messages of one datagram, to all readers at once
   int epoll_fd_ = -1;
   std::vector<int> polled_;  // the descriptors in epoll_fd_
   std::vector<std::unique_ptr<Subscription>> subscriptions_;

@@ -6,6 +6,7 @@
 #include <sys/time.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <cerrno>
 #include <cstdlib>
 #include <cstring>
@@ -41,13 +42,14 @@ std::runtime_error inbox_error(const std::string& what, int port) {
                             std::strerror(errno) + ")");
 }
 
-// recv_buf_size=N from a udpm URL's options, 0 when absent.
-int recv_buf_size(const std::string& options) {
-  const std::string key = "recv_buf_size=";
-  const size_t at = options.find(key);
-  if (at == std::string::npos) return 0;
-  return std::atoi(options.c_str() + at + key.size());
+// KEY=N from a udpm URL's options ("?ttl=0&recv_buf_size=..."), `absent` when not there.
+int url_option(const std::string& options, const std::string& key, int absent) {
+  for (size_t at = options.find(key + "="); at != std::string::npos; at = options.find(key + "=", at + 1))
+    if (at > 0 && (options[at - 1] == '?' || options[at - 1] == '&'))
+      return std::atoi(options.c_str() + at + key.size() + 1);
+  return absent;
 }
+int recv_buf_size(const std::string& options) { return url_option(options, "recv_buf_size", 0); }
 
 }  // namespace
 
@@ -221,6 +223,71 @@ int UdpmInbox::drain(const InboxHandler& on_message, int max_messages) {
     if (reassembler_.feed(sender, packet_.data(), static_cast<size_t>(n), recv_utime, on_message)) ++messages;
   }
   return messages;
+}
+
+UdpmSender::UdpmSender(const UdpmUrl& url) {
+  if (::inet_aton(url.group.c_str(), &group_) == 0) {
+    errno = EINVAL;
+    throw inbox_error("bad multicast group '" + url.group + "'", url.port);
+  }
+  fd_ = ::socket(AF_INET, SOCK_DGRAM | SOCK_CLOEXEC, 0);
+  if (fd_ < 0) throw inbox_error("cannot make a socket to send on", url.port);
+  // As LCM's publisher sets its socket: the URL's TTL (LCM's default is 0:
+  // this host only) and multicast loopback, since the readers are here.
+  const int ttl = url_option(url.options, "ttl", 0);
+  const unsigned char ttl_byte = static_cast<unsigned char>(std::clamp(ttl, 0, 255));
+  const unsigned char loop = 1;
+  if (::setsockopt(fd_, IPPROTO_IP, IP_MULTICAST_TTL, &ttl_byte, sizeof ttl_byte) != 0 ||
+      ::setsockopt(fd_, IPPROTO_IP, IP_MULTICAST_LOOP, &loop, sizeof loop) != 0) {
+    const auto error = inbox_error("cannot set the multicast options of a socket", url.port);
+    ::close(fd_);
+    throw error;
+  }
+}
+
+UdpmSender::~UdpmSender() {
+  if (fd_ >= 0) ::close(fd_);
+}
+
+void UdpmSender::send(const std::vector<int>& ports, const std::string& channel, const void* data, size_t size) {
+  if (ports.empty()) return;
+  if (!fits(channel, size) || channel.size() > UdpmReassembler::kMaxChannel)
+    throw std::invalid_argument("a message for one LCM datagram: too long (" + channel + ")");
+  packet_.clear();
+  const uint32_t header[2] = {htonl(kMagicShort), htonl(seqno_++)};
+  const auto* h = reinterpret_cast<const uint8_t*>(header);
+  packet_.insert(packet_.end(), h, h + sizeof header);
+  packet_.insert(packet_.end(), channel.begin(), channel.end());
+  packet_.push_back(0);
+  const auto* d = static_cast<const uint8_t*>(data);
+  packet_.insert(packet_.end(), d, d + size);
+  iovec vec{packet_.data(), packet_.size()};
+  std::vector<sockaddr_in> to(ports.size());
+  std::vector<mmsghdr> msgs(ports.size());
+  for (size_t i = 0; i < ports.size(); ++i) {
+    to[i].sin_family = AF_INET;
+    to[i].sin_addr = group_;
+    to[i].sin_port = htons(static_cast<uint16_t>(ports[i]));
+    msgs[i] = mmsghdr{};
+    msgs[i].msg_hdr.msg_name = &to[i];
+    msgs[i].msg_hdr.msg_namelen = sizeof to[i];
+    msgs[i].msg_hdr.msg_iov = &vec;
+    msgs[i].msg_hdr.msg_iovlen = 1;
+  }
+  // In the readers' order: sendmmsg sends them one after the other.
+  for (size_t done = 0; done < msgs.size();) {
+    const int n = ::sendmmsg(fd_, msgs.data() + done, static_cast<unsigned>(msgs.size() - done), 0);
+    if (n < 0) {
+      if (errno == EINTR) continue;
+      // As LCM's publish: the message is lost, the caller goes on (said once).
+      static bool warned = false;
+      if (!warned) spdlog::warn("hibre: cannot send {} to the inbox on port {}: {}", channel, ports[done],
+                                std::strerror(errno));
+      warned = true;
+      return;
+    }
+    done += static_cast<size_t>(n);
+  }
 }
 
 }  // namespace hibre::rt

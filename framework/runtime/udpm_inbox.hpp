@@ -86,4 +86,33 @@ class UdpmInbox {
   UdpmReassembler reassembler_;
 };
 
+// The sending end for the inboxes: a message small enough for one LCM
+// datagram ("LC02", as LCM's publisher makes it) sent to several inbox
+// ports of the group in one system call (sendmmsg). One call instead of one
+// LCM publish per reader, and the readers' copies leave together: a reader
+// woken by its copy cannot react before the others have theirs while the
+// sender waits for a core (which a loop of sends allowed: docs/performance.md).
+// Bigger messages go through LCM's publisher, fragmented (Bus::publish).
+class UdpmSender {
+ public:
+  static constexpr size_t kMaxShort = 65499;  // LCM_SHORT_MESSAGE_MAX_SIZE: header, channel and payload
+
+  explicit UdpmSender(const UdpmUrl& url);  // throws std::runtime_error
+  ~UdpmSender();
+  UdpmSender(const UdpmSender&) = delete;
+  UdpmSender& operator=(const UdpmSender&) = delete;
+
+  // Whether a message fits one datagram.
+  static bool fits(const std::string& channel, size_t size) { return 8 + channel.size() + 1 + size <= kMaxShort; }
+  // Sends it to every port, in their order. A send the system refuses is
+  // lost, as with LCM's publish (and said once on the log).
+  void send(const std::vector<int>& ports, const std::string& channel, const void* data, size_t size);
+
+ private:
+  int fd_ = -1;
+  in_addr group_{};
+  uint32_t seqno_ = 0;
+  std::vector<uint8_t> packet_;
+};
+
 }  // namespace hibre::rt

@@ -171,6 +171,26 @@ TEST_F(BusRoutesUdpm, TheInboxReadsWhatLcmSendsWholeAndInOrder) {
   for (const int64_t t : stamps) EXPECT_GE(t, before - 1000000);  // the kernel's receive time (wall clock)
 }
 
+// A bus sends a message of one datagram to all its readers in one system
+// call (UdpmSender) and a bigger one through LCM's publisher, fragmented:
+// a reader gets both in the order they were published, and LCM itself (a
+// raw listener on the inbox) reads the datagrams hibre made.
+TEST_F(BusRoutesUdpm, SmallAndFragmentedMessagesKeepTheirOrder) {
+  const std::string url = "udpm://239.255.76.67:7667?ttl=0&recv_buf_size=8388608";
+  RouteTableOwner owner(url);
+  Bus a(url), b(url);
+  std::vector<size_t> sizes;
+  b.subscribe("M", [&](const Message& m) { sizes.push_back(m.size); });
+  RawListener raw(b.receiving_url());
+  std::vector<uint8_t> big(100000, 7), small(10, 3);
+  a.publish("M", small.data(), small.size());
+  a.publish("M", big.data(), big.size());
+  a.publish("M", small.data(), small.size());
+  pump({&a, &b}, {&raw}, [&] { return sizes.size() >= 3 && raw.channels.size() >= 3; });
+  EXPECT_EQ(sizes, (std::vector<size_t>{10, 100000, 10}));
+  EXPECT_EQ(raw.channels, (std::vector<std::string>{"M", "M", "M"}));
+}
+
 TEST_F(BusRoutesUdpm, WithoutATableTheGroupAsLcmHasIt) {
   Bus a(kUrl), b(kUrl);
   EXPECT_FALSE(a.routed());
