@@ -166,6 +166,10 @@ void bench_scan_to_motor(Report& report, const LatencyOptions& o) {
   report.add({"  sweep to scan poster (sick), p50", median(c.to_scan), "us", {}, "", "step on the sweep"});
   report.add({"  scan to avoid command (avoid), p50", median(c.to_command), "us", {}, "", "step on the scan"});
   report.add({"  avoid command to motors (base), p50", median(c.command_to_motor), "us", {}, "", "step on the command"});
+  // Where the tail is: each hop's p99.
+  report.add({"  sweep to scan poster (sick), p99", quantile(c.to_scan, 0.99), "us", {}, "", ""});
+  report.add({"  scan to avoid command (avoid), p99", quantile(c.to_command, 0.99), "us", {}, "", ""});
+  report.add({"  avoid command to motors (base), p99", quantile(c.command_to_motor, 0.99), "us", {}, "", ""});
   report.add({"sweeps measured (chained to a motor command)", static_cast<double>(c.to_motor.size()), "sweeps",
               {}, "", ""});
   procs.stop_all();
