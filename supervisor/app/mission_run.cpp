@@ -5,9 +5,11 @@
 
 #include <signal.h>
 
+#include <chrono>
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
+#include <thread>
 
 #include "run/progress.hpp"
 
@@ -203,7 +205,14 @@ void MissionRun::deliver_and_ack(std::optional<int64_t> tick) {
   wait_for_delivery();
   client_.spin(0);
   client_.hold_resends(!stopping_);
-  if (tick) publish_ack(*tick);
+  if (!tick) return;
+  // The recorder (a thread of its own) at most one tick behind: the clock
+  // waits for this acknowledgement, so the log keeps up (a second at most,
+  // then the run goes on: a stalled recorder must not stall the run).
+  const double until = wall_s() + 1.0;
+  while (recorder_->recorded_tick() < *tick - 1 && !recorder_->failed() && wall_s() < until)
+    std::this_thread::sleep_for(std::chrono::microseconds(50));
+  publish_ack(*tick);
 }
 
 void MissionRun::stop_robot(const std::string& outcome) {

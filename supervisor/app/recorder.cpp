@@ -11,6 +11,10 @@
 
 #include <spdlog/spdlog.h>
 
+#include <hibre/clock_tick_t.hpp>
+
+#include "runtime/module.hpp"
+
 
 namespace hibre::supervisor {
 
@@ -59,6 +63,11 @@ void Recorder::on_message(const rt::Message& m) {
   bytes_ += static_cast<int64_t>(m.size);
   ++channels_[channel];
   if (++unflushed_ >= kFlushEvery) flush();
+  if (channel == rt::kTickChannel) {
+    hibre::clock_tick_t t{};
+    if (rt::decode(m.data, m.size, t) && t.tick > recorded_tick_.load(std::memory_order_relaxed))
+      recorded_tick_.store(t.tick, std::memory_order_release);
+  }
 }
 
 void Recorder::flush() {

@@ -67,6 +67,11 @@ class Recorder {
   int64_t bytes() const { return bytes_; }
   const std::map<std::string, int64_t>& channels() const { return channels_; }
   const LogFilter& filter() const { return filter_; }
+  // The newest lockstep tick recorded (0 before the first): the supervisor
+  // acknowledges a tick only once the recorder is at most one behind, so
+  // that the simulator never runs more than a tick ahead of the log and the
+  // recorder's socket cannot overflow on a loaded machine.
+  int64_t recorded_tick() const { return recorded_tick_.load(std::memory_order_acquire); }
   bool failed() const { return failed_; }  // a write failed (disk full...)
   const std::string& error() const { return error_; }  // why, when failed()
   int64_t lost() const { return lost_; }  // messages not in the file because of it
@@ -84,10 +89,11 @@ class Recorder {
   int64_t events_ = 0;
   int64_t bytes_ = 0;
   int64_t unflushed_ = 0;
-  bool failed_ = false;
+  std::atomic<bool> failed_{false};  // read by the supervisor while the thread records
   std::string error_;
   int64_t lost_ = 0;
   std::atomic<bool> stop_{false};
+  std::atomic<int64_t> recorded_tick_{0};
   std::thread thread_;
   std::map<std::string, int64_t> channels_;
   // What the file held at the last successful flush.
