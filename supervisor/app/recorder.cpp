@@ -46,6 +46,13 @@ void Recorder::on_message(const rt::Message& m) {
     ++lost_;
     return;
   }
+  // Seen, whether the filter keeps ticks or not (--log-exclude may leave
+  // them out): what came before it has been handled.
+  if (channel == rt::kTickChannel) {
+    hibre::clock_tick_t t{};
+    if (rt::decode(m.data, m.size, t) && t.tick > recorded_tick_.load(std::memory_order_relaxed))
+      recorded_tick_.store(t.tick, std::memory_order_release);
+  }
   if (!log_ || !filter_.keep(channel)) return;
   lcm::LogEvent e;
   e.eventnum = events_;
@@ -63,11 +70,7 @@ void Recorder::on_message(const rt::Message& m) {
   bytes_ += static_cast<int64_t>(m.size);
   ++channels_[channel];
   if (++unflushed_ >= kFlushEvery) flush();
-  if (channel == rt::kTickChannel) {
-    hibre::clock_tick_t t{};
-    if (rt::decode(m.data, m.size, t) && t.tick > recorded_tick_.load(std::memory_order_relaxed))
-      recorded_tick_.store(t.tick, std::memory_order_release);
-  }
+
 }
 
 void Recorder::flush() {
