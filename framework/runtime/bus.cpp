@@ -105,9 +105,12 @@ const std::vector<Bus::Subscription*>& Bus::inbox_readers(const std::string& cha
 
 void Bus::on_inbox_message(const std::string& channel, const uint8_t* data, size_t size, int64_t recv_utime) {
   // Every subscription the channel matches, in the order they were made, as
-  // LCM dispatches. A copy: a handler may subscribe.
-  const std::vector<Subscription*> readers = inbox_readers(channel);
-  for (Subscription* sub : readers) sub->deliver(channel, data, size, recv_utime);
+  // LCM dispatches. By index, up to those there were: a handler may
+  // subscribe (subscribe() appends to this very list; unordered_map keeps
+  // its values in place).
+  const std::vector<Subscription*>& readers = inbox_readers(channel);
+  const size_t n = readers.size();
+  for (size_t i = 0; i < n; ++i) readers[i]->deliver(channel, data, size, recv_utime);
 }
 
 void Bus::check_routes() {
@@ -157,7 +160,7 @@ void Bus::publish(const std::string& channel, const void* data, size_t size) {
   // behind this message in every socket (bus_routes.hpp). One datagram's
   // worth in one system call for all of them; bigger ones fragmented by LCM.
   const std::vector<int>& readers = routes_->readers(channel);
-  if (UdpmSender::fits(channel, size) && channel.size() <= UdpmReassembler::kMaxChannel) {
+  if (UdpmSender::fits(channel, size)) {
     sender_->send(readers, channel, data, size);
     return;
   }
@@ -179,8 +182,10 @@ void Bus::subscribe(const std::string& channel, Handler handler, int queue_capac
   sub->oversize_dropped = &oversize_dropped_;
   lcm_subscribe(lcm_, *sub);
   std::lock_guard<std::mutex> lock(routes_mutex_);
+  // The channels the inbox has seen that this pattern matches read it too, last.
+  for (auto& [name, readers] : inbox_readers_)
+    if (channel_matches(channel, name)) readers.push_back(sub.get());
   subscriptions_.push_back(std::move(sub));
-  inbox_readers_.clear();
   // The inbox's socket is joined: from here on every publisher sends this
   // channel here.
   if (routes_) routes_->add_subscription(channel);

@@ -1,9 +1,11 @@
 #include "runtime/udpm_inbox.hpp"
 
+#include "runtime/bus.hpp"  // wall_utime
+
 #include <arpa/inet.h>
 #include <fcntl.h>
 #include <sys/socket.h>
-#include <sys/time.h>
+#include <sys/time.h>  // timeval (SCM_TIMESTAMP)
 #include <unistd.h>
 
 #include <algorithm>
@@ -214,11 +216,7 @@ int UdpmInbox::drain(const InboxHandler& on_message, int max_messages) {
         recv_utime = static_cast<int64_t>(tv.tv_sec) * 1000000 + tv.tv_usec;
       }
     }
-    if (recv_utime == 0) {
-      timeval tv{};
-      ::gettimeofday(&tv, nullptr);
-      recv_utime = static_cast<int64_t>(tv.tv_sec) * 1000000 + tv.tv_usec;
-    }
+    if (recv_utime == 0) recv_utime = wall_utime();
     const uint64_t sender = (uint64_t{from.sin_addr.s_addr} << 16) | from.sin_port;
     if (reassembler_.feed(sender, packet_.data(), static_cast<size_t>(n), recv_utime, on_message)) ++messages;
   }
@@ -251,7 +249,7 @@ UdpmSender::~UdpmSender() {
 
 void UdpmSender::send(const std::vector<int>& ports, const std::string& channel, const void* data, size_t size) {
   if (ports.empty()) return;
-  if (!fits(channel, size) || channel.size() > UdpmReassembler::kMaxChannel)
+  if (!fits(channel, size))
     throw std::invalid_argument("a message for one LCM datagram: too long (" + channel + ")");
   packet_.clear();
   const uint32_t header[2] = {htonl(kMagicShort), htonl(seqno_++)};
@@ -262,21 +260,22 @@ void UdpmSender::send(const std::vector<int>& ports, const std::string& channel,
   const auto* d = static_cast<const uint8_t*>(data);
   packet_.insert(packet_.end(), d, d + size);
   iovec vec{packet_.data(), packet_.size()};
-  std::vector<sockaddr_in> to(ports.size());
-  std::vector<mmsghdr> msgs(ports.size());
+  to_.resize(ports.size());
+  msgs_.resize(ports.size());
   for (size_t i = 0; i < ports.size(); ++i) {
-    to[i].sin_family = AF_INET;
-    to[i].sin_addr = group_;
-    to[i].sin_port = htons(static_cast<uint16_t>(ports[i]));
-    msgs[i] = mmsghdr{};
-    msgs[i].msg_hdr.msg_name = &to[i];
-    msgs[i].msg_hdr.msg_namelen = sizeof to[i];
-    msgs[i].msg_hdr.msg_iov = &vec;
-    msgs[i].msg_hdr.msg_iovlen = 1;
+    to_[i] = sockaddr_in{};
+    to_[i].sin_family = AF_INET;
+    to_[i].sin_addr = group_;
+    to_[i].sin_port = htons(static_cast<uint16_t>(ports[i]));
+    msgs_[i] = mmsghdr{};
+    msgs_[i].msg_hdr.msg_name = &to_[i];
+    msgs_[i].msg_hdr.msg_namelen = sizeof to_[i];
+    msgs_[i].msg_hdr.msg_iov = &vec;
+    msgs_[i].msg_hdr.msg_iovlen = 1;
   }
   // In the readers' order: sendmmsg sends them one after the other.
-  for (size_t done = 0; done < msgs.size();) {
-    const int n = ::sendmmsg(fd_, msgs.data() + done, static_cast<unsigned>(msgs.size() - done), 0);
+  for (size_t done = 0; done < msgs_.size();) {
+    const int n = ::sendmmsg(fd_, msgs_.data() + done, static_cast<unsigned>(msgs_.size() - done), 0);
     if (n < 0) {
       if (errno == EINTR) continue;
       // As LCM's publish: the message is lost, the caller goes on (said once).

@@ -19,6 +19,7 @@
 // A datagram that is none of these, or a fragment that does not fit its
 // message, is counted in discarded() and dropped, never trusted.
 #include <netinet/in.h>
+#include <sys/socket.h>
 
 #include <cstddef>
 #include <cstdint>
@@ -102,8 +103,10 @@ class UdpmSender {
   UdpmSender(const UdpmSender&) = delete;
   UdpmSender& operator=(const UdpmSender&) = delete;
 
-  // Whether a message fits one datagram.
-  static bool fits(const std::string& channel, size_t size) { return 8 + channel.size() + 1 + size <= kMaxShort; }
+  // Whether a message fits one datagram (and its channel LCM's limit).
+  static bool fits(const std::string& channel, size_t size) {
+    return channel.size() <= UdpmReassembler::kMaxChannel && 8 + channel.size() + 1 + size <= kMaxShort;
+  }
   // Sends it to every port, in their order. A send the system refuses is
   // lost, as with LCM's publish (and said once on the log).
   void send(const std::vector<int>& ports, const std::string& channel, const void* data, size_t size);
@@ -112,7 +115,9 @@ class UdpmSender {
   int fd_ = -1;
   in_addr group_{};
   uint32_t seqno_ = 0;
-  std::vector<uint8_t> packet_;
+  std::vector<uint8_t> packet_;  // kept between sends: no allocation per message
+  std::vector<sockaddr_in> to_;
+  std::vector<mmsghdr> msgs_;
 };
 
 }  // namespace hibre::rt

@@ -70,7 +70,6 @@ void Recorder::on_message(const rt::Message& m) {
   bytes_ += static_cast<int64_t>(m.size);
   ++channels_[channel];
   if (++unflushed_ >= kFlushEvery) flush();
-
 }
 
 void Recorder::flush() {

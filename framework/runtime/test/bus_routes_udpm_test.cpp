@@ -191,6 +191,27 @@ TEST_F(BusRoutesUdpm, SmallAndFragmentedMessagesKeepTheirOrder) {
   EXPECT_EQ(raw.channels, (std::vector<std::string>{"M", "M", "M"}));
 }
 
+// As LCM dispatches: a subscription made by a handler reads from the next
+// message on, after the ones made before it.
+TEST_F(BusRoutesUdpm, AHandlerThatSubscribesReadsFromTheNextMessage) {
+  RouteTableOwner owner(kUrl);
+  Bus a(kUrl), b(kUrl);
+  std::vector<std::string> calls;
+  bool subscribed = false;
+  b.subscribe("M", [&](const Message&) {
+    calls.push_back("first");
+    if (subscribed) return;
+    subscribed = true;
+    b.subscribe("M.*", [&](const Message&) { calls.push_back("second"); });
+  });
+  const uint8_t byte = 1;
+  a.publish("M", &byte, 1);
+  pump({&a, &b}, {}, [&] { return calls.size() >= 1; });
+  a.publish("M", &byte, 1);
+  pump({&a, &b}, {}, [&] { return calls.size() >= 3; });
+  EXPECT_EQ(calls, (std::vector<std::string>{"first", "first", "second"}));
+}
+
 TEST_F(BusRoutesUdpm, WithoutATableTheGroupAsLcmHasIt) {
   Bus a(kUrl), b(kUrl);
   EXPECT_FALSE(a.routed());
